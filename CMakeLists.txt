@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(GaitStudio VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Design, evolve, simulate and upload gaits for the hexapod Ragno")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(GS_BUILD_GUI "Build the Qt desktop studio and widgets" ON)
+option(GS_BUILD_TESTS "Build the tests" ON)
+option(GS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(GS_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(GS_WERROR)
+    add_compile_options(-Werror)
+endif()
+if(GS_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where the bundled robots, gaits and examples live in the build tree and after install.
+set(GS_RESOURCE_DIR_BUILD "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+include(GNUInstallDirs)
+set(GS_RESOURCE_DIR_INSTALL "${CMAKE_INSTALL_FULL_DATADIR}/gaitstudio")
+set(GS_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Shared spec and data (tests only)")
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+if(GS_BUILD_TESTS)
+    enable_testing()
+    find_package(Qt6 REQUIRED COMPONENTS Test Core)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(app)
+if(GS_BUILD_GUI)
+    add_subdirectory(widgets)
+endif()
+if(GS_BUILD_TESTS)
+    add_subdirectory(tests)
+endif()
+add_subdirectory(packaging)

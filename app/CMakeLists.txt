@@ -1,0 +1,8 @@
+foreach(tool cli studio robotd)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt")
+        if(tool STREQUAL "studio" AND NOT GS_BUILD_GUI)
+            continue()
+        endif()
+        add_subdirectory(${tool})
+    endif()
+endforeach()

@@ -1,0 +1,1 @@
+# CPack packaging (filled in by the packaging issue).

@@ -1,0 +1,1 @@
+# Qt widgets over the engine (filled in by the studio issue).
