@@ -1,3 +1,5 @@
+set(CMAKE_AUTOMOC ON)
+
 # gs_add_test(NAME SOURCES a.cpp ... LIBS lib ... [LABELS l ...] [TIMEOUT s] [ENV K=V ...])
 function(gs_add_test name)
     cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;ENV" ${ARGN})

@@ -1,0 +1,8 @@
+add_library(gs_robot STATIC
+    robot.cpp
+    robot_file.cpp
+    kinematics.cpp
+    leg_states.cpp
+)
+target_link_libraries(gs_robot PUBLIC gs_common)
+set_target_properties(gs_robot PROPERTIES POSITION_INDEPENDENT_CODE ON)

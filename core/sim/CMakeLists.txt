@@ -1,0 +1,10 @@
+add_library(gs_sim STATIC
+    model.cpp
+    parameters.cpp
+    ode_thread.cpp
+    simulator.cpp
+    recorder.cpp
+    run.cpp
+)
+target_link_libraries(gs_sim PUBLIC gs_robot PkgConfig::ODE Threads::Threads)
+set_target_properties(gs_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

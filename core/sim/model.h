@@ -1,0 +1,121 @@
+#pragma once
+// A simulation model: the robot, the six identifiable base parameters (paper, section 6.2),
+// the physical effects beyond the base servo model, and the solver settings. A value; the
+// simulator never changes it. Model files: docs/model-format.md.
+#include "robot/robot.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gs::sim {
+
+/// The paper's six identifiable parameters.
+struct BaseParameters {
+    double trunkMass_kg = 1.010;
+    double coxaMass_kg = 0.040;
+    double femurMass_kg = 0.080;
+    double tibiaMass_kg = 0.070;
+    double servoGain_per_s = 8.0;   // k
+    double omegaMax_rad_s = 4.0;    // ω_max
+};
+
+/// Effects the base model lacks. Each is off unless `enabled`; joints = empty means all 18.
+struct BacklashEffect {
+    bool enabled = false;
+    double width_deg = 2.0;         // full width of the lost-motion band
+    std::vector<int> joints;        // joint indices (leg*3 + j), empty = all
+};
+struct LatencyEffect {
+    bool enabled = false;
+    double delay_ms = 20.0;         // command transport delay
+};
+struct JointFrictionEffect {
+    bool enabled = false;
+    double coulomb_nm = 0.05;
+    double viscous_nms_per_rad = 0.01;
+};
+struct DeadbandEffect {
+    bool enabled = false;
+    double width_deg = 1.0;         // full width: no motion while |ref - angle| < width/2
+};
+struct SoftFloorEffect {
+    bool enabled = false;
+    double stiffness_n_per_m = 5000.0;
+    double damping_ns_per_m = 50.0;
+};
+struct FootFrictionEffect {
+    bool enabled = false;
+    double mu = 0.6;                // replaces the robot's floor μ
+};
+struct PayloadEffect {
+    bool enabled = false;
+    double mass_kg = 0.2;
+    double offsetX_m = 0.0;         // trunk frame
+    double offsetY_m = 0.0;
+    double offsetZ_m = 0.03;
+};
+struct WeakServoEffect {
+    bool enabled = false;
+    int joint = 4;                  // joint index leg*3 + j (default leg 2 femur)
+    double torqueLimit_nm = 0.45;
+};
+struct SensorOffsetEffect {
+    bool enabled = false;
+    int joint = 4;
+    double offset_deg = 2.0;        // added to the measured angle of that joint
+};
+
+struct Effects {
+    BacklashEffect backlash;
+    LatencyEffect latency;
+    JointFrictionEffect jointFriction;
+    DeadbandEffect deadband;
+    SoftFloorEffect softFloor;
+    FootFrictionEffect footFriction;
+    PayloadEffect payload;
+    WeakServoEffect weakServo;
+    SensorOffsetEffect sensorOffset;
+};
+
+enum class Stepper { Exact, Quick };
+
+/// How ODE integrates. The default (exact `dWorldStep`, 1 ms) is what the reference data sets
+/// were made with and is bit-reproducible in any number of threads.
+struct SolverSettings {
+    Stepper stepper = Stepper::Exact;
+    int quickIterations = 20;
+    double step_s = 0.0;            // 0 = the robot's sim_step_s
+    double erp = 0.2;
+    double cfm = 1e-9;
+};
+
+struct SimModel {
+    robot::RobotDescription robot;
+    BaseParameters base;
+    Effects effects;
+    SolverSettings solver;
+    std::string name = "default";
+    std::string sourceFile;
+
+    double step_s() const { return solver.step_s > 0 ? solver.step_s : robot.simStep_s; }
+};
+
+/// The default model: the bundled Ragno with the spec's defaults, no effects.
+SimModel defaultModel();
+SimModel modelForRobot(const robot::RobotDescription& robot);
+
+/// Model files. The robot is either embedded or referenced ("robot": "ragno-v1" or a path).
+SimModel loadModel(const std::string& path);
+SimModel parseModel(const std::string& jsonText, const std::string& sourceName);
+std::string modelToJson(const SimModel& model);
+void saveModel(const SimModel& model, const std::string& path);
+
+/// A stable hash of everything that changes simulation results (cache keys, checkpoints).
+std::string modelKey(const SimModel& model);
+
+/// Joint names "leg2_femur" ⇄ index 4.
+std::string jointName(int jointIndex);
+std::optional<int> parseJointName(const std::string& name);
+
+} // namespace gs::sim

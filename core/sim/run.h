@@ -1,0 +1,55 @@
+#pragma once
+// Runs the simulator through a schedule of references held for one control period each, and
+// judges the run the way the paper's learner needs: distance, speed and feasibility.
+#include "sim/recorder.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace gs::sim {
+
+/// The 18 references (degrees relative to neutral) for control step `index`.
+using ReferenceSchedule = std::function<robot::JointArray(int index)>;
+
+struct FeasibilityLimits {
+    double maxTilt_deg = 35.0;             // trunk roll or pitch beyond this is a fall
+    double torqueSaturationFraction = 0.98; // |τ| above this share of the limit is "at the limit"
+    double maxSaturation_s = 0.25;         // ... for longer than this, continuously
+    int minSupportLegs = 3;
+    double contactShareForSupport = 0.3;   // a leg supports in a control step if in contact this
+                                           // share of its sim steps
+};
+
+struct RunOptions {
+    double duration_s = 1.6;               // Ts
+    double samplePeriod_s = 0.0;           // > 0: record a trace at this period
+    FeasibilityLimits limits;
+    /// Called every sample (or every control step without a trace); false cancels.
+    std::function<bool(double t_s)> progress;
+};
+
+struct RunResult {
+    double distance_m = 0;        // forward (+y) displacement of the trunk at the end
+    double lateral_m = 0;
+    double speed_mps = 0;         // distance / duration (paper: F = y(Ts)/Ts)
+    double yaw_deg = 0;
+    bool fell = false;
+    bool blewUp = false;
+    bool selfCollision = false;
+    bool torqueSaturatedLong = false;
+    int saturatedJoint = -1;      // the joint that stayed at its torque limit longest
+    double longestSaturation_s = 0;
+    int minSupportLegs = 6;       // fewest legs on the ground over the control steps
+    double maxTorque_nm = 0;
+    bool feasible = true;
+    bool cancelled = false;
+    std::vector<std::string> reasons; // why it is not feasible, one line each
+    std::vector<TraceSample> trace;   // when samplePeriod_s > 0
+    long steps = 0;
+};
+
+/// Resets the simulator to its settled state and runs `schedule` for options.duration_s.
+RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const RunOptions& options);
+
+} // namespace gs::sim

@@ -1,0 +1,56 @@
+#pragma once
+// The ODE model of the robot: trunk and 18 links as boxes, hinge joints driven by the servo of
+// paper eq. 1, point feet on a rigid floor (or the trunk clamped on a stand), plus the model's
+// effects. One Simulator per thread; many can run against one SimModel.
+#include "sim/model.h"
+#include "sim/sensors.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gs::sim {
+
+/// A box of the robot for drawing: size and pose in the world.
+struct BodyBox {
+    Eigen::Vector3d size_m;
+    Eigen::Vector3d position_m;
+    Eigen::Quaterniond orientation;
+    int leg = -1;  // -1 trunk, 0..5 legs
+    int part = 0;  // 0 trunk / coxa, 1 femur, 2 tibia, 3 payload
+};
+
+class Simulator {
+public:
+    /// Builds the world and lets the robot settle for `settle_s` in the neutral pose (the
+    /// data sets' robot rested 0.5 s before t = 0). Throws InputError for an unusable model.
+    Simulator(const SimModel& model, Setup setup, double settle_s = 0.5);
+    ~Simulator();
+    Simulator(const Simulator&) = delete;
+    Simulator& operator=(const Simulator&) = delete;
+
+    /// Back to the settled state at t = 0 (bit-identical to a freshly built simulator).
+    void reset();
+    /// References in degrees relative to neutral, held until the next call.
+    void setReferences(const robot::JointArray& refs_deg);
+    /// One integration step of model().step_s().
+    void step();
+
+    double time_s() const;
+    double step_s() const;
+    const SensorFrame& sensors() const;
+    const SimModel& model() const;
+    Setup setup() const;
+    /// True once the state became non-finite or absurd; the run should stop and be judged unfit.
+    bool blewUp() const;
+    /// Self-collision between links of neighbouring legs (checked every 10 steps).
+    bool selfCollision() const;
+
+    std::vector<BodyBox> boxes() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace gs::sim

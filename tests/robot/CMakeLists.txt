@@ -1,0 +1,1 @@
+gs_add_test(test_robot SOURCES test_robot.cpp LIBS gs_robot)
