@@ -39,7 +39,7 @@ RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const R
             if (floor) {
                 int support = 0;
                 for (int c : contactSteps)
-                    support += c >= opt.limits.contactShareForSupport * stepsPerControl;
+                    support += c >= opt.limits.supportShare * stepsPerControl;
                 r.minSupportLegs = std::min(r.minSupportLegs, support);
             }
             contactSteps.fill(0);
@@ -68,7 +68,7 @@ RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const R
             }
         }
         for (int leg = 0; leg < robot::kLegs; ++leg)
-            contactSteps[leg] += s.footContact[leg];
+            contactSteps[leg] += s.foot_world_m[leg].z() < opt.limits.groundClearance_m;
         if (floor && (s.trunkTouchesFloor || s.trunkRot(2, 2) < cosTilt))
             r.fell = true;
         for (int j = 0; j < robot::kJoints; ++j) {

@@ -17,8 +17,11 @@ struct FeasibilityLimits {
     double torqueSaturationFraction = 0.98; // |τ| above this share of the limit is "at the limit"
     double maxSaturation_s = 0.25;         // ... for longer than this, continuously
     int minSupportLegs = 3;
-    double contactShareForSupport = 0.3;   // a leg supports in a control step if in contact this
-                                           // share of its sim steps
+    // A leg supports in a control step if its foot is within groundClearance_m of the floor
+    // for at least this share of the step. (Contact alone flickers: a hexapod on a rigid
+    // floor rocks between subsets of its feet.)
+    double groundClearance_m = 0.003;
+    double supportShare = 0.5;
 };
 
 struct RunOptions {

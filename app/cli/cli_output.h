@@ -1,0 +1,42 @@
+#pragma once
+// Output conventions of gaitstudio-cli: with --json one JSON object on stdout, human text
+// otherwise; errors on stderr; exit code 2 for bad input.
+#include "common/json_util.h"
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace gs::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+struct Command {
+    std::string name;
+    std::function<int()> run;
+};
+
+/// Prints `result` as JSON (json = true) or as `human` text.
+void emit(bool json, const Json& result, const std::string& human);
+/// A progress line on stderr (overwritten in place when stderr is a terminal).
+void progressLine(const std::string& text);
+void endProgress();
+
+/// Runs `body`, turning exceptions into messages on stderr and exit codes.
+int guarded(const std::function<int()>& body);
+
+/// Ctrl-C support for long commands: installs a SIGINT handler that sets a flag.
+void installInterruptHandler();
+bool interrupted();
+
+/// CLI11 registration of each subcommand; `selected` is set to the one to run.
+void addSimulateCommand(CLI::App& app, std::function<int()>& selected);
+void addBenchCommand(CLI::App& app, std::function<int()>& selected);
+void addEvolveCommand(CLI::App& app, std::function<int()>& selected);
+void addIdentCommands(CLI::App& app, std::function<int()>& selected);
+void addRenderCommand(CLI::App& app, std::function<int()>& selected);
+void addRobotCommand(CLI::App& app, std::function<int()>& selected);
+
+} // namespace gs::cli

@@ -1,0 +1,79 @@
+// gaitstudio-cli simulate GAIT.json [--time S] [--model MODEL.json] [--json]
+#include "cli_output.h"
+#include "common/error.h"
+#include "evaluation/gait_evaluator.h"
+#include "gait/gait_file.h"
+#include "sim/model.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace gs::cli {
+
+namespace {
+
+struct SimulateArgs {
+    std::string gaitPath;
+    std::string modelPath;
+    double time_s = 1.6;
+    bool json = false;
+};
+
+int runSimulate(const SimulateArgs& a) {
+    if (!(a.time_s > 0) || !std::isfinite(a.time_s))
+        throwInputError("", "--time", "must be a positive number of seconds",
+                        std::to_string(a.time_s));
+    if (a.time_s > 600)
+        throwInputError("", "--time", "at most 600 s", std::to_string(a.time_s));
+    const sim::SimModel model = a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
+    const gait::Gait gait = gait::loadGait(a.gaitPath, model.robot.range_deg);
+    const auto t0 = std::chrono::steady_clock::now();
+    evaluation::GaitEvaluator evaluator(model);
+    const evaluation::GaitEvaluation e = evaluator.evaluate(gait, a.time_s);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const sim::RunResult& r = e.run;
+    Json out = {
+        {"gait", gait.name},
+        {"model", model.name},
+        {"time_s", a.time_s},
+        {"distance_m", r.distance_m},
+        {"lateral_m", r.lateral_m},
+        {"yaw_deg", r.yaw_deg},
+        {"speed_mps", r.speed_mps},
+        {"fell", r.fell},
+        {"min_support_legs", r.minSupportLegs},
+        {"grid_min_support_legs", e.gridMinSupportLegs},
+        {"max_torque_nm", r.maxTorque_nm},
+        {"self_collision", r.selfCollision},
+        {"feasible", e.feasible},
+        {"reasons", e.reasons},
+        {"wall_s", wall},
+    };
+    std::ostringstream h;
+    h.precision(4);
+    h << gait.name << " on " << model.name << " for " << a.time_s << " s:\n"
+      << "  distance " << r.distance_m << " m, speed " << r.speed_mps << " m/s, lateral "
+      << r.lateral_m << " m, yaw " << r.yaw_deg << " deg\n"
+      << "  fewest legs on the ground " << r.minSupportLegs << ", peak torque "
+      << r.maxTorque_nm << " N m\n"
+      << "  " << (e.feasible ? "feasible" : "NOT feasible") << "\n";
+    for (const auto& why : e.reasons)
+        h << "    - " << why << "\n";
+    emit(a.json, out, h.str());
+    return kExitOk;
+}
+
+} // namespace
+
+void addSimulateCommand(CLI::App& app, std::function<int()>& selected) {
+    auto args = std::make_shared<SimulateArgs>();
+    CLI::App* sub = app.add_subcommand("simulate", "Walk a gait in the simulator and judge it");
+    sub->add_option("gait", args->gaitPath, "Gait file (JSON)")->required();
+    sub->add_option("--time", args->time_s, "Simulated time in seconds (Ts, default 1.6)");
+    sub->add_option("--model", args->modelPath, "Model file (default: bundled Ragno, no effects)");
+    sub->add_flag("--json", args->json, "One JSON object on stdout");
+    sub->callback([args, &selected] { selected = [args] { return runSimulate(*args); }; });
+}
+
+} // namespace gs::cli
