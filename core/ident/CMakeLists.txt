@@ -1,0 +1,24 @@
+# --- measurement data sets: read, write, record (gs_dataset; depends on gs_common only) ---
+add_library(gs_dataset STATIC
+    dataset.cpp
+    dataset_text.cpp
+    dataset_csv_reader.cpp
+    dataset_reader.cpp
+    dataset_json.cpp
+    dataset_writer.cpp
+    dataset_recorder.cpp
+)
+target_link_libraries(gs_dataset PUBLIC gs_common)
+set_target_properties(gs_dataset PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# --- end gs_dataset ---
+
+# --- replay, scoring, comparison, identification, diagnosis (gs_ident) ---
+add_library(gs_ident STATIC
+    replay.cpp
+    score.cpp
+    compare.cpp
+    standard_experiments.cpp
+    synthesize.cpp
+)
+target_link_libraries(gs_ident PUBLIC gs_dataset gs_sim)
+set_target_properties(gs_ident PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,102 @@
+#include "ident/dataset.h"
+
+#include <stdexcept>
+
+namespace gs::ident {
+
+std::string setupName(Setup setup) {
+    return setup == Setup::Stand ? "stand" : "floor";
+}
+
+std::string scoreName(Score score) {
+    return score == Score::Trajectory ? "trajectory" : "end_position";
+}
+
+std::optional<Setup> parseSetup(const std::string& text) {
+    if (text == "stand")
+        return Setup::Stand;
+    if (text == "floor")
+        return Setup::Floor;
+    return std::nullopt;
+}
+
+std::optional<Score> parseScore(const std::string& text) {
+    if (text == "trajectory")
+        return Score::Trajectory;
+    if (text == "end_position")
+        return Score::EndPosition;
+    return std::nullopt;
+}
+
+const std::vector<std::string>& knownMeasuredChannels() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (int leg = 1; leg <= robot::kLegs; ++leg)
+            for (int joint = 1; joint <= robot::kJointsPerLeg; ++joint)
+                out.push_back("q" + std::to_string(leg) + "_" + std::to_string(joint));
+        for (int leg = 1; leg <= robot::kLegs; ++leg)
+            for (const char* axis : {"x", "y", "z"})
+                out.push_back("foot" + std::to_string(leg) + "_" + axis);
+        for (const char* name : {"trunk_x", "trunk_y", "trunk_z", "trunk_roll", "trunk_pitch",
+                                 "trunk_yaw", "acc_x", "acc_y", "gyro_x", "gyro_y", "gyro_z"})
+            out.emplace_back(name);
+        return out;
+    }();
+    return names;
+}
+
+int canonicalChannelIndex(const std::string& name) {
+    static const std::map<std::string, int> index = [] {
+        std::map<std::string, int> out;
+        const auto& names = knownMeasuredChannels();
+        for (size_t i = 0; i < names.size(); ++i)
+            out.emplace(names[i], static_cast<int>(i));
+        return out;
+    }();
+    auto it = index.find(name);
+    return it == index.end() ? -1 : it->second;
+}
+
+bool isKnownMeasuredColumn(const std::string& name) {
+    return canonicalChannelIndex(name) >= 0;
+}
+
+std::string refColumnName(int jointIndex) {
+    if (jointIndex < 0 || jointIndex >= robot::kJoints)
+        throw std::out_of_range("refColumnName: joint index " + std::to_string(jointIndex) +
+                                " is not in 0..17");
+    return "ref" + std::to_string(jointIndex / robot::kJointsPerLeg + 1) + "_" +
+           std::to_string(jointIndex % robot::kJointsPerLeg + 1);
+}
+
+bool ExperimentTable::has(const std::string& name) const {
+    return measured.count(name) > 0;
+}
+
+const std::vector<double>& ExperimentTable::column(const std::string& name) const {
+    auto it = measured.find(name);
+    if (it == measured.end()) {
+        std::string present;
+        for (const auto& [key, values] : measured)
+            present += (present.empty() ? "" : ", ") + key;
+        throw std::out_of_range("measured column " + name + " is not in the table (present: " +
+                                (present.empty() ? "none" : present) + ")");
+    }
+    return it->second;
+}
+
+const Experiment* Dataset::find(const std::string& id) const {
+    for (const auto& e : experiments)
+        if (e.id == id)
+            return &e;
+    return nullptr;
+}
+
+Experiment* Dataset::find(const std::string& id) {
+    for (auto& e : experiments)
+        if (e.id == id)
+            return &e;
+    return nullptr;
+}
+
+} // namespace gs::ident

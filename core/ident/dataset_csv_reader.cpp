@@ -1,0 +1,250 @@
+// Reading one experiment CSV (spec "Experiment CSV"). Every error names the file, the true
+// line number (comment and blank lines count), the column and the offending cell.
+#include "common/error.h"
+#include "ident/dataset.h"
+#include "ident/dataset_text.h"
+
+#include <cmath>
+#include <limits>
+#include <string_view>
+
+namespace gs::ident {
+
+namespace {
+
+struct Line {
+    std::string_view text; // without the line break (and a '\r' before it)
+    int number = 0;        // 1-based, counting every physical line
+    bool endsWithNewline = false;
+};
+
+std::string_view trimmed(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+        s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
+        s.remove_suffix(1);
+    return s;
+}
+
+/// Splits at commas. A cell may be double-quoted (a spreadsheet's habit): commas inside the
+/// quotes belong to the cell, "" stands for one quote, the quotes are removed. Cells are
+/// trimmed of spaces and tabs.
+std::vector<std::string> splitCells(std::string_view line) {
+    std::vector<std::string> cells;
+    std::string cell;
+    bool inQuotes = false;
+    for (size_t i = 0; i < line.size(); ++i) {
+        const char ch = line[i];
+        if (inQuotes) {
+            if (ch != '"')
+                cell += ch;
+            else if (i + 1 < line.size() && line[i + 1] == '"')
+                cell += line[++i];
+            else
+                inQuotes = false;
+        } else if (ch == ',') {
+            cells.emplace_back(trimmed(cell));
+            cell.clear();
+        } else if (ch == '"' && trimmed(cell).empty()) {
+            inQuotes = true;
+            cell.clear();
+        } else {
+            cell += ch;
+        }
+    }
+    cells.emplace_back(trimmed(cell));
+    return cells;
+}
+
+std::string where(int line, const std::string& column) {
+    return "line " + std::to_string(line) + ", column " + column;
+}
+
+std::string shortened(std::string_view s) {
+    if (s.size() > 60)
+        return std::string(s.substr(0, 57)) + "...";
+    return std::string(s);
+}
+
+enum class Role { Time, Ref, Measured, Ignored };
+
+struct ColumnRole {
+    Role role = Role::Ignored;
+    int ref = -1;                          // joint index for Role::Ref
+    std::vector<double>* values = nullptr; // for Role::Measured
+};
+
+int refIndexOf(const std::string& name) {
+    for (int j = 0; j < robot::kJoints; ++j)
+        if (name == refColumnName(j))
+            return j;
+    return -1;
+}
+
+} // namespace
+
+ExperimentTable parseExperimentCsv(const std::string& textIn, const std::string& source,
+                                   std::vector<std::string>* warnings,
+                                   bool tolerateTruncatedLastLine) {
+    auto warn = [&](const std::string& message) {
+        if (warnings)
+            warnings->push_back(message);
+    };
+
+    std::string_view text(textIn);
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") // UTF-8 byte order mark
+        text.remove_prefix(3);
+
+    // Physical lines, then the meaningful ones (header and rows).
+    std::vector<Line> lines;
+    {
+        size_t pos = 0;
+        int number = 0;
+        while (pos < text.size()) {
+            size_t nl = text.find('\n', pos);
+            Line line;
+            line.number = ++number;
+            line.endsWithNewline = nl != std::string_view::npos;
+            line.text = text.substr(pos, line.endsWithNewline ? nl - pos : std::string_view::npos);
+            if (!line.text.empty() && line.text.back() == '\r')
+                line.text.remove_suffix(1);
+            pos = line.endsWithNewline ? nl + 1 : text.size();
+            std::string_view t = trimmed(line.text);
+            if (t.empty() || t.front() == '#')
+                continue;
+            lines.push_back(line);
+        }
+    }
+    if (lines.empty())
+        throwInputError(source, "", "no header line: the file is empty or holds only comments");
+
+    // Header.
+    const Line& headerLine = lines.front();
+    const std::vector<std::string> header = splitCells(headerLine.text);
+    const int headerNo = headerLine.number;
+    if (header.size() == 1 && header[0].find(';') != std::string::npos)
+        throwInputError(source, "line " + std::to_string(headerNo),
+                        "the header is separated by ';': the format separates cells with ','",
+                        shortened(header[0]));
+
+    ExperimentTable table;
+    std::vector<ColumnRole> roles(header.size());
+    std::map<std::string, size_t> seen;
+    for (size_t c = 0; c < header.size(); ++c) {
+        const std::string& name = header[c];
+        if (name.empty())
+            throwInputError(source, where(headerNo, std::to_string(c + 1)), "empty column name");
+        auto [it, fresh] = seen.emplace(name, c);
+        if (!fresh)
+            throwInputError(source, where(headerNo, name),
+                            "duplicate column (also column " + std::to_string(it->second + 1) + ")",
+                            name);
+        if (name == "t") {
+            roles[c].role = Role::Time;
+        } else if (int j = refIndexOf(name); j >= 0) {
+            roles[c] = {Role::Ref, j, nullptr};
+        } else if (isKnownMeasuredColumn(name)) {
+            roles[c] = {Role::Measured, -1, &table.measured[name]};
+        } else {
+            warn(formatInputError(source, where(headerNo, name),
+                                  "unknown column, ignored (measured columns are q<L>_<J>, "
+                                  "foot<L>_x|y|z, trunk_x|y|z, trunk_roll|pitch|yaw, acc_x|y, "
+                                  "gyro_x|y|z)"));
+            continue;
+        }
+        table.columns.push_back(name);
+    }
+    if (!seen.count("t"))
+        throwInputError(source, where(headerNo, "t"), "required column missing from the header");
+    for (int j = 0; j < robot::kJoints; ++j)
+        if (!seen.count(refColumnName(j)))
+            throwInputError(source, where(headerNo, refColumnName(j)),
+                            "required column missing from the header (all 18 ref<L>_<J> are "
+                            "required)");
+
+    // Rows.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    int previousLine = 0;
+    for (size_t r = 1; r < lines.size(); ++r) {
+        const Line& line = lines[r];
+        const std::vector<std::string> cells = splitCells(line.text);
+        if (cells.size() < header.size()) {
+            if (tolerateTruncatedLastLine && r + 1 == lines.size() && !line.endsWithNewline) {
+                warn(formatInputError(source, "line " + std::to_string(line.number),
+                                      "incomplete last row (the recording stopped while "
+                                      "writing it), dropped"));
+                break;
+            }
+            throwInputError(source, where(line.number, header[cells.size()]),
+                            "missing cell: the row has " + std::to_string(cells.size()) +
+                                " cells, the header (line " + std::to_string(headerNo) + ") has " +
+                                std::to_string(header.size()));
+        }
+        if (cells.size() > header.size())
+            throwInputError(source, where(line.number, std::to_string(header.size() + 1)),
+                            "extra cell: the header (line " + std::to_string(headerNo) + ") has " +
+                                std::to_string(header.size()) +
+                                " columns (a decimal comma? '.' is the decimal point)",
+                            shortened(cells[header.size()]));
+
+        double t = 0;
+        robot::JointArray refs{};
+        for (size_t c = 0; c < header.size(); ++c) {
+            const ColumnRole& role = roles[c];
+            if (role.role == Role::Ignored)
+                continue;
+            double value = nan;
+            switch (detail::parseCell(cells[c], value)) {
+            case detail::CellParse::Ok:
+                break;
+            case detail::CellParse::Empty:
+                if (role.role != Role::Measured)
+                    throwInputError(source, where(line.number, header[c]),
+                                    "empty cell: t and the 18 ref columns need a value in every "
+                                    "row");
+                value = nan; // "not measured here"
+                break;
+            case detail::CellParse::NotFinite:
+                throwInputError(source, where(line.number, header[c]),
+                                role.role == Role::Measured
+                                    ? "not a finite number (leave the cell empty for "
+                                      "\"not measured here\")"
+                                    : "not a finite number",
+                                shortened(cells[c]));
+            case detail::CellParse::NotANumber:
+                throwInputError(source, where(line.number, header[c]),
+                                "not a number ('.' is the decimal point, no thousands "
+                                "separators)",
+                                shortened(cells[c]));
+            }
+            if (role.role == Role::Time)
+                t = value;
+            else if (role.role == Role::Ref)
+                refs[static_cast<size_t>(role.ref)] = value;
+            else
+                role.values->push_back(value);
+        }
+        if (!table.t_s.empty() && !(t > table.t_s.back()))
+            throwInputError(source, where(line.number, "t"),
+                            "t must be strictly increasing: line " + std::to_string(previousLine) +
+                                " has t = " + detail::formatValue(table.t_s.back()),
+                            shortened(cells[seen.at("t")]));
+        table.t_s.push_back(t);
+        table.refs_deg.push_back(refs);
+        previousLine = line.number;
+    }
+
+    if (table.t_s.empty())
+        warn(formatInputError(
+            source, "", "no data rows after the header (line " + std::to_string(headerNo) + ")"));
+    for (const auto& [name, values] : table.measured) {
+        bool any = false;
+        for (double v : values)
+            any = any || !std::isnan(v);
+        if (!any && !values.empty())
+            warn(formatInputError(source, "column " + name, "no values (every cell empty)"));
+    }
+    return table;
+}
+
+} // namespace gs::ident

@@ -1,0 +1,205 @@
+#include "ident/dataset_recorder.h"
+#include "common/atomic_file.h"
+#include "ident/dataset_json.h"
+#include "ident/dataset_text.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace gs::ident {
+
+namespace {
+
+[[noreturn]] void badSpec(const RecordingSpec& spec, const std::string& message) {
+    throw std::invalid_argument("ExperimentRecorder: experiment " + spec.experiment.id + ": " +
+                                message);
+}
+
+void checkSpec(const RecordingSpec& spec) {
+    const Experiment& x = spec.experiment;
+    if (spec.folder.empty())
+        badSpec(spec, "no data set folder given");
+    if (x.id.empty())
+        throw std::invalid_argument("ExperimentRecorder: the experiment has an empty id");
+    const fs::path file(x.file);
+    if (x.file.empty() || file.is_absolute())
+        badSpec(spec,
+                "file must be a path relative to the data set folder (is \"" + x.file + "\")");
+    for (const auto& part : file)
+        if (part == "..")
+            badSpec(spec, "file must stay inside the data set folder (is \"" + x.file + "\")");
+    if (!std::isfinite(x.weight) || x.weight < 0)
+        badSpec(spec, "weight must be finite and zero or positive");
+    std::set<std::string> columns;
+    for (const auto& c : spec.measuredColumns) {
+        if (!isKnownMeasuredColumn(c))
+            badSpec(spec, "measured column " + c + " is not one of the spec's names");
+        if (!columns.insert(c).second)
+            badSpec(spec, "measured column " + c + " given twice");
+    }
+    for (const auto& c : x.channels)
+        if (!columns.count(c))
+            badSpec(spec, "channel " + c + " is not among the recorded measured columns");
+}
+
+} // namespace
+
+ExperimentRecorder::ExperimentRecorder(RecordingSpec spec) : spec_(std::move(spec)) {
+    checkSpec(spec_);
+    spec_.experiment.table = {};
+    const fs::path root(spec_.folder);
+    csvPath_ = (root / spec_.experiment.file).string();
+    jsonPath_ = (root / kDatasetFileName).string();
+
+    // The file lists the measured columns in canonical order.
+    order_.resize(spec_.measuredColumns.size());
+    for (size_t i = 0; i < order_.size(); ++i)
+        order_[i] = i;
+    std::sort(order_.begin(), order_.end(), [&](size_t a, size_t b) {
+        return canonicalChannelIndex(spec_.measuredColumns[a]) <
+               canonicalChannelIndex(spec_.measuredColumns[b]);
+    });
+    std::vector<std::string> fileColumns;
+    for (size_t i : order_)
+        fileColumns.push_back(spec_.measuredColumns[i]);
+
+    // Check an existing dataset.json before touching anything.
+    std::error_code ec;
+    fs::create_directories(fs::path(csvPath_).parent_path(), ec);
+    if (!fs::is_directory(fs::path(csvPath_).parent_path()))
+        throw std::runtime_error(spec_.folder + ": cannot create the data set folder" +
+                                 (ec ? " (" + ec.message() + ")" : std::string()));
+    detail::OrderedJson doc = fs::exists(jsonPath_)
+                                  ? detail::readDatasetDocument(jsonPath_)
+                                  : detail::newDatasetDocument(spec_.robot, spec_.description);
+    const fs::path ownFile = fs::path(spec_.experiment.file).lexically_normal();
+    for (const auto& e : doc["experiments"]) {
+        if (!e.is_object() || !e.contains("file") || !e["file"].is_string())
+            continue;
+        const bool sameId = e.contains("id") && e["id"] == spec_.experiment.id;
+        if (!sameId && fs::path(e["file"].get<std::string>()).lexically_normal() == ownFile)
+            badSpec(spec_, "file " + spec_.experiment.file + " belongs to experiment " +
+                               (e.contains("id") ? e["id"].dump() : std::string("(no id)")) +
+                               " of " + jsonPath_);
+    }
+
+    const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (spec_.overwrite ? O_TRUNC : O_EXCL);
+    fd_ = ::open(csvPath_.c_str(), flags, 0644);
+    if (fd_ < 0) {
+        const int e = errno;
+        throw std::runtime_error(csvPath_ + ": cannot create (" + std::strerror(e) + ")" +
+                                 (e == EEXIST ? "; set overwrite to replace it" : ""));
+    }
+    try {
+        const Experiment& x = spec_.experiment;
+        std::string head = "# " + x.id + (x.title.empty() ? "" : ": " + x.title);
+        std::replace(head.begin() + 1, head.end(), '\n', ' ');
+        std::replace(head.begin() + 1, head.end(), '\r', ' ');
+        writeAll(head + "\n# recording; setup " + setupName(x.setup) + "\n" +
+                 detail::csvHeaderLine(fileColumns));
+        sync();
+        Experiment entry = x;
+        entry.incomplete = true;
+        detail::putExperimentEntry(doc, entry);
+        writeFileAtomically(jsonPath_, detail::datasetDocumentText(doc));
+    } catch (...) {
+        ::close(fd_);
+        fd_ = -1;
+        ::unlink(csvPath_.c_str());
+        throw;
+    }
+}
+
+ExperimentRecorder::~ExperimentRecorder() {
+    closeFile();
+}
+
+void ExperimentRecorder::writeAll(const std::string& text) {
+    const char* p = text.data();
+    size_t left = text.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd_, p, left);
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            throw std::runtime_error(csvPath_ + ": write failed (" + std::strerror(errno) + ")");
+        }
+        p += n;
+        left -= static_cast<size_t>(n);
+    }
+}
+
+void ExperimentRecorder::sync() {
+    if (fd_ >= 0)
+        ::fdatasync(fd_);
+    unsynced_ = 0;
+}
+
+void ExperimentRecorder::closeFile() {
+    if (fd_ < 0)
+        return;
+    ::fdatasync(fd_);
+    ::close(fd_);
+    fd_ = -1;
+}
+
+void ExperimentRecorder::appendRow(double t_s, const robot::JointArray& refs_deg,
+                                   const std::vector<double>& measured) {
+    if (finished_)
+        throw std::logic_error(csvPath_ + ": appendRow after finish()");
+    auto bad = [&](const std::string& message) {
+        throw std::invalid_argument(csvPath_ + ": row " + std::to_string(rows_ + 1) + ": " +
+                                    message);
+    };
+    if (!std::isfinite(t_s))
+        bad("t is not finite");
+    const double t = detail::roundedTime(t_s);
+    if (hasLastT_ && !(t > lastT_))
+        bad("t must be strictly increasing (" + detail::formatTime(t_s) + " after " +
+            detail::formatTime(lastT_) + ")");
+    for (int j = 0; j < robot::kJoints; ++j)
+        if (!std::isfinite(refs_deg[static_cast<size_t>(j)]))
+            bad(refColumnName(j) + " is not finite");
+    if (measured.size() != spec_.measuredColumns.size())
+        bad(std::to_string(measured.size()) + " measured values for " +
+            std::to_string(spec_.measuredColumns.size()) + " columns");
+    std::vector<double> row(order_.size());
+    for (size_t c = 0; c < order_.size(); ++c) {
+        row[c] = measured[order_[c]];
+        if (std::isinf(row[c]))
+            bad(spec_.measuredColumns[order_[c]] + " is infinite (NaN means \"not measured\")");
+    }
+    std::string line;
+    detail::appendCsvRow(line, t_s, refs_deg, row);
+    writeAll(line);
+    ++rows_;
+    lastT_ = t;
+    hasLastT_ = true;
+    if (spec_.syncEveryRows > 0 && ++unsynced_ >= spec_.syncEveryRows)
+        sync();
+}
+
+void ExperimentRecorder::finish(bool complete) {
+    if (finished_)
+        throw std::logic_error(csvPath_ + ": finish() called twice");
+    finished_ = true;
+    closeFile();
+    detail::OrderedJson doc = fs::exists(jsonPath_)
+                                  ? detail::readDatasetDocument(jsonPath_)
+                                  : detail::newDatasetDocument(spec_.robot, spec_.description);
+    Experiment entry = spec_.experiment;
+    entry.incomplete = !complete;
+    detail::putExperimentEntry(doc, entry);
+    writeFileAtomically(jsonPath_, detail::datasetDocumentText(doc));
+}
+
+} // namespace gs::ident

@@ -1,0 +1,61 @@
+#pragma once
+// Replays a measured experiment in the model: the same setup (stand or floor), the same
+// references held between control steps, sampled at the same times, with every channel the
+// data set measures computed the way the format defines it.
+#include "ident/dataset.h"
+#include "sim/recorder.h"
+#include "sim/simulator.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gs::ident {
+
+/// What the simulated robot was doing at each sample (for explaining where the model fails).
+struct ReplayContext {
+    std::vector<robot::JointArray> qdot_deg_s;
+    std::vector<robot::JointArray> torque_nm;
+    std::vector<std::array<bool, robot::kLegs>> footContact;
+};
+
+struct ExperimentReplay {
+    std::string id;
+    std::vector<double> t_s;
+    /// Simulated values under the measured columns' names. Channels of legs that were not
+    /// simulated (static legs on the stand) are absent.
+    std::map<std::string, std::vector<double>> simulated;
+    ReplayContext context;
+    bool blewUp = false;
+    std::vector<std::string> warnings;
+};
+
+struct ReplayOptions {
+    /// Simulate legs that neither move nor are scored, too (slower; more evidence).
+    bool allLegs = false;
+};
+
+/// Replays experiments against one model, reusing the settled floor simulator between floor
+/// experiments. One session per thread.
+class ReplaySession {
+public:
+    explicit ReplaySession(const sim::SimModel& model, ReplayOptions options = {});
+    ~ReplaySession();
+    ExperimentReplay replay(const Experiment& experiment);
+    const sim::SimModel& model() const { return model_; }
+
+private:
+    sim::SimModel model_;
+    ReplayOptions options_;
+    std::unique_ptr<sim::Simulator> floor_;
+};
+
+/// Legs an experiment moves (non-constant references) or scores.
+sim::LegMask legsNeeded(const Experiment& experiment);
+
+/// Converts a simulation sample into the format's measured columns.
+void appendChannels(const sim::TraceSample& sample, sim::Setup setup,
+                    const sim::LegMask& legs, std::map<std::string, std::vector<double>>& out);
+
+} // namespace gs::ident

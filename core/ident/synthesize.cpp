@@ -1,0 +1,84 @@
+#include "ident/synthesize.h"
+#include "common/parallel.h"
+#include "common/rng.h"
+#include "ident/replay.h"
+#include "ident/standard_experiments.h"
+
+#include <algorithm>
+
+namespace gs::ident {
+
+namespace {
+double sigmaFor(const std::string& column, const NoiseLevels& n) {
+    if (column[0] == 'q')
+        return n.q_deg;
+    if (column.rfind("foot", 0) == 0 || column == "trunk_x" || column == "trunk_y" ||
+        column == "trunk_z")
+        return n.position_m;
+    if (column.rfind("trunk_", 0) == 0)
+        return n.trunkAngle_deg;
+    if (column.rfind("acc", 0) == 0)
+        return n.acc_m_s2;
+    if (column.rfind("gyro", 0) == 0)
+        return n.gyro_deg_s;
+    return 0;
+}
+} // namespace
+
+void addMeasurementNoise(Dataset& data, const NoiseLevels& levels, uint64_t seed) {
+    for (size_t e = 0; e < data.experiments.size(); ++e) {
+        // one stream per experiment and column: adding an experiment changes no other's noise
+        for (auto& [name, values] : data.experiments[e].table.measured) {
+            uint64_t s = seed ^ (0x9e3779b97f4a7c15ULL * (e + 1));
+            for (char c : name)
+                s = s * 131 + static_cast<unsigned char>(c);
+            Rng rng(s);
+            const double sigma = sigmaFor(name, levels);
+            if (sigma <= 0)
+                continue;
+            for (double& v : values)
+                if (std::isfinite(v))
+                    v += sigma * rng.normal();
+        }
+    }
+}
+
+Dataset synthesizeDataset(const sim::SimModel& truth, const SynthesizeOptions& opt) {
+    std::vector<ExperimentPlan> plans = standardExperiments(truth.robot);
+    if (!opt.only.empty())
+        plans.erase(std::remove_if(plans.begin(), plans.end(),
+                                   [&](const ExperimentPlan& p) {
+                                       return std::find(opt.only.begin(), opt.only.end(),
+                                                        p.experiment.id) == opt.only.end();
+                                   }),
+                    plans.end());
+    Dataset data;
+    data.robot = truth.robot.id;
+    data.description = opt.description.empty()
+                           ? "Synthesized by gaitstudio-cli from model '" + truth.name + "'"
+                           : opt.description;
+    data.experiments.resize(plans.size());
+    const int threads = opt.threads > 0 ? opt.threads : defaultThreadCount();
+    std::vector<std::unique_ptr<ReplaySession>> sessions(static_cast<size_t>(threads));
+    parallelFor(plans.size(), threads, [&](size_t i, int worker) {
+        if (!sessions[worker]) {
+            ReplayOptions ro;
+            ro.allLegs = true;
+            sessions[worker] = std::make_unique<ReplaySession>(truth, ro);
+        }
+        Experiment e = plans[i].experiment;
+        const ExperimentReplay r = sessions[worker]->replay(e);
+        for (const auto& col : plans[i].measuredColumns) {
+            auto it = r.simulated.find(col);
+            if (it != r.simulated.end()) {
+                e.table.measured[col] = it->second;
+                e.table.columns.push_back(col);
+            }
+        }
+        data.experiments[i] = std::move(e);
+    });
+    addMeasurementNoise(data, opt.noise, opt.seed);
+    return data;
+}
+
+} // namespace gs::ident

@@ -1,0 +1,36 @@
+#pragma once
+// Makes a data set from any model (with any effects): the standard experiments replayed in
+// the model, measured with realistic noise. The studio's tests make hidden-effect data with
+// it; the CLI's `synthesize` writes it.
+#include "ident/dataset.h"
+#include "sim/model.h"
+
+#include <cstdint>
+#include <functional>
+
+namespace gs::ident {
+
+struct NoiseLevels {
+    double q_deg = 0.2;
+    double position_m = 0.0005;
+    double trunkAngle_deg = 0.1;
+    double acc_m_s2 = 0.05;
+    double gyro_deg_s = 0.3;
+    static NoiseLevels none() { return {0, 0, 0, 0, 0}; }
+};
+
+struct SynthesizeOptions {
+    uint64_t seed = 1;
+    NoiseLevels noise;
+    int threads = 0;
+    std::string description;
+    /// Experiments to make (empty: all 25 standard ones).
+    std::vector<std::string> only;
+};
+
+Dataset synthesizeDataset(const sim::SimModel& truth, const SynthesizeOptions& options = {});
+
+/// Adds the noise of `levels` to every measured column (deterministic for a seed).
+void addMeasurementNoise(Dataset& data, const NoiseLevels& levels, uint64_t seed);
+
+} // namespace gs::ident

@@ -1,0 +1,33 @@
+gs_add_test(test_link_protocol SOURCES test_link_protocol.cpp LIBS gs_link_protocol)
+
+# Fuzzing the decoder (libFuzzer + ASan + UBSan). With clang as the project compiler the
+# target is built here; otherwise (the usual g++ build) run_fuzz.sh compiles it with
+# clang++ directly from the sources. Either way CTest runs it for 60 s as
+# `fuzz_link_decoder` (label "fuzz"; exclude with `ctest -LE fuzz`).
+set(GS_FUZZ_SECONDS 60 CACHE STRING "Seconds the fuzz_link_decoder test fuzzes")
+set(fuzz_dir "${CMAKE_CURRENT_BINARY_DIR}/fuzz")
+if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
+    get_property(link_sources GLOBAL PROPERTY GS_LINK_PROTOCOL_SOURCES)
+    add_executable(fuzz_link_decoder fuzz_link_decoder.cpp ${link_sources})
+    target_include_directories(fuzz_link_decoder PRIVATE ${PROJECT_SOURCE_DIR}/core)
+    set_target_properties(fuzz_link_decoder PROPERTIES AUTOMOC OFF)
+    target_compile_options(fuzz_link_decoder PRIVATE -fsanitize=fuzzer,address,undefined
+                           -fno-sanitize-recover=undefined)
+    target_link_options(fuzz_link_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+    file(MAKE_DIRECTORY "${fuzz_dir}/corpus")
+    add_test(NAME fuzz_link_decoder
+             COMMAND fuzz_link_decoder -max_total_time=${GS_FUZZ_SECONDS} -print_final_stats=1
+                     "${fuzz_dir}/corpus")
+    set_tests_properties(fuzz_link_decoder PROPERTIES TIMEOUT 300)
+else()
+    add_test(NAME fuzz_link_decoder
+             COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh" ${GS_FUZZ_SECONDS} "${fuzz_dir}")
+    set_tests_properties(fuzz_link_decoder PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()
+set_tests_properties(fuzz_link_decoder PROPERTIES LABELS "fuzz")
+
+# `cmake --build . --target fuzz_link` fuzzes for GS_FUZZ_SECONDS in the terminal.
+add_custom_target(fuzz_link
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh" ${GS_FUZZ_SECONDS} "${fuzz_dir}"
+    USES_TERMINAL
+    COMMENT "Fuzzing the link frame decoder for ${GS_FUZZ_SECONDS} s")
