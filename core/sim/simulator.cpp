@@ -108,9 +108,16 @@ struct Simulator::Impl {
     std::vector<BodySnapshot> settled;
     std::vector<dBodyID> allBodies;
 
-    Impl(const SimModel& m, Setup s, double settle) : model(m), setup(s), settle_s(settle) {
+    LegMask legMask = kAllLegs;
+
+    Impl(const SimModel& m, Setup s, double settle, const LegMask& legs)
+        : model(m), setup(s), settle_s(settle) {
         h = model.step_s();
+        if (setup == Setup::Stand)
+            legMask = legs;
     }
+
+    bool active(int joint) const { return legMask[joint / robot::kJointsPerLeg]; }
 
     ~Impl() {
         if (contacts)
@@ -221,6 +228,8 @@ struct Simulator::Impl {
         const double masses[3] = {p.coxaMass_kg, p.femurMass_kg, p.tibiaMass_kg};
         const double lengths[3] = {r.coxa.length_m, r.femur.length_m, r.tibia.length_m};
         for (int leg = 0; leg < robot::kLegs; ++leg) {
+            if (!legMask[leg])
+                continue;
             const auto pts = robot::legPoints(r, leg, robot::LegAngles::Zero());
             const Eigen::Vector3d u = robot::radialDirection(r, leg, 0.0);
             const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
@@ -278,11 +287,15 @@ struct Simulator::Impl {
 
     double motorAngle(int joint) const {
         const JointDrive& d = drives[joint];
+        if (!d.motorHinge)
+            return 0.0;
         return dJointGetHingeAngle(d.motorHinge);
     }
 
     double linkAngle(int joint) const {
         const JointDrive& d = drives[joint];
+        if (!d.motorHinge)
+            return 0.0;
         double q = dJointGetHingeAngle(d.motorHinge);
         if (d.linkHinge)
             q += dJointGetHingeAngle(d.linkHinge);
@@ -291,6 +304,8 @@ struct Simulator::Impl {
 
     double linkRate(int joint) const {
         const JointDrive& d = drives[joint];
+        if (!d.motorHinge)
+            return 0.0;
         double w = dJointGetHingeAngleRate(d.motorHinge);
         if (d.linkHinge)
             w += dJointGetHingeAngleRate(d.linkHinge);
@@ -314,6 +329,8 @@ struct Simulator::Impl {
         const double halfBand = db.enabled ? 0.5 * db.width_deg * kDeg : 0.0;
         for (int j = 0; j < robot::kJoints; ++j) {
             const JointDrive& d = drives[j];
+            if (!d.motorHinge)
+                continue;
             // The servo loop acts on the motor-side angle (the link angle without backlash).
             const double err = (*applied)[j] * kDeg - motorAngle(j);
             double omega = std::abs(err) < halfBand ? 0.0 : std::clamp(k * err, -wmax, wmax);
@@ -323,6 +340,8 @@ struct Simulator::Impl {
             const auto& f = model.effects.jointFriction;
             for (int j = 0; j < robot::kJoints; ++j) {
                 const JointDrive& d = drives[j];
+                if (!d.motorHinge)
+                    continue;
                 dJointID hinge = d.linkHinge ? d.linkHinge : d.motorHinge;
                 const double w = dJointGetHingeAngleRate(hinge);
                 const double tau = -(f.coulomb_nm * std::tanh(w / 0.02) + f.viscous_nms_per_rad * w);
@@ -396,7 +415,9 @@ struct Simulator::Impl {
     void checkSelfCollision() {
         dContactGeom g[1];
         const int pairs[4][2] = {{0, 1}, {1, 2}, {3, 4}, {4, 5}};
-        for (const auto& pr : pairs)
+        for (const auto& pr : pairs) {
+            if (!legMask[pr[0]] || !legMask[pr[1]])
+                continue;
             for (int a = 0; a < 2; ++a)
                 for (int b = 0; b < 2; ++b) {
                     dGeomID ga = selfGeoms[pr[0] * 2 + a];
@@ -410,6 +431,7 @@ struct Simulator::Impl {
                     if (dCollide(ga, gb, 1, g, sizeof(dContactGeom)) > 0)
                         selfCollision = true;
                 }
+        }
     }
 
     void readSensors() {
@@ -428,6 +450,10 @@ struct Simulator::Impl {
             sensors.q_rad[j] = linkAngle(j);
             sensors.qdot_rad_s[j] = linkRate(j);
             sensors.qMeasured_deg[j] = sensors.q_rad[j] / kDeg;
+            if (!d.motorHinge) {
+                sensors.torque_nm[j] = 0;
+                continue;
+            }
             const Eigen::Vector3d axis = rotationOf(d.parent) * d.axisLocalParent;
             // Feedback torque is about body 1's centre of mass; move it to the anchor so that
             // its component along the axis is the motor's (and stops') torque alone.
@@ -444,6 +470,11 @@ struct Simulator::Impl {
                 model.effects.sensorOffset.offset_deg;
         const double lt = r.tibia.length_m;
         for (int leg = 0; leg < robot::kLegs; ++leg) {
+            if (!legMask[leg]) {
+                sensors.foot_trunk_m[leg] = robot::footPosition(r, leg, robot::LegAngles::Zero());
+                sensors.foot_world_m[leg] = rot * sensors.foot_trunk_m[leg] + pos;
+                continue;
+            }
             dVector3 tip;
             dBodyGetRelPointPos(links[linkIndex[leg][2]].body, 0.5 * lt, 0, 0, tip);
             const Eigen::Vector3d world = toEigen(tip);
@@ -496,7 +527,8 @@ struct Simulator::Impl {
             dBodySetTorque(b, 0, 0, 0);
         }
         for (auto& d : drives)
-            dJointSetHingeParam(d.motorHinge, dParamVel, 0.0);
+            if (d.motorHinge)
+                dJointSetHingeParam(d.motorHinge, dParamVel, 0.0);
     }
 
     void startClock() {
@@ -526,8 +558,8 @@ struct Simulator::Impl {
     }
 };
 
-Simulator::Simulator(const SimModel& model, Setup setup, double settle_s)
-    : impl_(std::make_unique<Impl>(model, setup, settle_s)) {
+Simulator::Simulator(const SimModel& model, Setup setup, double settle_s, const LegMask& legs)
+    : impl_(std::make_unique<Impl>(model, setup, settle_s, legs)) {
     validateRobot(model.robot);
     impl_->build();
     impl_->settle();
@@ -561,6 +593,7 @@ const SimModel& Simulator::model() const { return impl_->model; }
 Setup Simulator::setup() const { return impl_->setup; }
 bool Simulator::blewUp() const { return impl_->blewUp; }
 bool Simulator::selfCollision() const { return impl_->selfCollision; }
+const LegMask& Simulator::legs() const { return impl_->legMask; }
 
 std::vector<BodyBox> Simulator::boxes() const {
     std::vector<BodyBox> out;

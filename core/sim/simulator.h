@@ -20,11 +20,17 @@ struct BodyBox {
     int part = 0;  // 0 trunk / coxa, 1 femur, 2 tibia, 3 payload
 };
 
+/// Which legs to build. On the stand the legs do not interact (the trunk is clamped), so an
+/// experiment that moves one leg need only simulate that leg; on the floor all legs are built.
+using LegMask = std::array<bool, robot::kLegs>;
+constexpr LegMask kAllLegs{true, true, true, true, true, true};
+
 class Simulator {
 public:
     /// Builds the world and lets the robot settle for `settle_s` in the neutral pose (the
     /// data sets' robot rested 0.5 s before t = 0). Throws InputError for an unusable model.
-    Simulator(const SimModel& model, Setup setup, double settle_s = 0.5);
+    Simulator(const SimModel& model, Setup setup, double settle_s = 0.5,
+              const LegMask& legs = kAllLegs);
     ~Simulator();
     Simulator(const Simulator&) = delete;
     Simulator& operator=(const Simulator&) = delete;
@@ -45,6 +51,9 @@ public:
     bool blewUp() const;
     /// Self-collision between links of neighbouring legs (checked every 10 steps).
     bool selfCollision() const;
+
+    /// Legs actually simulated (all on the floor); others report their neutral pose.
+    const LegMask& legs() const;
 
     std::vector<BodyBox> boxes() const;
 
