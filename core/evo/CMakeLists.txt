@@ -16,5 +16,5 @@ set_target_properties(gs_evo PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The simulator-based fitness (the lead's part) joins this target once it exists.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sim_fitness.cpp" AND TARGET gs_sim)
     target_sources(gs_evo PRIVATE sim_fitness.cpp)
-    target_link_libraries(gs_evo PUBLIC gs_sim)
+    target_link_libraries(gs_evo PUBLIC gs_sim gs_evaluation)
 endif()

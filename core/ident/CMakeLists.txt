@@ -19,6 +19,12 @@ add_library(gs_ident STATIC
     compare.cpp
     standard_experiments.cpp
     synthesize.cpp
+    objective.cpp
+    optimizers.cpp
+    identify.cpp
+    diagnose.cpp
 )
-target_link_libraries(gs_ident PUBLIC gs_dataset gs_sim)
+find_package(Ceres REQUIRED)
+find_package(Pagmo REQUIRED)
+target_link_libraries(gs_ident PUBLIC gs_dataset gs_sim PRIVATE Ceres::ceres Pagmo::pagmo)
 set_target_properties(gs_ident PROPERTIES POSITION_INDEPENDENT_CODE ON)

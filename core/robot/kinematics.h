@@ -1,5 +1,6 @@
 #pragma once
 // Leg kinematics in the trunk frame (x right, y forward, z up), angles relative to neutral.
+#include "common/error.h"
 #include "robot/robot.h"
 
 #include <Eigen/Core>
@@ -10,9 +11,10 @@ namespace gs::robot {
 /// Coxa, femur, tibia angles of one leg, radians relative to neutral.
 using LegAngles = Eigen::Vector3d;
 
-class IkError : public std::runtime_error {
+/// An unreachable or out-of-range target: bad input, named by leg and target.
+class IkError : public InputError {
 public:
-    using std::runtime_error::runtime_error;
+    using InputError::InputError;
 };
 
 /// Unit radial direction of a leg for coxa angle `coxa_rad` (relative): +x for right legs and

@@ -18,8 +18,9 @@ constexpr int kSelfCollisionEvery = 10;
 // The tibia's collision box stops this far short of the tip, so that the foot touches the
 // floor only at its tip point (the spec's point foot); see docs/simulator.md.
 constexpr double kTibiaTipClearance_m = 0.02;
-constexpr double kRotorMass_kg = 0.005;
-constexpr double kRotorInertia = 2e-6; // kg m², reflected motor-side inertia of a backlash rotor
+// Backlash: the link engages the motor's gear face when it reaches the edge of the band; the
+// engaged face is pulled back onto the edge with this Baumgarte factor per step.
+constexpr double kBacklashEdgeGain = 0.2;
 
 Eigen::Vector3d toEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -63,14 +64,18 @@ struct Link {
 };
 
 struct JointDrive {
-    dJointID motorHinge = nullptr; // parent→link, or parent→rotor with backlash
-    dJointID linkHinge = nullptr;  // rotor→link with backlash (stops at ±width/2), else null
-    dBodyID rotor = nullptr;
+    dJointID motorHinge = nullptr; // parent→link; its angular motor is the servo
     dJointFeedback feedback{};
     Eigen::Vector3d axisLocalParent; // axis in the parent body's frame, for torque readout
     dBodyID parent = nullptr;
     double torqueLimit_nm = 0.9;
     bool hasBacklash = false;
+    // With backlash the servo's own (motor-side) angle is a state of its own, and the gear
+    // either drives the link at one face of the band (contact ±1) or lets it move freely (0).
+    double motor_rad = 0;
+    int contact = 0;
+    double halfBand_rad = 0;
+    double omega = 0; // last commanded motor speed
 };
 
 } // namespace
@@ -172,25 +177,9 @@ struct Simulator::Impl {
             dJointSetHingeAxis(j, axis.x(), axis.y(), axis.z());
             return j;
         };
-        if (d.hasBacklash) {
-            d.rotor = dBodyCreate(world);
-            dMass m;
-            dMassSetParameters(&m, kRotorMass_kg, 0, 0, 0, kRotorInertia, kRotorInertia,
-                               kRotorInertia, 0, 0, 0);
-            dBodySetMass(d.rotor, &m);
-            dBodySetPosition(d.rotor, anchor.x(), anchor.y(), anchor.z());
-            allBodies.push_back(d.rotor);
-            d.motorHinge = hinge(d.rotor, parent);
-            d.linkHinge = hinge(child, d.rotor);
-            const double half = 0.5 * model.effects.backlash.width_deg * kDeg;
-            dJointSetHingeParam(d.linkHinge, dParamLoStop, -half);
-            dJointSetHingeParam(d.linkHinge, dParamHiStop, half);
-            dJointSetHingeParam(d.linkHinge, dParamBounce, 0.0);
-            dJointSetHingeParam(d.linkHinge, dParamStopERP, model.solver.erp);
-            dJointSetHingeParam(d.linkHinge, dParamStopCFM, model.solver.cfm);
-        } else {
-            d.motorHinge = hinge(child, parent);
-        }
+        d.motorHinge = hinge(child, parent);
+        if (d.hasBacklash)
+            d.halfBand_rad = 0.5 * model.effects.backlash.width_deg * kDeg;
         dJointSetHingeParam(d.motorHinge, dParamFMax, d.torqueLimit_nm);
         dJointSetHingeParam(d.motorHinge, dParamVel, 0.0);
         dJointSetFeedback(d.motorHinge, &d.feedback);
@@ -279,6 +268,8 @@ struct Simulator::Impl {
             dJointAttach(fixed, payload, trunk);
             dJointSetFixed(fixed);
         }
+        for (const auto& d : drives)
+            hasAnyBacklash = hasAnyBacklash || d.hasBacklash;
         latencySteps = model.effects.latency.enabled
                            ? static_cast<int>(std::lround(model.effects.latency.delay_ms * 1e-3 / h))
                            : 0;
@@ -289,27 +280,21 @@ struct Simulator::Impl {
         const JointDrive& d = drives[joint];
         if (!d.motorHinge)
             return 0.0;
-        return dJointGetHingeAngle(d.motorHinge);
+        return d.hasBacklash ? d.motor_rad : dJointGetHingeAngle(d.motorHinge);
     }
 
     double linkAngle(int joint) const {
         const JointDrive& d = drives[joint];
         if (!d.motorHinge)
             return 0.0;
-        double q = dJointGetHingeAngle(d.motorHinge);
-        if (d.linkHinge)
-            q += dJointGetHingeAngle(d.linkHinge);
-        return q;
+        return dJointGetHingeAngle(d.motorHinge);
     }
 
     double linkRate(int joint) const {
         const JointDrive& d = drives[joint];
         if (!d.motorHinge)
             return 0.0;
-        double w = dJointGetHingeAngleRate(d.motorHinge);
-        if (d.linkHinge)
-            w += dJointGetHingeAngleRate(d.linkHinge);
-        return w;
+        return dJointGetHingeAngleRate(d.motorHinge);
     }
 
     void applyServos() {
@@ -328,13 +313,34 @@ struct Simulator::Impl {
         const auto& db = model.effects.deadband;
         const double halfBand = db.enabled ? 0.5 * db.width_deg * kDeg : 0.0;
         for (int j = 0; j < robot::kJoints; ++j) {
-            const JointDrive& d = drives[j];
+            JointDrive& d = drives[j];
             if (!d.motorHinge)
                 continue;
             // The servo loop acts on the motor-side angle (the link angle without backlash).
             const double err = (*applied)[j] * kDeg - motorAngle(j);
-            double omega = std::abs(err) < halfBand ? 0.0 : std::clamp(k * err, -wmax, wmax);
-            dJointSetHingeParam(d.motorHinge, dParamVel, omega);
+            const double omega = std::abs(err) < halfBand ? 0.0 : std::clamp(k * err, -wmax, wmax);
+            d.omega = omega;
+            if (!d.hasBacklash) {
+                dJointSetHingeParam(d.motorHinge, dParamVel, omega);
+                continue;
+            }
+            const double q = dJointGetHingeAngle(d.motorHinge);
+            const double gap = q - d.motor_rad;
+            // engage a face only when the link presses into it (not when it has just let go)
+            const double relative = dJointGetHingeAngleRate(d.motorHinge) - omega;
+            if (d.contact == 0 && gap >= d.halfBand_rad && relative >= 0)
+                d.contact = 1;
+            else if (d.contact == 0 && gap <= -d.halfBand_rad && relative <= 0)
+                d.contact = -1;
+            if (d.contact != 0) {
+                // engaged: the motor drives the link, held onto the face it touches
+                const double edge = d.motor_rad + d.contact * d.halfBand_rad;
+                dJointSetHingeParam(d.motorHinge, dParamVel, omega + kBacklashEdgeGain * (edge - q) / h);
+                dJointSetHingeParam(d.motorHinge, dParamFMax, d.torqueLimit_nm);
+            } else {
+                dJointSetHingeParam(d.motorHinge, dParamVel, 0.0);
+                dJointSetHingeParam(d.motorHinge, dParamFMax, 0.0); // free inside the band
+            }
         }
         if (model.effects.jointFriction.enabled) {
             const auto& f = model.effects.jointFriction;
@@ -342,7 +348,7 @@ struct Simulator::Impl {
                 const JointDrive& d = drives[j];
                 if (!d.motorHinge)
                     continue;
-                dJointID hinge = d.linkHinge ? d.linkHinge : d.motorHinge;
+                dJointID hinge = d.motorHinge;
                 const double w = dJointGetHingeAngleRate(hinge);
                 const double tau = -(f.coulomb_nm * std::tanh(w / 0.02) + f.viscous_nms_per_rad * w);
                 dJointAddHingeTorque(hinge, tau);
@@ -434,6 +440,23 @@ struct Simulator::Impl {
         }
     }
 
+    /// After a step: a face that would have to pull the link lets go, and the motor side
+    /// moves with the link while engaged, at its commanded speed while free.
+    void updateBacklash(int j) {
+        JointDrive& d = drives[j];
+        const double q = sensors.q_rad[j];
+        const double tau = sensors.torque_nm[j];
+        constexpr double kReleaseTorque_nm = 1e-4;
+        if ((d.contact > 0 && tau > kReleaseTorque_nm) || (d.contact < 0 && tau < -kReleaseTorque_nm))
+            d.contact = 0;
+        if (d.contact != 0)
+            d.motor_rad = q - d.contact * d.halfBand_rad;
+        else
+            d.motor_rad += d.omega * h;
+    }
+
+    bool stepped = false;
+
     void readSensors() {
         const robot::RobotDescription& r = model.robot;
         const Eigen::Vector3d pos = toEigen(dBodyGetPosition(trunk));
@@ -464,6 +487,8 @@ struct Simulator::Impl {
             const Eigen::Vector3d tauAnchor =
                 toEigen(d.feedback.t1) - lever.cross(toEigen(d.feedback.f1));
             sensors.torque_nm[j] = tauAnchor.dot(axis);
+            if (d.hasBacklash && stepped)
+                updateBacklash(j);
         }
         if (model.effects.sensorOffset.enabled)
             sensors.qMeasured_deg[model.effects.sensorOffset.joint] +=
@@ -494,7 +519,19 @@ struct Simulator::Impl {
         else
             dWorldQuickStep(world, h);
         dJointGroupEmpty(contacts);
+        if (hasAnyBacklash) {
+            stepped = true;
+            readSensors();
+            stepped = false;
+        }
     }
+
+    bool hasAnyBacklash = false;
+    struct BacklashState {
+        double motor_rad;
+        int contact;
+    };
+    std::array<BacklashState, robot::kJoints> settledBacklash{};
 
     void snapshot() {
         settled.clear();
@@ -513,6 +550,8 @@ struct Simulator::Impl {
                 s.quat[i] = q[i];
             settled.push_back(s);
         }
+        for (int j = 0; j < robot::kJoints; ++j)
+            settledBacklash[j] = {drives[j].motor_rad, drives[j].contact};
     }
 
     void restore() {
@@ -526,9 +565,13 @@ struct Simulator::Impl {
             dBodySetForce(b, 0, 0, 0);
             dBodySetTorque(b, 0, 0, 0);
         }
-        for (auto& d : drives)
+        for (int j = 0; j < robot::kJoints; ++j) {
+            JointDrive& d = drives[j];
             if (d.motorHinge)
                 dJointSetHingeParam(d.motorHinge, dParamVel, 0.0);
+            d.motor_rad = settledBacklash[j].motor_rad;
+            d.contact = settledBacklash[j].contact;
+        }
     }
 
     void startClock() {

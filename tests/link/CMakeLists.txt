@@ -31,3 +31,33 @@ add_custom_target(fuzz_link
     COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh" ${GS_FUZZ_SECONDS} "${fuzz_dir}"
     USES_TERMINAL
     COMMENT "Fuzzing the link frame decoder for ${GS_FUZZ_SECONDS} s")
+
+# --- transports, the virtual robot (gaitstudio-robotd) and the CLI robot commands ---------
+# The tests start gaitstudio-robotd (and gaitstudio-cli) as child processes.
+set(GS_LINK_TOOL_DEFS
+    GS_ROBOTD_PATH="$<TARGET_FILE:gaitstudio-robotd>"
+    GS_CLI_PATH="$<TARGET_FILE:gaitstudio-cli>")
+gs_add_test(test_robotd SOURCES test_robotd.cpp robotd_process.cpp
+            LIBS gs_link_transport Qt6::Network TIMEOUT 120)
+target_compile_definitions(test_robotd PRIVATE ${GS_LINK_TOOL_DEFS})
+add_dependencies(test_robotd gaitstudio-robotd)
+gs_add_test(test_link_faults SOURCES test_link_faults.cpp robotd_process.cpp fault_proxy.cpp
+            LIBS gs_link_transport Qt6::Network TIMEOUT 180)
+target_compile_definitions(test_link_faults PRIVATE ${GS_LINK_TOOL_DEFS})
+add_dependencies(test_link_faults gaitstudio-robotd)
+gs_add_test(test_link_transport
+            SOURCES test_link_transport.cpp
+                    ${PROJECT_SOURCE_DIR}/app/robotd/gait_store.cpp
+                    ${PROJECT_SOURCE_DIR}/app/cli/robot_experiments.cpp
+                    ${PROJECT_SOURCE_DIR}/app/cli/robot_rows.cpp
+            LIBS gs_link_transport gs_gait gs_dataset gs_robot)
+target_include_directories(test_link_transport PRIVATE ${PROJECT_SOURCE_DIR}/app/robotd
+                           ${PROJECT_SOURCE_DIR}/app/cli)
+gs_add_test(test_robot_record SOURCES test_robot_record.cpp robotd_process.cpp
+            LIBS gs_link_transport gs_dataset Qt6::Network TIMEOUT 180)
+target_compile_definitions(test_robot_record PRIVATE ${GS_LINK_TOOL_DEFS})
+add_dependencies(test_robot_record gaitstudio-robotd gaitstudio-cli)
+gs_add_test(test_link_streaming_long SOURCES test_link_streaming_long.cpp robotd_process.cpp
+            LIBS gs_link_transport Qt6::Network LABELS long TIMEOUT 200)
+target_compile_definitions(test_link_streaming_long PRIVATE ${GS_LINK_TOOL_DEFS})
+add_dependencies(test_link_streaming_long gaitstudio-robotd)

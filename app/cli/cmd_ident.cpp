@@ -1,0 +1,209 @@
+// gaitstudio-cli compare | identify | diagnose | synthesize: the reality-gap workbench.
+#include "cli_output.h"
+#include "common/error.h"
+#include "ident/diagnose.h"
+#include "ident/identify.h"
+#include "ident/synthesize.h"
+#include "sim/parameters.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace gs::cli {
+
+namespace {
+
+sim::SimModel modelOrDefault(const std::string& path) {
+    return path.empty() ? sim::defaultModel() : sim::loadModel(path);
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ','))
+        if (!item.empty())
+            out.push_back(item);
+    return out;
+}
+
+struct CommonArgs {
+    std::string dataset, modelPath;
+    int threads = 0;
+    bool json = false;
+};
+
+int runCompare(const CommonArgs& a) {
+    const ident::Dataset data = ident::loadDataset(a.dataset);
+    const sim::SimModel model = modelOrDefault(a.modelPath);
+    ident::CompareOptions o;
+    o.threads = a.threads;
+    const ident::ComparisonResult r = ident::compareModel(model, data, o);
+    std::ostringstream h;
+    h.precision(4);
+    h << "model '" << model.name << "' vs " << data.folder << ": total error (eq. 8) "
+      << r.totalError << ", held-out " << r.heldOutError << "\n";
+    for (const auto& s : r.experiments)
+        h << "  " << s.id << (s.weight == 0 ? " (held out)" : "") << ": error " << s.error
+          << " m, rms distance " << s.rmsDistance * 1000 << " mm\n";
+    h << "worst windows:\n";
+    for (const auto& w : r.worstWindows)
+        h << "  " << w.activity << " (mean residual " << w.meanResidual << ")\n";
+    int adequate = 0;
+    for (const auto& t : r.residualTests)
+        adequate += t.adequate();
+    h << adequate << " of " << r.residualTests.size() << " scored channels pass the residual tests\n";
+    emit(a.json, ident::comparisonToJson(r), h.str());
+    return kExitOk;
+}
+
+struct IdentifyArgs : CommonArgs {
+    std::string effects, optimizer = "cmaes", out, parameters;
+    int maxEvaluations = 60;
+    int refine = 10;
+    uint64_t seed = 1;
+};
+
+int runIdentify(const IdentifyArgs& a) {
+    const ident::Dataset data = ident::loadDataset(a.dataset);
+    sim::SimModel model = modelOrDefault(a.modelPath);
+    for (const auto& e : splitList(a.effects)) {
+        if (!sim::findEffect(e))
+            throwInputError("", "--effects", "unknown effect", e);
+        sim::setEffectEnabled(model, e, true);
+    }
+    ident::IdentifyOptions o;
+    if (a.optimizer == "ea")
+        o.optimizer = ident::Optimizer::EA;
+    else if (a.optimizer == "cmaes")
+        o.optimizer = ident::Optimizer::CMAES;
+    else
+        throwInputError("", "--optimizer", "must be ea or cmaes", a.optimizer);
+    o.parameters = splitList(a.parameters);
+    for (const auto& p : o.parameters)
+        sim::parameterInfo(p); // names an unknown one
+    o.maxEvaluations = a.maxEvaluations;
+    o.refineIterations = a.refine;
+    o.seed = a.seed;
+    o.threads = a.threads;
+    o.progress = [](const ident::SearchProgress& p) {
+        progressLine("identify: " + p.stage + ", " + std::to_string(p.evaluations) +
+                     " evaluations, best error " + std::to_string(p.bestError));
+        return !interrupted();
+    };
+    installInterruptHandler();
+    const ident::IdentifyResult r = ident::identify(model, data, o);
+    endProgress();
+    if (!a.out.empty()) {
+        sim::SimModel m = r.model;
+        m.name = "identified from " + data.folder;
+        sim::saveModel(m, a.out);
+    }
+    std::ostringstream h;
+    h.precision(4);
+    h << "error " << r.errorBefore << " -> " << r.errorAfter << " (held-out " << r.heldOutBefore
+      << " -> " << r.heldOutAfter << "), " << r.evaluations << " evaluations, " << r.wall_s << " s\n";
+    for (const auto& p : r.parameters)
+        h << "  " << p.name << " = " << p.value << " " << p.unit << "  [" << p.ciLow << ", "
+          << p.ciHigh << "]" << (p.identifiable ? "" : "  (not identifiable from these data)") << "\n";
+    h << "experiment        measured  before   after   error% before -> after\n";
+    for (const auto& t : r.table)
+        h << "  " << t.id << "  " << t.measured << "  " << t.simulatedBefore << "  " << t.simulatedAfter
+          << "  " << t.errorPercentBefore << " -> " << t.errorPercentAfter << "\n";
+    emit(a.json, ident::identifyToJson(r), h.str());
+    return kExitOk;
+}
+
+struct DiagnoseArgs : CommonArgs {
+    std::string candidates;
+};
+
+int runDiagnose(const DiagnoseArgs& a) {
+    const ident::Dataset data = ident::loadDataset(a.dataset);
+    const sim::SimModel model = modelOrDefault(a.modelPath);
+    ident::DiagnoseOptions o;
+    o.threads = a.threads;
+    o.candidates = splitList(a.candidates);
+    o.progress = [](const std::string& stage, double f) {
+        progressLine("diagnose: " + std::to_string(static_cast<int>(100 * f)) + " % " + stage);
+        return !interrupted();
+    };
+    installInterruptHandler();
+    const ident::DiagnoseResult r = ident::diagnose(model, data, o);
+    endProgress();
+    std::ostringstream h;
+    h.precision(3);
+    h << "verdict: " << r.verdict << "\n" << r.explanation << "\n\nranking (" << r.wall_s << " s):\n";
+    for (const auto& c : r.ranking)
+        h << "  " << c.effect << (c.significant ? " *" : "  ") << " score " << c.score
+          << ", held-out " << c.heldoutBefore << " -> " << c.heldoutAfter << " m, fit "
+          << c.errorBefore << " -> " << c.errorAfter << ", dBIC " << c.deltaBic << "\n";
+    emit(a.json, ident::diagnoseToJson(r), h.str());
+    return kExitOk;
+}
+
+struct SynthesizeArgs {
+    std::string truth, out, noise = "default";
+    uint64_t seed = 1;
+    bool json = false;
+};
+
+int runSynthesize(const SynthesizeArgs& a) {
+    const sim::SimModel truth = sim::loadModel(a.truth);
+    ident::SynthesizeOptions o;
+    o.seed = a.seed;
+    if (a.noise == "none")
+        o.noise = ident::NoiseLevels::none();
+    else if (a.noise != "default")
+        throwInputError("", "--noise", "must be default or none", a.noise);
+    const ident::Dataset d = ident::synthesizeDataset(truth, o);
+    ident::saveDataset(d, a.out);
+    emit(a.json, {{"out", a.out}, {"experiments", d.experiments.size()}, {"noise", a.noise}, {"seed", a.seed}},
+         "wrote " + std::to_string(d.experiments.size()) + " experiments to " + a.out + "\n");
+    return kExitOk;
+}
+
+void addCommon(CLI::App* sub, CommonArgs& a) {
+    sub->add_option("dataset", a.dataset, "Data set folder (or its dataset.json)")->required();
+    sub->add_option("--model", a.modelPath, "Model file (default: bundled Ragno, no effects)");
+    sub->add_option("--threads", a.threads, "Worker threads (0: all cores)");
+    sub->add_flag("--json", a.json, "One JSON object on stdout");
+}
+
+} // namespace
+
+void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
+    auto c = std::make_shared<CommonArgs>();
+    CLI::App* compare = app.add_subcommand("compare", "Compare a model with measurements");
+    addCommon(compare, *c);
+    compare->callback([c, &selected] { selected = [c] { return runCompare(*c); }; });
+
+    auto i = std::make_shared<IdentifyArgs>();
+    CLI::App* identify = app.add_subcommand("identify", "Fit the model's parameters to measurements");
+    addCommon(identify, *i);
+    identify->add_option("--effects", i->effects, "Effects to enable first, e.g. backlash,latency");
+    identify->add_option("--optimizer", i->optimizer, "ea (the paper's) or cmaes (default)");
+    identify->add_option("--parameters", i->parameters, "Parameters to fit (default: base + enabled effects')");
+    identify->add_option("--max-evaluations", i->maxEvaluations, "Global search budget (default 60; 0: local only)");
+    identify->add_option("--refine-iterations", i->refine, "Levenberg-Marquardt iterations (default 10)");
+    identify->add_option("--seed", i->seed, "Random seed");
+    identify->add_option("--out", i->out, "Write the identified model here");
+    identify->callback([i, &selected] { selected = [i] { return runIdentify(*i); }; });
+
+    auto d = std::make_shared<DiagnoseArgs>();
+    CLI::App* diag = app.add_subcommand("diagnose", "Find the physical effect the model is missing");
+    addCommon(diag, *d);
+    diag->add_option("--candidates", d->candidates, "Effects to try (default: all not in the model)");
+    diag->callback([d, &selected] { selected = [d] { return runDiagnose(*d); }; });
+
+    auto s = std::make_shared<SynthesizeArgs>();
+    CLI::App* syn = app.add_subcommand("synthesize", "Make a data set of the standard experiments from a model");
+    syn->add_option("--model", s->truth, "The 'true' model (any effects)")->required();
+    syn->add_option("--out", s->out, "Data set folder to write")->required();
+    syn->add_option("--seed", s->seed, "Noise seed");
+    syn->add_option("--noise", s->noise, "default or none");
+    syn->add_flag("--json", s->json, "One JSON object on stdout");
+    syn->callback([s, &selected] { selected = [s] { return runSynthesize(*s); }; });
+}
+
+} // namespace gs::cli

@@ -1,0 +1,31 @@
+#pragma once
+// The experiment plans `gaitstudio-cli robot record --experiments NAME` runs. "paper": the
+// paper's eight identification experiments (section 6.2), the two verification gaits and the
+// single-joint steps on legs 2-6, 25 in all, with the ids, titles, setups, scores, channels
+// and weights of shared/data/baseline-example and the same reference sequences (one row of 18
+// references per control step Tp = 0.1 s).
+#include "ident/dataset.h"
+#include "robot/robot.h"
+
+#include <string>
+#include <vector>
+
+namespace gs::cli {
+
+struct PlannedExperiment {
+    ident::Experiment entry;                  // id, title, file, setup, score, channels, weight
+    std::vector<std::string> measuredColumns; // what the recording writes besides t and refs
+    std::vector<robot::JointArray> steps_deg; // references per control step
+    double duration_s = 0;                    // rows from t = 0 to t = duration_s inclusive
+};
+
+/// The plan named `name` ("paper") for `robot`; `only` (ids, empty = all) selects a subset in
+/// plan order. Throws gs::InputError for an unknown name or id.
+std::vector<PlannedExperiment> experimentPlan(const std::string& name,
+                                              const robot::RobotDescription& robot,
+                                              const std::vector<std::string>& only = {});
+
+/// The 25 experiments of the paper plan.
+std::vector<PlannedExperiment> paperExperiments(const robot::RobotDescription& robot);
+
+} // namespace gs::cli

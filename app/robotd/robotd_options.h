@@ -1,0 +1,32 @@
+#pragma once
+// The command line of gaitstudio-robotd and its checks.
+#include <QHostAddress>
+#include <string>
+
+namespace gs::robotd {
+
+struct RobotdOptions {
+    std::string listen = "127.0.0.1:5555"; // ADDRESS:PORT as given
+    QHostAddress address;                  // parsed
+    quint16 port = 0;                      // 0 = any free port (printed)
+    bool pty = false;
+    std::string modelPath; // empty = bundled Ragno, no effects
+    std::string token;
+    bool requireToken = false; // check the token even on a loopback listener
+    int maxFeedbackRate_hz = 100;
+    int gaitSlots = 8;
+    double safeSpeed_deg_s = 60;
+    std::string name = "Ragno (virtual)";
+    bool quickSolver = false; // ODE's iterative stepper, for slow machines
+
+    /// True when the HELLO token is checked: a non-loopback listener with a token, or
+    /// --require-token.
+    bool tokenRequired() const;
+};
+
+/// Parses and checks `listen` into address/port and the rules between options (a
+/// non-loopback address needs --token, --require-token needs --token). Throws gs::InputError
+/// naming the option and value.
+void checkOptions(RobotdOptions& options);
+
+} // namespace gs::robotd

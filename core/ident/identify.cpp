@@ -1,0 +1,223 @@
+#include "ident/identify.h"
+#include "common/parallel.h"
+#include "ident/compare.h"
+#include "common/error.h"
+#include "sim/parameters.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace gs::ident {
+
+namespace {
+
+double endDistance(const std::map<std::string, std::vector<double>>& cols) {
+    auto x = cols.find("trunk_x"), y = cols.find("trunk_y");
+    if (x == cols.end() || y == cols.end() || x->second.empty())
+        return 0;
+    return std::hypot(x->second.back(), y->second.back());
+}
+
+double displacement(const Experiment& e, const std::map<std::string, std::vector<double>>& cols) {
+    double d2 = 0;
+    for (const auto& ch : e.channels) {
+        auto it = cols.find(ch);
+        if (it == cols.end() || it->second.empty())
+            continue;
+        double first = NAN, last = NAN;
+        for (double v : it->second)
+            if (std::isfinite(v)) {
+                if (!std::isfinite(first))
+                    first = v;
+                last = v;
+            }
+        if (std::isfinite(first))
+            d2 += (last - first) * (last - first);
+    }
+    return std::sqrt(d2);
+}
+
+/// Paper-style staged search-space reduction: parameters whose best solutions agree
+/// (converged fast) get their bounds narrowed around the best value.
+void narrowBounds(Objective& f, double keepShare = 0.2) {
+    auto log = f.log();
+    if (log.size() < 8)
+        return;
+    std::sort(log.begin(), log.end(), [](const auto& a, const auto& b) { return a.error < b.error; });
+    const size_t keep = std::max<size_t>(3, static_cast<size_t>(log.size() * keepShare));
+    for (size_t i = 0; i < f.dimension(); ++i) {
+        double lo = 1, hi = 0;
+        for (size_t k = 0; k < keep; ++k) {
+            lo = std::min(lo, log[k].u[i]);
+            hi = std::max(hi, log[k].u[i]);
+        }
+        if (hi - lo < 0.25) {
+            const double c = log[0].u[i];
+            const double half = std::max(0.05, hi - lo);
+            const Bounds old = f.bounds()[i];
+            const double a = f.physical(i, c - half), b = f.physical(i, c + half);
+            f.setBounds(i, {std::max(old.lo, a), std::min(old.hi, b)});
+        }
+    }
+}
+
+} // namespace
+
+std::vector<TableRow> makeTable(const Dataset& data, const sim::SimModel& before,
+                                const sim::SimModel& after, int threads) {
+    CompareOptions o;
+    o.threads = threads;
+    o.worstWindows = 0;
+    const ComparisonResult a = compareModel(before, data, o);
+    const ComparisonResult b = compareModel(after, data, o);
+    std::vector<TableRow> rows;
+    for (size_t i = 0; i < data.experiments.size(); ++i) {
+        const Experiment& e = data.experiments[i];
+        TableRow row;
+        row.id = e.id;
+        row.errorBefore = a.experiments[i].error;
+        row.errorAfter = b.experiments[i].error;
+        if (e.score == Score::EndPosition) {
+            row.quantity = "distance covered (m)";
+            row.measured = endDistance(e.table.measured);
+            row.simulatedBefore = endDistance(a.replays[i].simulated);
+            row.simulatedAfter = endDistance(b.replays[i].simulated);
+            const double ref = std::max(row.measured, 1e-6);
+            row.errorPercentBefore = 100 * row.errorBefore / ref;
+            row.errorPercentAfter = 100 * row.errorAfter / ref;
+        } else {
+            row.quantity = "displacement of the scored point (m)";
+            row.measured = displacement(e, e.table.measured);
+            row.simulatedBefore = displacement(e, a.replays[i].simulated);
+            row.simulatedAfter = displacement(e, b.replays[i].simulated);
+            const double ref = std::max(row.measured, 1e-6);
+            row.errorPercentBefore = 100 * a.experiments[i].rmsDistance / ref;
+            row.errorPercentAfter = 100 * b.experiments[i].rmsDistance / ref;
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+IdentifyResult identify(const sim::SimModel& start, const Dataset& data, const IdentifyOptions& opt) {
+    const auto t0 = std::chrono::steady_clock::now();
+    IdentifyResult r;
+    std::vector<std::string> names = opt.parameters.empty() ? sim::freeParameterNames(start) : opt.parameters;
+    Objective f(start, data, names, fitExperiments(data, opt.experiments), opt.threads);
+    if (f.experiments().empty())
+        throwInputError(data.folder, "experiments", "no experiment to fit (all weights are 0?)");
+    const std::vector<double> u0 = f.normalisedStart();
+    r.errorBefore = f.error(u0);
+    r.history.push_back(r.errorBefore);
+    std::vector<double> best = u0;
+    double bestError = r.errorBefore;
+    auto track = [&](const SearchResult& s) {
+        r.history.insert(r.history.end(), s.history.begin(), s.history.end());
+        if (s.bestError < bestError) {
+            bestError = s.bestError;
+            best = s.best;
+        }
+        r.cancelled = r.cancelled || s.cancelled;
+    };
+    auto search = [&](int budget, uint64_t seed) {
+        return opt.optimizer == Optimizer::EA ? searchEA(f, best, budget, 40, seed, opt.progress)
+                                              : searchCMAES(f, best, budget, seed, opt.progress);
+    };
+    if (opt.maxEvaluations > 0) {
+        if (opt.staged) {
+            track(search(opt.maxEvaluations / 2, opt.seed));
+            if (!r.cancelled) {
+                // the new box changes the normalisation: carry the best point across
+                std::vector<double> physicalBest;
+                for (size_t i = 0; i < f.dimension(); ++i)
+                    physicalBest.push_back(f.physical(i, best[i]));
+                narrowBounds(f);
+                for (size_t i = 0; i < f.dimension(); ++i)
+                    best[i] = f.normalised(i, physicalBest[i]);
+                track(search(opt.maxEvaluations - opt.maxEvaluations / 2, opt.seed + 1));
+            }
+        } else {
+            track(search(opt.maxEvaluations, opt.seed));
+        }
+    }
+    RefineResult refined;
+    if (!r.cancelled && opt.refineIterations > 0) {
+        refined = refineLM(f, best, opt.refineIterations, opt.progress);
+        const double e = f.error(refined.best);
+        if (e <= bestError) {
+            bestError = e;
+            best = refined.best;
+        }
+        r.history.push_back(bestError);
+    }
+    r.errorAfter = bestError;
+    r.model = f.modelAt(best);
+    for (size_t i = 0; i < f.dimension(); ++i) {
+        const sim::ParameterInfo& info = sim::parameterInfo(names[i]);
+        ParameterEstimate p;
+        p.name = names[i];
+        p.unit = info.unit;
+        p.initial = sim::getParameter(start, names[i]);
+        p.value = f.physical(i, best[i]);
+        const double range = f.bounds()[i].hi - f.bounds()[i].lo;
+        const double sd = i < refined.stddev.size() ? refined.stddev[i] * range : NAN;
+        if (std::isfinite(sd)) {
+            p.ciLow = p.value - 1.96 * sd;
+            p.ciHigh = p.value + 1.96 * sd;
+            const double scale = std::max(std::abs(p.value), 0.05 * (info.max - info.min));
+            p.identifiable = 1.96 * sd < 0.1 * scale;
+        } else {
+            p.ciLow = info.min;
+            p.ciHigh = info.max;
+            p.identifiable = false;
+        }
+        if (!p.identifiable)
+            r.warnings.push_back(p.name + ": the data cannot pin this parameter down (95 % interval " +
+                                 std::to_string(p.ciLow) + " .. " + std::to_string(p.ciHigh) + " " +
+                                 p.unit + ")");
+        r.parameters.push_back(p);
+    }
+    const auto held = heldOutExperiments(data);
+    if (!held.empty()) {
+        auto sum = [&](const sim::SimModel& m) {
+            double s = 0;
+            for (const auto& sc : scoreModel(m, data, held, opt.threads))
+                s += sc.error;
+            return s;
+        };
+        r.heldOutBefore = sum(start);
+        r.heldOutAfter = sum(r.model);
+    }
+    r.table = makeTable(data, start, r.model, opt.threads);
+    r.evaluations = f.evaluations();
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+Json identifyToJson(const IdentifyResult& r) {
+    Json params = Json::object();
+    for (const auto& p : r.parameters)
+        params[p.name] = {{"value", p.value},     {"initial", p.initial},
+                          {"ci_low", p.ciLow},    {"ci_high", p.ciHigh},
+                          {"unit", p.unit},       {"identifiable", p.identifiable}};
+    Json table = Json::array();
+    for (const auto& t : r.table)
+        table.push_back({{"id", t.id},
+                         {"quantity", t.quantity},
+                         {"measured", t.measured},
+                         {"simulated_before", t.simulatedBefore},
+                         {"simulated_after", t.simulatedAfter},
+                         {"error_before", t.errorBefore},
+                         {"error_after", t.errorAfter},
+                         {"error_percent_before", t.errorPercentBefore},
+                         {"error_percent_after", t.errorPercentAfter}});
+    return {{"error_before", r.errorBefore}, {"error_after", r.errorAfter},
+            {"heldout_before", r.heldOutBefore}, {"heldout_after", r.heldOutAfter},
+            {"parameters", params},          {"table", table},
+            {"history", r.history},          {"evaluations", r.evaluations},
+            {"wall_s", r.wall_s},            {"cancelled", r.cancelled},
+            {"warnings", r.warnings}};
+}
+
+} // namespace gs::ident

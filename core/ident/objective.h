@@ -1,0 +1,69 @@
+#pragma once
+// The identification objective: a model whose named parameters are set from a vector in
+// [0, 1]^p (each mapped onto its physical bounds), replayed over a set of experiments.
+// error() is paper eq. 8; residuals() is the least-squares form used by the local refinement.
+#include "ident/dataset.h"
+#include "ident/score.h"
+#include "sim/model.h"
+
+#include <atomic>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace gs::ident {
+
+struct Bounds {
+    double lo = 0, hi = 1;
+};
+
+class Objective {
+public:
+    Objective(sim::SimModel start, const Dataset& data, std::vector<std::string> parameters,
+              std::vector<const Experiment*> experiments, int threads);
+
+    size_t dimension() const { return names_.size(); }
+    const std::vector<std::string>& names() const { return names_; }
+    const std::vector<Bounds>& bounds() const { return bounds_; }
+    void setBounds(size_t i, Bounds b) { bounds_[i] = b; }
+    const std::vector<const Experiment*>& experiments() const { return experiments_; }
+
+    /// Physical value of parameter i for a normalised coordinate u in [0, 1].
+    double physical(size_t i, double u) const;
+    double normalised(size_t i, double value) const;
+    std::vector<double> normalisedStart() const;
+
+    sim::SimModel modelAt(const std::vector<double>& u) const;
+    /// Paper eq. 8 over the experiments; also logged for the staged bound reduction.
+    double error(const std::vector<double>& u) const;
+    std::vector<ExperimentScore> scores(const std::vector<double>& u) const;
+    /// Residual vector: sqrt(c_j) times each scored channel's residual per sample
+    /// (trajectory) or the end-position x, y differences (end_position).
+    std::vector<double> residuals(const std::vector<double>& u) const;
+
+    int evaluations() const { return evaluations_.load(); }
+    struct LogEntry {
+        std::vector<double> u;
+        double error;
+    };
+    std::vector<LogEntry> log() const;
+
+private:
+    sim::SimModel start_;
+    const Dataset& data_;
+    std::vector<std::string> names_;
+    std::vector<Bounds> bounds_;
+    std::vector<const Experiment*> experiments_;
+    int threads_;
+    mutable std::atomic<int> evaluations_{0};
+    mutable std::mutex logMutex_;
+    mutable std::vector<LogEntry> log_;
+};
+
+/// Experiments used for fitting: weight > 0, or the named ones.
+std::vector<const Experiment*> fitExperiments(const Dataset& data,
+                                              const std::vector<std::string>& only = {});
+/// Held-out experiments: weight 0.
+std::vector<const Experiment*> heldOutExperiments(const Dataset& data);
+
+} // namespace gs::ident

@@ -1,0 +1,274 @@
+#include "ident/optimizers.h"
+#include "common/rng.h"
+
+#include <algorithm>
+#include <Eigen/SVD>
+#include <ceres/ceres.h>
+#include <glog/logging.h>
+#include <cmath>
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+
+namespace gs::ident {
+
+namespace {
+
+struct Individual {
+    std::vector<double> x;
+    double f;
+};
+
+} // namespace
+
+SearchResult searchEA(const Objective& f, const std::vector<double>& start, int maxEvaluations,
+                      int maxPopulation, uint64_t seed, const SearchCallback& progress) {
+    Rng rng(seed);
+    const size_t p = f.dimension();
+    SearchResult out;
+    std::vector<Individual> pop;
+    int evals = 0;
+    auto evaluate = [&](std::vector<double> x) {
+        ++evals;
+        return Individual{x, f.error(x)};
+    };
+    pop.push_back(evaluate(start));
+    const int initial = std::max(2, static_cast<int>(rng.below(static_cast<uint64_t>(maxPopulation / 2))) + 2);
+    while (static_cast<int>(pop.size()) < initial && evals < maxEvaluations) {
+        std::vector<double> x(p);
+        for (double& v : x)
+            v = rng.uniform();
+        pop.push_back(evaluate(x));
+    }
+    auto bestOf = [&] {
+        return *std::min_element(pop.begin(), pop.end(),
+                                 [](const Individual& a, const Individual& b) { return a.f < b.f; });
+    };
+    Individual best = bestOf();
+    while (evals < maxEvaluations && pop.size() >= 2) {
+        const size_t a = rng.below(pop.size());
+        size_t b = rng.below(pop.size() - 1);
+        if (b >= a)
+            ++b;
+        const double share = static_cast<double>(pop.size()) / maxPopulation;
+        if (rng.chance(share)) {
+            if (rng.chance(1.0 - share) && p >= 2) {
+                // two-point crossover on the parameter vector: two offspring
+                size_t c1 = rng.below(p), c2 = rng.below(p);
+                if (c1 > c2)
+                    std::swap(c1, c2);
+                std::vector<double> x = pop[a].x, y = pop[b].x;
+                for (size_t i = c1; i <= c2; ++i)
+                    std::swap(x[i], y[i]);
+                pop.push_back(evaluate(x));
+                if (evals < maxEvaluations)
+                    pop.push_back(evaluate(y));
+            } else {
+                pop.erase(pop.begin() + static_cast<long>(pop[a].f > pop[b].f ? a : b));
+            }
+        } else {
+            std::vector<double> x = pop[a].x;
+            const size_t g = rng.below(p);
+            x[g] = std::clamp(x[g] + 0.15 * rng.normal(), 0.0, 1.0);
+            pop.push_back(evaluate(x));
+        }
+        const Individual now = bestOf();
+        if (now.f < best.f)
+            best = now;
+        out.history.push_back(best.f);
+        if (progress && !progress({f.evaluations(), best.f, "ea"})) {
+            out.cancelled = true;
+            break;
+        }
+    }
+    out.best = best.x;
+    out.bestError = best.f;
+    return out;
+}
+
+namespace {
+
+struct PagmoProblem {
+    const Objective* objective = nullptr;
+    pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+        return {objective->error(x)};
+    }
+    std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+        return {pagmo::vector_double(objective->dimension(), 0.0),
+                pagmo::vector_double(objective->dimension(), 1.0)};
+    }
+};
+
+} // namespace
+
+SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, int maxEvaluations,
+                         uint64_t seed, const SearchCallback& progress) {
+    SearchResult out;
+    const size_t p = f.dimension();
+    const unsigned lambda = 4 + static_cast<unsigned>(3 * std::log(static_cast<double>(p)));
+    pagmo::problem prob{PagmoProblem{&f}};
+    pagmo::population pop{prob, 0u, static_cast<unsigned>(seed)};
+    pop.push_back(start);
+    Rng rng(seed);
+    while (pop.size() < lambda) {
+        std::vector<double> x(p);
+        for (size_t i = 0; i < p; ++i)
+            x[i] = std::clamp(start[i] + 0.2 * rng.normal(), 0.0, 1.0);
+        pop.push_back(x);
+    }
+    pagmo::algorithm algo{pagmo::cmaes(1u, -1, -1, -1, -1, 0.25, 1e-8, 1e-6, true, true,
+                                       static_cast<unsigned>(seed))};
+    int used = static_cast<int>(lambda);
+    while (used + static_cast<int>(lambda) <= maxEvaluations) {
+        pop = algo.evolve(pop);
+        used += static_cast<int>(lambda);
+        out.history.push_back(pop.champion_f()[0]);
+        if (progress && !progress({f.evaluations(), pop.champion_f()[0], "cmaes"})) {
+            out.cancelled = true;
+            break;
+        }
+    }
+    out.best = pop.champion_x();
+    out.bestError = pop.champion_f()[0];
+    return out;
+}
+
+namespace {
+
+/// Residuals of the Objective as a Ceres cost with a forward-difference Jacobian (the
+/// simulation has no derivatives; the step is large enough to see through integration noise).
+class SimulationCost : public ceres::CostFunction {
+public:
+    SimulationCost(const Objective& f, int residuals) : f_(f) {
+        set_num_residuals(residuals);
+        mutable_parameter_block_sizes()->push_back(static_cast<int>(f.dimension()));
+    }
+    bool Evaluate(double const* const* parameters, double* residuals,
+                  double** jacobians) const override {
+        const size_t p = f_.dimension();
+        std::vector<double> u(parameters[0], parameters[0] + p);
+        const std::vector<double> r0 = f_.residuals(u);
+        if (static_cast<int>(r0.size()) != num_residuals())
+            return false;
+        std::copy(r0.begin(), r0.end(), residuals);
+        if (jacobians && jacobians[0]) {
+            for (size_t i = 0; i < p; ++i) {
+                std::vector<double> v = u;
+                double h = 0.01;
+                if (v[i] + h > 1.0)
+                    h = -h;
+                v[i] += h;
+                const std::vector<double> r1 = f_.residuals(v);
+                for (int k = 0; k < num_residuals(); ++k)
+                    jacobians[0][k * p + i] = (r1[k] - r0[k]) / h;
+            }
+        }
+        return true;
+    }
+
+private:
+    const Objective& f_;
+};
+
+class ProgressCallback : public ceres::IterationCallback {
+public:
+    ProgressCallback(const Objective& f, const SearchCallback& cb, std::vector<double>* history)
+        : f_(f), cb_(cb), history_(history) {}
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+        history_->push_back(s.cost);
+        if (cb_ && !cb_({f_.evaluations(), s.cost, "refine"}))
+            return ceres::SOLVER_ABORT;
+        return ceres::SOLVER_CONTINUE;
+    }
+
+private:
+    const Objective& f_;
+    const SearchCallback& cb_;
+    std::vector<double>* history_;
+};
+
+} // namespace
+
+RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
+                      const SearchCallback& progress, bool computeCovariance) {
+    RefineResult out;
+    const size_t p = f.dimension();
+    out.best = start;
+    const int m = static_cast<int>(f.residuals(start).size());
+    out.residuals = m;
+    ceres::Problem problem;
+    auto* cost = new SimulationCost(f, m);
+    problem.AddResidualBlock(cost, nullptr, out.best.data());
+    for (size_t i = 0; i < p; ++i) {
+        problem.SetParameterLowerBound(out.best.data(), static_cast<int>(i), 0.0);
+        problem.SetParameterUpperBound(out.best.data(), static_cast<int>(i), 1.0);
+    }
+    ceres::Solver::Options options;
+    options.linear_solver_type = ceres::DENSE_QR;
+    options.max_num_iterations = maxIterations;
+    options.function_tolerance = 1e-5;
+    options.parameter_tolerance = 1e-4;
+    options.num_threads = 1;
+    options.logging_type = ceres::SILENT;
+    ProgressCallback callback(f, progress, &out.history);
+    options.callbacks.push_back(&callback);
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+    out.cost = summary.final_cost;
+    out.report = summary.BriefReport();
+
+    if (!computeCovariance)
+        return out;
+    FLAGS_minloglevel = google::GLOG_FATAL; // a rank-deficient covariance is handled below
+    const double dof = std::max(1, m - static_cast<int>(p));
+    const double sigma2 = 2.0 * out.cost / dof;
+    out.stddev.assign(p, std::numeric_limits<double>::quiet_NaN());
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = 0; // fail on a rank-deficient problem rather than hide it
+    co.min_reciprocal_condition_number = 1e-12;
+    ceres::Covariance covariance(co);
+    std::vector<std::pair<const double*, const double*>> blocks = {{out.best.data(), out.best.data()}};
+    if (covariance.Compute(blocks, &problem)) {
+        std::vector<double> cov(p * p);
+        covariance.GetCovarianceBlock(out.best.data(), out.best.data(), cov.data());
+        for (size_t i = 0; i < p; ++i) {
+            const double v = cov[i * p + i] * sigma2;
+            out.stddev[i] = v >= 0 ? std::sqrt(v) : std::numeric_limits<double>::quiet_NaN();
+        }
+        out.covarianceOk = true;
+    } else {
+        // Rank-deficient: the Jacobian (from Ceres) has directions the data cannot see.
+        // Parameters that take part in them stay undetermined (NaN); the others get their
+        // variance from the pseudo-inverse of JᵀJ.
+        ceres::CRSMatrix jac;
+        double c = 0;
+        problem.Evaluate(ceres::Problem::EvaluateOptions(), &c, nullptr, nullptr, &jac);
+        Eigen::MatrixXd J = Eigen::MatrixXd::Zero(jac.num_rows, jac.num_cols);
+        for (int r = 0; r < jac.num_rows; ++r)
+            for (int k = jac.rows[r]; k < jac.rows[r + 1]; ++k)
+                J(r, jac.cols[k]) = jac.values[k];
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
+        const Eigen::VectorXd sv = svd.singularValues();
+        const double tol = 1e-4 * (sv.size() ? sv(0) : 1.0);
+        Eigen::MatrixXd pinv = Eigen::MatrixXd::Zero(static_cast<long>(p), static_cast<long>(p));
+        std::vector<bool> undetermined(p, false);
+        for (long k = 0; k < sv.size(); ++k) {
+            const Eigen::VectorXd v = svd.matrixV().col(k);
+            if (sv(k) > tol) {
+                pinv += v * v.transpose() / (sv(k) * sv(k));
+            } else {
+                for (size_t i = 0; i < p; ++i)
+                    if (std::abs(v(static_cast<long>(i))) > 0.3)
+                        undetermined[i] = true;
+            }
+        }
+        for (size_t i = 0; i < p; ++i)
+            if (!undetermined[i])
+                out.stddev[i] = std::sqrt(std::max(0.0, pinv(static_cast<long>(i), static_cast<long>(i)) * sigma2));
+    }
+    return out;
+}
+
+} // namespace gs::ident

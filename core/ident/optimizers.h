@@ -1,0 +1,50 @@
+#pragma once
+// Optimisers over an Objective's normalised box [0, 1]^p: the paper's population-level EA,
+// CMA-ES from pagmo2, and a local Levenberg-Marquardt refinement with the parameter
+// covariance from Ceres Solver.
+#include "ident/objective.h"
+
+#include <cstdint>
+#include <functional>
+
+namespace gs::ident {
+
+struct SearchProgress {
+    int evaluations = 0;
+    double bestError = 0;
+    std::string stage;
+};
+using SearchCallback = std::function<bool(const SearchProgress&)>;
+
+struct SearchResult {
+    std::vector<double> best;
+    double bestError = 0;
+    std::vector<double> history; // best error after each generation / iteration
+    bool cancelled = false;
+};
+
+/// The paper's population-level EA on real vectors: meet with Pm = Cp/Mp, reproduce
+/// (two-point crossover) with Pr = 1 - Cp/Mp or fight; otherwise clone and mutate one gene.
+SearchResult searchEA(const Objective& f, const std::vector<double>& start, int maxEvaluations,
+                      int maxPopulation, uint64_t seed, const SearchCallback& progress);
+
+/// CMA-ES (pagmo2), one generation per call so that progress and cancel work.
+SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, int maxEvaluations,
+                         uint64_t seed, const SearchCallback& progress);
+
+struct RefineResult {
+    std::vector<double> best;
+    double cost = 0;               // Ceres: 1/2 sum of squared residuals
+    int residuals = 0;
+    std::vector<double> stddev;    // per parameter, normalised units (NaN: not determined)
+    bool covarianceOk = false;
+    std::vector<double> history;   // eq. 8 error after each iteration
+    std::string report;
+};
+
+/// Levenberg-Marquardt (Ceres) from `start`, finite-difference Jacobian, then the covariance
+/// of the estimate (pseudo-inverse of JᵀJ times the residual variance).
+RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
+                      const SearchCallback& progress, bool computeCovariance = true);
+
+} // namespace gs::ident

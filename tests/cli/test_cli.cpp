@@ -1,0 +1,116 @@
+// gaitstudio-cli as a user runs it: JSON output, and bad input answered with a one-line
+// message naming the file, key and value, exit code 2, never a crash.
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QByteArray out, err;
+};
+
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(GS_CLI_PATH, args);
+    p.waitForFinished(300000);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+            p.readAllStandardError()};
+}
+
+QString write(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    f.open(QIODevice::WriteOnly);
+    f.write(text);
+    return path;
+}
+
+const char* kGoodGait = R"({"format":"gaitstudio-gait","version":1,"name":"t","encoding":"discrete",
+ "control_period_s":0.1,"steps":16,"rules":{"periodic":true,"cycle_length":2,"contralateral":false,"ipsilateral":false},
+ "legs":[[1,4],[4,1],[1,4],[4,1],[1,4],[4,1]]})";
+
+} // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir;
+
+    void expectBadInput(const QStringList& args, const QStringList& mustName) {
+        const Run r = cli(args);
+        QVERIFY2(r.code == 2, qPrintable("exit " + QString::number(r.code) + ": " + r.err));
+        const QString err = QString::fromUtf8(r.err).trimmed();
+        QVERIFY2(!err.contains('\n'), qPrintable(err)); // one line
+        for (const auto& s : mustName)
+            QVERIFY2(err.contains(s), qPrintable(err + "  (expected to name " + s + ")"));
+    }
+
+private slots:
+    void simulateJson() {
+        const Run r = cli({"simulate", write(dir, "good.json", kGoodGait), "--json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        for (const char* key : {"distance_m", "speed_mps", "fell", "min_support_legs", "max_torque_nm", "feasible"})
+            QVERIFY2(o.contains(key), key);
+        QVERIFY(o["speed_mps"].toDouble() > 0.05);
+    }
+
+    void malformedGaitFile() {
+        const QString f = write(dir, "broken.json", "{ \"format\": \"gaitstudio-gait\", ");
+        expectBadInput({"simulate", f}, {"broken.json"});
+    }
+
+    void outOfRangeState() {
+        QByteArray g = kGoodGait;
+        g.replace("[4,1],[1,4],[4,1]]", "[4,1],[1,7],[4,1]]");
+        const QString f = write(dir, "state7.json", g);
+        expectBadInput({"simulate", f}, {"state7.json", "legs[4]", "7"});
+    }
+
+    void negativeTime() {
+        expectBadInput({"simulate", write(dir, "good.json", kGoodGait), "--time", "-2"}, {"--time", "-2"});
+    }
+
+    void brokenRobotInModel() {
+        const QString m = write(dir, "model.json",
+                                R"({"format":"gaitstudio-model","version":1,"robot":{"format":"gaitstudio-robot","version":1,"id":"x",
+            "trunk":{"size_m":[0.12,0.22,0.05],"mass_kg":1.0},"legs":[]}})");
+        expectBadInput({"simulate", write(dir, "good.json", kGoodGait), "--model", m}, {"model.json", "legs"});
+    }
+
+    void unreachableIkTarget() {
+        // a robot whose leg states cannot be reached: a step length far beyond the leg
+        QFile robot(GS_SOURCE_DIR "/resources/robots/ragno-v1.json");
+        robot.open(QIODevice::ReadOnly);
+        QByteArray text = robot.readAll();
+        text.replace("\"step_length_m\": 0.050", "\"step_length_m\": 0.500");
+        const QString r = write(dir, "far-robot.json", text);
+        const QString m = write(dir, "far-model.json",
+                                "{\"format\":\"gaitstudio-model\",\"version\":1,\"robot\":\"far-robot.json\"}");
+        expectBadInput({"simulate", write(dir, "good.json", kGoodGait), "--model", m}, {"leg", "reach"});
+    }
+
+    void missingDataSet() { expectBadInput({"compare", dir.filePath("nope")}, {"nope"}); }
+
+    void malformedMeasurement() {
+        QDir(dir.path()).mkpath("ds");
+        write(dir, "ds/dataset.json",
+              R"({"format":"gait-measurements","version":1,"robot":"ragno-v1","experiments":[
+                {"id":"e","file":"e.csv","setup":"stand","score":"trajectory","channels":["foot1_x"],"weight":1}]})");
+        QByteArray csv = "t";
+        for (int l = 1; l <= 6; ++l)
+            for (int j = 1; j <= 3; ++j)
+                csv += ",ref" + QByteArray::number(l) + "_" + QByteArray::number(j);
+        csv += ",foot1_x\n0" + QByteArray(",0").repeated(18) + ",0.17\n0.01" + QByteArray(",0").repeated(18) + ",0.1x7\n";
+        write(dir, "ds/e.csv", csv);
+        expectBadInput({"compare", dir.filePath("ds")}, {"e.csv", "line 3", "foot1_x", "0.1x7"});
+    }
+
+    void unknownStage() { expectBadInput({"evolve", "--stage", "9"}, {"9"}); }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"

@@ -1,0 +1,106 @@
+// The reality-gap loop on data with a hidden effect: diagnose names it, the fit recovers it,
+// and once it is in the model the diagnosis says "none". CI runs these with a reduced set of
+// candidates; the full confusion table over every effect is `ctest -L long`.
+#include "ident/diagnose.h"
+#include "ident/identify.h"
+#include "ident/synthesize.h"
+#include "sim/parameters.h"
+
+#include <QTest>
+#include <cmath>
+
+using namespace gs;
+
+namespace {
+const ident::CandidateResult* find(const ident::DiagnoseResult& r, const std::string& effect) {
+    for (const auto& c : r.ranking)
+        if (c.effect == effect)
+            return &c;
+    return nullptr;
+}
+} // namespace
+
+class TestDiagnose : public QObject {
+    Q_OBJECT
+    ident::Dataset backlash;
+    ident::DiagnoseResult backlashResult;
+
+private slots:
+    void initTestCase() { backlash = ident::loadDataset(GS_SHARED_DIR "/data/backlash-example"); }
+
+    void backlashExampleNamesBacklash() {
+        ident::DiagnoseOptions o;
+        o.candidates = {"backlash", "latency", "deadband"};
+        backlashResult = ident::diagnose(sim::defaultModel(), backlash, o);
+        qInfo("%s", backlashResult.explanation.c_str());
+        QCOMPARE(QString::fromStdString(backlashResult.verdict), QString("backlash"));
+        const ident::CandidateResult* c = find(backlashResult, "backlash");
+        QVERIFY(c);
+        const double width = c->values.at("backlash.width_deg");
+        qInfo("backlash width %.3f deg (true 4.0), held-out %.4f -> %.4f m", width, c->heldoutBefore,
+              c->heldoutAfter);
+        QVERIFY2(std::abs(width - 4.0) <= 1.0, qPrintable(QString::number(width)));
+        QVERIFY(c->heldoutAfter <= 0.5 * c->heldoutBefore);
+    }
+
+    void loopClosesOnTheBacklashExample() {
+        const ident::CandidateResult* c = find(backlashResult, "backlash");
+        QVERIFY(c);
+        ident::DiagnoseOptions o;
+        o.candidates = {"latency", "deadband"};
+        const ident::DiagnoseResult again = ident::diagnose(c->model, backlash, o);
+        qInfo("%s", again.explanation.c_str());
+        QCOMPARE(QString::fromStdString(again.verdict), QString("none"));
+    }
+
+    void baselineExampleGetsNone() {
+        const ident::Dataset baseline = ident::loadDataset(GS_SHARED_DIR "/data/baseline-example");
+        ident::DiagnoseOptions o;
+        o.candidates = {"backlash", "latency", "sensor_offset"};
+        const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), baseline, o);
+        qInfo("%s", r.explanation.c_str());
+        QCOMPARE(QString::fromStdString(r.verdict), QString("none"));
+    }
+
+    void hiddenLatencyIsNamed() {
+        sim::SimModel truth = sim::defaultModel();
+        truth.effects.latency.enabled = true;
+        truth.effects.latency.delay_ms = 40;
+        ident::SynthesizeOptions so;
+        so.seed = 11;
+        const ident::Dataset d = ident::synthesizeDataset(truth, so);
+        ident::DiagnoseOptions o;
+        o.candidates = {"latency", "backlash", "deadband"};
+        const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), d, o);
+        qInfo("%s", r.explanation.c_str());
+        QCOMPARE(QString::fromStdString(r.verdict), QString("latency"));
+        const double delay = find(r, "latency")->values.at("latency.delay_ms");
+        QVERIFY2(std::abs(delay - 40) < 6, qPrintable(QString::number(delay)));
+    }
+
+    void identifyRecoversServoParameters() {
+        sim::SimModel truth = sim::defaultModel();
+        truth.base.servoGain_per_s = 11.0;
+        truth.base.omegaMax_rad_s = 5.2;
+        ident::SynthesizeOptions so;
+        so.seed = 5;
+        so.only = {"exp1", "exp2", "exp3", "leg2_j1", "leg4_j2", "leg6_j3"};
+        const ident::Dataset d = ident::synthesizeDataset(truth, so);
+        ident::IdentifyOptions o;
+        o.parameters = {"k", "omega_max"};
+        o.maxEvaluations = 24;
+        const ident::IdentifyResult r = ident::identify(sim::defaultModel(), d, o);
+        QVERIFY(r.errorAfter < 0.5 * r.errorBefore);
+        for (const auto& p : r.parameters) {
+            const double want = p.name == "k" ? 11.0 : 5.2;
+            QVERIFY2(std::abs(p.value - want) < 0.05 * want,
+                     qPrintable(QString("%1 = %2").arg(p.name.c_str()).arg(p.value)));
+            QVERIFY(p.identifiable);
+            QVERIFY(p.ciLow <= p.value && p.value <= p.ciHigh);
+        }
+        QCOMPARE(r.table.size(), d.experiments.size());
+    }
+};
+
+QTEST_APPLESS_MAIN(TestDiagnose)
+#include "test_diagnose.moc"
