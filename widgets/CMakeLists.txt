@@ -1,1 +1,47 @@
-# Qt widgets over the engine (filled in by the studio issue).
+# gs_widgets: the Qt widgets of the studio. Each shows or edits what core computes and never
+# writes engine state; see README.md.
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent PrintSupport)
+find_package(QCustomPlotQt6 REQUIRED)
+
+set(CMAKE_AUTOMOC ON)
+
+add_library(gs_widgets STATIC
+    recording.cpp
+    scene_builder.cpp
+    orbit_camera.cpp
+    robot_view.cpp
+    robot_image_view.cpp
+    robot_view_panel.cpp
+    playback_controller.cpp
+    playback_bar.cpp
+    live_simulator.cpp
+    gait_edits.cpp
+    gait_edit_model.cpp
+    gait_diagram_painter.cpp
+    gait_diagram_editor.cpp
+    gait_curve_editor.cpp
+    gait_feedback_bar.cpp
+    gait_editor_panel.cpp
+    gait_list_panel.cpp
+    fitness_chart.cpp
+    experiment_plan.cpp
+    evaluator_fitness.cpp
+    evolution_runner.cpp
+    gait_diagram_view.cpp
+    experiment_wizard.cpp
+    wizard_setup_pages.cpp
+    wizard_run_pages.cpp
+    reality_gap_runner.cpp
+    experiment_table.cpp
+    channel_chart.cpp
+    error_heat_map.cpp
+    diagnosis_view.cpp
+    identification_view.cpp
+    reality_gap_panel.cpp
+    wizard_pages.h # moc: its pages live in wizard_setup_pages.cpp and wizard_run_pages.cpp
+)
+target_include_directories(gs_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(gs_widgets
+    PUBLIC gs_evaluation gs_evo gs_render gs_gait gs_sim gs_ident
+           Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent
+           QCustomPlotQt6::QCustomPlotQt6)

@@ -1,0 +1,50 @@
+#pragma once
+// The Evolution panel: the fitness chart of the project's runs (and of a running plan), a
+// toolbar to start the experiment wizard or cancel, and the hand-over of the wizard's results
+// into the project (one record per run, the picked gait as a new project gait).
+#include "widgets/evolution_runner.h"
+
+#include <QWidget>
+
+class QLabel;
+class QToolButton;
+
+namespace gs::widgets {
+class ExperimentWizard;
+class FitnessChart;
+} // namespace gs::widgets
+
+namespace gs::studio {
+
+class ProjectDocument;
+
+class EvolutionDock : public QWidget {
+    Q_OBJECT
+public:
+    explicit EvolutionDock(ProjectDocument* document, QWidget* parent = nullptr);
+
+    widgets::FitnessChart* chart() const { return chart_; }
+    widgets::EvolutionRunner* runner() const { return runner_; }
+    /// Opens the wizard (non-blocking); returns it so that tests can drive it.
+    widgets::ExperimentWizard* openWizard();
+    QAction* newExperimentAction() const { return newExperiment_; }
+    QAction* cancelAction() const { return cancel_; }
+
+signals:
+    void message(const QString& text);
+
+private:
+    void showProjectRuns();
+    void recordOutcomes();
+    void addPicked(const widgets::RunOutcome& outcome);
+
+    ProjectDocument* document_;
+    widgets::EvolutionRunner* runner_;
+    widgets::FitnessChart* chart_;
+    QLabel* status_;
+    QAction* newExperiment_;
+    QAction* cancel_;
+    int liveOffset_ = 0; // chart index of the running plan's first run
+};
+
+} // namespace gs::studio

@@ -1,0 +1,74 @@
+#pragma once
+// The studio's main window: it only arranges the panels in docks, builds the menus, toolbar
+// and status bar, and connects the panels to the one ProjectDocument it is given.
+#include <QMainWindow>
+
+class QLabel;
+class QMenu;
+class QPlainTextEdit;
+class QSettings;
+
+namespace gs::widgets {
+class FitnessChart;
+class GaitEditorPanel;
+class GaitListPanel;
+class RealityGapPanel;
+class RobotViewPanel;
+enum class ViewBackend;
+} // namespace gs::widgets
+
+namespace gs::studio {
+
+class EvolutionDock;
+class ProjectDocument;
+class ProjectActions;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    MainWindow(ProjectDocument* document, QSettings* settings, widgets::ViewBackend backend,
+               QWidget* parent = nullptr);
+
+    widgets::RobotViewPanel* robotPanel() const { return robot_; }
+    widgets::GaitEditorPanel* gaitPanel() const { return gait_; }
+    EvolutionDock* evolutionDock() const { return evolution_; }
+    widgets::RealityGapPanel* realityGapPanel() const { return realityGap_; }
+    ProjectActions* projectActions() const { return actions_; }
+    void restoreLayout();
+    void resetLayout();
+    /// Shows and raises the dock with this object name; the reality gap compares its data set.
+    bool raiseDock(const QString& objectName);
+    /// True once the first simulation of the current gait has been shown.
+    bool hasShownRecording() const { return shownRecording_; }
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    QDockWidget* addPanel(QWidget* panel, const QString& title, const QString& name,
+                          Qt::DockWidgetArea area);
+    void buildMenus();
+    void buildStatusBar();
+    void projectReplaced();
+    void updateTitle();
+    void log(const QString& message);
+    void connectRealityGap();
+
+    ProjectDocument* document_;
+    QSettings* settings_;
+    ProjectActions* actions_;
+    widgets::RobotViewPanel* robot_;
+    widgets::GaitEditorPanel* gait_;
+    widgets::GaitListPanel* gaits_;
+    EvolutionDock* evolution_;
+    widgets::RealityGapPanel* realityGap_;
+    QPlainTextEdit* messages_;
+    QMenu* viewMenu_ = nullptr;
+    QLabel* modelLabel_;
+    QLabel* robotLabel_;
+    QLabel* jobsLabel_;
+    QByteArray defaultState_;
+    bool shownRecording_ = false;
+};
+
+} // namespace gs::studio

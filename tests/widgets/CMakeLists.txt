@@ -1,0 +1,41 @@
+# Widget and studio tests (offscreen platform, set by gs_add_test). Golden images live in
+# golden/; failed comparisons write NAME.actual.png and NAME.diff.png to widgets-output/.
+if(NOT TARGET gs_widgets OR NOT TARGET gaitstudio_app)
+    return()
+endif()
+set(GS_WIDGETS_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/widgets-output")
+
+gs_add_test(test_gait_editor SOURCES test_gait_editor.cpp LIBS gs_widgets TIMEOUT 120)
+gs_add_test(test_wizard SOURCES test_wizard.cpp LIBS gaitstudio_app TIMEOUT 300)
+gs_add_test(test_project SOURCES test_project.cpp LIBS gaitstudio_app)
+gs_add_test(test_widget_golden SOURCES test_widget_golden.cpp LIBS gs_widgets TIMEOUT 120)
+gs_add_test(test_event_loop SOURCES test_event_loop.cpp LIBS gs_widgets TIMEOUT 300)
+gs_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS gs_widgets TIMEOUT 900)
+foreach(t test_gait_editor test_wizard test_project test_widget_golden test_event_loop
+        test_reality_gap)
+    target_compile_definitions(${t} PRIVATE GS_WIDGETS_OUTPUT_DIR="${GS_WIDGETS_OUTPUT_DIR}")
+endforeach()
+
+# The real QOpenGLWidget needs an X server: run under `xvfb-run -a`, skip without it.
+add_executable(test_robot_view_gl test_robot_view_gl.cpp)
+target_link_libraries(test_robot_view_gl PRIVATE Qt6::Test gs_widgets)
+target_compile_definitions(test_robot_view_gl PRIVATE GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GS_WIDGETS_OUTPUT_DIR="${GS_WIDGETS_OUTPUT_DIR}")
+find_program(GS_XVFB_RUN xvfb-run)
+if(GS_XVFB_RUN)
+    add_test(NAME test_robot_view_gl COMMAND ${GS_XVFB_RUN} -a $<TARGET_FILE:test_robot_view_gl>)
+    set_tests_properties(test_robot_view_gl PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=xcb;GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+else()
+    # No xvfb-run: the test binary sees the offscreen platform and skips with the reason.
+    add_test(NAME test_robot_view_gl COMMAND test_robot_view_gl)
+    set_tests_properties(test_robot_view_gl PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+endif()
+set_tests_properties(test_robot_view_gl PROPERTIES LABELS xvfb TIMEOUT 120)
+
+# The whole main window rendered offscreen from the command line.
+add_test(NAME gaitstudio_screenshot
+         COMMAND gaitstudio --screenshot ${CMAKE_CURRENT_BINARY_DIR}/main-window.png)
+set_tests_properties(gaitstudio_screenshot PROPERTIES TIMEOUT 120
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources")

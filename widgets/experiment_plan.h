@@ -1,0 +1,32 @@
+#pragma once
+// The plan an ExperimentWizard builds and an EvolutionRunner carries out: one stage preset,
+// its settings and a set of seeds (one run per seed), against one simulation model.
+#include "evo/config.h"
+#include "sim/model.h"
+
+#include <string>
+#include <vector>
+
+namespace gs::widgets {
+
+struct ExperimentPlan {
+    std::string stage = "6";      // evo::stagePresets() name
+    int maxPopulation = 30;       // Mp
+    double cycleTime_s = 1.6;     // Ts
+    int64_t maxEvaluations = 400; // per run
+    uint64_t firstSeed = 1;
+    int runs = 3;    // seeds firstSeed .. firstSeed + runs - 1
+    int threads = 1; // evaluation threads per run
+    sim::SimModel model;
+    std::vector<gait::Gait> seedGaits; // e.g. the coach's pick of the previous stage
+
+    std::vector<uint64_t> seeds() const;
+};
+
+/// One evolution configuration per seed (validated by evo::validateConfig when run).
+std::vector<evo::EvolutionConfig> configsFor(const ExperimentPlan& plan);
+
+/// The cache key of the simulator fitness: the model and the simulated time.
+std::string fitnessModelKey(const ExperimentPlan& plan);
+
+} // namespace gs::widgets

@@ -1,0 +1,76 @@
+#pragma once
+// The reality-gap workbench: open a measurement data set, compare the model with it
+// (experiment list with errors, measured vs simulated per channel with the residual and the
+// worst windows, a heat map experiment × channel), diagnose the missing effect, add it and
+// re-identify while the error falls, and read the before/after table and the estimates.
+// Engine calls run in its RealityGapRunner; the identified model is offered to the app.
+#include "reality_gap_runner.h"
+
+#include <QWidget>
+
+class QLabel;
+class QProgressBar;
+class QTabWidget;
+class QToolButton;
+
+namespace gs::widgets {
+
+class ChannelChart;
+class DiagnosisView;
+class ErrorHeatMap;
+class ExperimentTable;
+class IdentificationView;
+
+class RealityGapPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit RealityGapPanel(QWidget* parent = nullptr);
+
+    void setModel(const sim::SimModel& model);
+    const sim::SimModel& model() const { return model_; }
+    /// Loads a data set (folder or dataset.json) and compares; false (message in *error) if
+    /// the data set is broken: the one shown stays.
+    bool openDataset(const QString& path, QString* error = nullptr, bool compareNow = true);
+    const DatasetPtr& dataset() const { return data_; }
+    void compare();
+    void diagnose();
+    void addEffect(const ident::CandidateResult& candidate);
+    void identify();
+
+    RealityGapRunner* runner() const { return runner_; }
+    ExperimentTable* experiments() const { return table_; }
+    ChannelChart* channelChart() const { return chart_; }
+    ErrorHeatMap* heatMap() const { return heat_; }
+    DiagnosisView* diagnosis() const { return diagnosis_; }
+    IdentificationView* identification() const { return identification_; }
+    const ident::ComparisonResult* comparison() const { return comparison_.get(); }
+
+signals:
+    void datasetOpened(const QString& path);
+    /// Identification finished with a better model (effects and parameters).
+    void modelIdentified(const gs::sim::SimModel& model,
+                         std::shared_ptr<const gs::ident::IdentifyResult> result);
+    void message(const QString& text);
+
+private:
+    QWidget* makeToolbar();
+    void showComparison(std::shared_ptr<const ident::ComparisonResult> result);
+
+    RealityGapRunner* runner_;
+    sim::SimModel model_;
+    DatasetPtr data_;
+    QString path_;
+    std::shared_ptr<const ident::ComparisonResult> comparison_;
+    ExperimentTable* table_;
+    ChannelChart* chart_;
+    ErrorHeatMap* heat_;
+    DiagnosisView* diagnosis_;
+    IdentificationView* identification_;
+    QTabWidget* tabs_;
+    QLabel* title_;
+    QLabel* status_;
+    QProgressBar* progress_;
+    QToolButton *compare_, *diagnose_, *identify_, *cancel_;
+};
+
+} // namespace gs::widgets
