@@ -10,7 +10,9 @@ function(gs_add_test name)
         GS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_test(NAME ${name} COMMAND ${name})
-    set(env "QT_QPA_PLATFORM=offscreen" "GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources" ${T_ENV})
+    # QTEST_FUNCTION_TIMEOUT: the identification tests run whole fits in one test function.
+    set(env "QT_QPA_PLATFORM=offscreen" "GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources"
+        "QTEST_FUNCTION_TIMEOUT=1800000" ${T_ENV})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}")
     if(T_LABELS)
         set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")

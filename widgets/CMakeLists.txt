@@ -25,7 +25,6 @@ add_library(gs_widgets STATIC
     gait_list_panel.cpp
     fitness_chart.cpp
     experiment_plan.cpp
-    evaluator_fitness.cpp
     evolution_runner.cpp
     gait_diagram_view.cpp
     experiment_wizard.cpp

@@ -1,7 +1,7 @@
 #include "evolution_runner.h"
 
-#include "evaluator_fitness.h"
 #include "evo/evolution.h"
+#include "evo/sim_fitness.h"
 
 #include <QElapsedTimer>
 
@@ -45,7 +45,7 @@ void EvolutionRunner::cancel() {
 
 void EvolutionRunner::work(ExperimentPlan plan, std::shared_ptr<Shared> shared) {
     const std::vector<evo::EvolutionConfig> configs = configsFor(plan);
-    const evo::FitnessFactory factory = evaluatorFitnessFactory(plan.model, plan.cycleTime_s);
+    const evo::FitnessFactory factory = evo::simFitnessFactory(plan.model, plan.cycleTime_s);
     const std::string key = fitnessModelKey(plan);
     const size_t runs = configs.size();
     for (size_t i = 0; i < runs && !cancel_; ++i) {

@@ -1,4 +1,5 @@
 #include "experiment_plan.h"
+#include "evo/sim_fitness.h"
 
 #include "evo/stages.h"
 
@@ -33,9 +34,7 @@ std::vector<evo::EvolutionConfig> configsFor(const ExperimentPlan& plan) {
 }
 
 std::string fitnessModelKey(const ExperimentPlan& plan) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "/Ts=%.6g", plan.cycleTime_s);
-    return sim::modelKey(plan.model) + buf;
+    return evo::fitnessKey(plan.model, plan.cycleTime_s);
 }
 
 } // namespace gs::widgets

@@ -21,7 +21,8 @@ dBodyID box(dWorldID w, double lx, double ly, double lz, double mass, const doub
     dMassSetBoxTotal(&m, mass, lx, ly, lz);
     dBodySetMass(b, &m);
     dBodySetPosition(b, p[0], p[1], p[2]);
-    const double z[3] = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+    const double z[3] = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2],
+                         x[0] * y[1] - x[1] * y[0]};
     dMatrix3 r = {x[0], y[0], z[0], 0, x[1], y[1], z[1], 0, x[2], y[2], z[2], 0};
     dBodySetRotation(b, r);
     return b;

@@ -12,7 +12,9 @@ namespace gs::cli {
 namespace {
 std::atomic<bool> gInterrupted{false};
 bool gProgressShown = false;
-extern "C" void onSigint(int) { gInterrupted.store(true); }
+extern "C" void onSigint(int) {
+    gInterrupted.store(true);
+}
 } // namespace
 
 void emit(bool json, const Json& result, const std::string& human) {
@@ -60,6 +62,8 @@ void installInterruptHandler() {
     sigaction(SIGTERM, &sa, nullptr);
 }
 
-bool interrupted() { return gInterrupted.load(); }
+bool interrupted() {
+    return gInterrupted.load();
+}
 
 } // namespace gs::cli

@@ -32,9 +32,11 @@ double evaluationsPerSecond(const sim::SimModel& model, const gait::Gait& gait, 
     std::vector<std::thread> pool;
     std::vector<double> speeds(static_cast<size_t>(threads));
     // Build the evaluators (world construction and settling) outside the timed part.
-    std::vector<std::unique_ptr<evaluation::GaitEvaluator>> evaluators(static_cast<size_t>(threads));
+    std::vector<std::unique_ptr<evaluation::GaitEvaluator>> evaluators(
+        static_cast<size_t>(threads));
     for (int t = 0; t < threads; ++t)
-        pool.emplace_back([&, t] { evaluators[t] = std::make_unique<evaluation::GaitEvaluator>(model); });
+        pool.emplace_back(
+            [&, t] { evaluators[t] = std::make_unique<evaluation::GaitEvaluator>(model); });
     for (auto& th : pool)
         th.join();
     pool.clear();
@@ -56,8 +58,9 @@ int runBench(const BenchArgs& a) {
     const sim::SimModel model = sim::defaultModel();
     const gait::Gait gait =
         gait::loadGait(a.gaitPath.empty() ? resourcePath("gaits/hand-tripod.json") : a.gaitPath);
-    const int threads = a.threads > 0 ? a.threads
-                                      : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const int threads = a.threads > 0
+                            ? a.threads
+                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const int n = std::max(2, a.evaluations);
 
     // Raw stepping rate of the studio simulator, one thread.
@@ -119,10 +122,10 @@ int runBench(const BenchArgs& a) {
     h << "bench: " << gait.name << ", 1.6 s evaluations, floor, full robot\n"
       << "  simulator steps/s (1 thread)     " << stepsPerS << "\n"
       << "  evaluations/s, 1 thread          " << rate1 << "\n"
-      << "  evaluations/s, " << threads << " threads        " << rateAll << "  ("
-      << rateAll / rate1 << "x)\n"
-      << "  plain ODE loop evaluations/s     " << refRate << "  (studio costs "
-      << refRate / rate1 << "x the plain loop)\n"
+      << "  evaluations/s, " << threads << " threads        " << rateAll << "  (" << rateAll / rate1
+      << "x)\n"
+      << "  plain ODE loop evaluations/s     " << refRate << "  (studio costs " << refRate / rate1
+      << "x the plain loop)\n"
       << "  quickstep (20 it) evaluations/s  " << rateQuick << "\n"
       << "  tripod speed: exact " << speedExact << " m/s, quickstep " << speedQuick
       << " m/s, half step " << speedHalf << " m/s\n";
@@ -134,7 +137,8 @@ int runBench(const BenchArgs& a) {
 
 void addBenchCommand(CLI::App& app, std::function<int()>& selected) {
     auto args = std::make_shared<BenchArgs>();
-    CLI::App* sub = app.add_subcommand("bench", "Measure simulation speed against a plain ODE loop");
+    CLI::App* sub =
+        app.add_subcommand("bench", "Measure simulation speed against a plain ODE loop");
     sub->add_option("--evaluations", args->evaluations, "Evaluations per measurement (default 12)");
     sub->add_option("--threads", args->threads, "Threads for the all-cores figure (default: all)");
     sub->add_option("--gait", args->gaitPath, "Gait to walk (default: the bundled hand tripod)");

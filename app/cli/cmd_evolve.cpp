@@ -42,7 +42,8 @@ std::string historyCsv(const evo::EvolutionResult& r) {
 
 int runEvolve(const EvolveArgs& a) {
     installInterruptHandler();
-    const sim::SimModel model = a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
+    const sim::SimModel model =
+        a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
     const std::string key = evo::fitnessKey(model, a.time_s);
     const auto factory = evo::simFitnessFactory(model, a.time_s);
     const bool resuming = !a.checkpoint.empty() && std::filesystem::exists(a.checkpoint);
@@ -74,8 +75,8 @@ int runEvolve(const EvolveArgs& a) {
         std::ostringstream s;
         s.precision(4);
         s << "evolve: " << p.evaluations << " evaluations (" << p.simulations
-          << " simulated), iteration " << p.iterations << ", population " << p.populationSize
-          << "/" << p.maxPopulation << ", best " << p.best.speed_mps << " m/s"
+          << " simulated), iteration " << p.iterations << ", population " << p.populationSize << "/"
+          << p.maxPopulation << ", best " << p.best.speed_mps << " m/s"
           << (p.best.feasible ? "" : " (infeasible)");
         progressLine(s.str());
         if (!a.checkpoint.empty() && p.evaluations - lastCheckpoint >= a.checkpointEvery) {
@@ -86,7 +87,8 @@ int runEvolve(const EvolveArgs& a) {
     };
     const evo::EvolutionResult r = run->run(progress);
     endProgress();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!a.checkpoint.empty())
         run->saveCheckpoint(a.checkpoint);
     if (interrupted()) {
@@ -108,7 +110,8 @@ int runEvolve(const EvolveArgs& a) {
         {"iterations", r.iterations},
         {"population_final", static_cast<int64_t>(r.finalPopulation.size())},
         {"max_population", run->config().maxPopulation},
-        {"population_share", static_cast<double>(r.finalPopulation.size()) / run->config().maxPopulation},
+        {"population_share",
+         static_cast<double>(r.finalPopulation.size()) / run->config().maxPopulation},
         {"wall_s", wall},
         {"feasible", r.bestFitness.feasible},
         {"reason", r.bestFitness.reason},
@@ -120,9 +123,10 @@ int runEvolve(const EvolveArgs& a) {
     std::ostringstream h;
     h.precision(4);
     h << "stage " << run->config().stage << ", seed " << run->config().seed << ": best "
-      << r.bestFitness.speed_mps << " m/s (" << (r.bestFitness.feasible ? "feasible" : "NOT feasible")
-      << ") after " << r.evaluations << " evaluations (" << r.simulations << " simulated), "
-      << r.iterations << " iterations, population " << r.finalPopulation.size() << "/"
+      << r.bestFitness.speed_mps << " m/s ("
+      << (r.bestFitness.feasible ? "feasible" : "NOT feasible") << ") after " << r.evaluations
+      << " evaluations (" << r.simulations << " simulated), " << r.iterations
+      << " iterations, population " << r.finalPopulation.size() << "/"
       << run->config().maxPopulation << ", " << wall << " s\n"
       << gait::gaitToText(r.best);
     emit(a.json, out, h.str());
@@ -133,21 +137,28 @@ int runEvolve(const EvolveArgs& a) {
 
 void addEvolveCommand(CLI::App& app, std::function<int()>& selected) {
     auto a = std::make_shared<EvolveArgs>();
-    CLI::App* sub = app.add_subcommand("evolve", "Evolve a gait with the paper's population-level EA");
+    CLI::App* sub =
+        app.add_subcommand("evolve", "Evolve a gait with the paper's population-level EA");
     sub->add_option("--stage", a->stage, "Stage preset: 1..6 or 6c (paper, section 4.3)");
     sub->add_option("--seed", a->seed, "Random seed (default 1)");
     sub->add_option("--max-population", a->maxPopulation, "Mp (default 200)");
-    sub->add_option("--max-iterations", a->maxIterations, "Stop after this many iterations (0: no limit)");
-    sub->add_option("--max-evaluations", a->maxEvaluations, "Stop after this many evaluations (default 3000)");
-    sub->add_option("--patience", a->patience, "Stop when the best has not improved for this many iterations");
-    sub->add_option("--threads", a->threads, "Worker threads (0: all cores); results do not depend on it");
+    sub->add_option("--max-iterations", a->maxIterations,
+                    "Stop after this many iterations (0: no limit)");
+    sub->add_option("--max-evaluations", a->maxEvaluations,
+                    "Stop after this many evaluations (default 3000)");
+    sub->add_option("--patience", a->patience,
+                    "Stop when the best has not improved for this many iterations");
+    sub->add_option("--threads", a->threads,
+                    "Worker threads (0: all cores); results do not depend on it");
     sub->add_option("--time", a->time_s, "Ts, simulated seconds per evaluation (default 1.6)");
     sub->add_option("--model", a->modelPath, "Model file (default: bundled Ragno)");
     sub->add_option("--seed-from", a->seedFrom, "Gait to put into the initial population");
     sub->add_option("--out", a->out, "Write the best gait here");
     sub->add_option("--history", a->history, "Write iteration,best,mean,population CSV here");
-    sub->add_option("--checkpoint", a->checkpoint, "Checkpoint file: resumed if it exists, written periodically and on Ctrl-C");
-    sub->add_option("--checkpoint-every", a->checkpointEvery, "Evaluations between checkpoints (default 200)");
+    sub->add_option("--checkpoint", a->checkpoint,
+                    "Checkpoint file: resumed if it exists, written periodically and on Ctrl-C");
+    sub->add_option("--checkpoint-every", a->checkpointEvery,
+                    "Evaluations between checkpoints (default 200)");
     sub->add_flag("--json", a->json, "One JSON object on stdout");
     sub->callback([a, &selected] { selected = [a] { return runEvolve(*a); }; });
 }

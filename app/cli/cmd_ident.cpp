@@ -52,7 +52,8 @@ int runCompare(const CommonArgs& a) {
     int adequate = 0;
     for (const auto& t : r.residualTests)
         adequate += t.adequate();
-    h << adequate << " of " << r.residualTests.size() << " scored channels pass the residual tests\n";
+    h << adequate << " of " << r.residualTests.size()
+      << " scored channels pass the residual tests\n";
     emit(a.json, ident::comparisonToJson(r), h.str());
     return kExitOk;
 }
@@ -102,14 +103,17 @@ int runIdentify(const IdentifyArgs& a) {
     std::ostringstream h;
     h.precision(4);
     h << "error " << r.errorBefore << " -> " << r.errorAfter << " (held-out " << r.heldOutBefore
-      << " -> " << r.heldOutAfter << "), " << r.evaluations << " evaluations, " << r.wall_s << " s\n";
+      << " -> " << r.heldOutAfter << "), " << r.evaluations << " evaluations, " << r.wall_s
+      << " s\n";
     for (const auto& p : r.parameters)
         h << "  " << p.name << " = " << p.value << " " << p.unit << "  [" << p.ciLow << ", "
-          << p.ciHigh << "]" << (p.identifiable ? "" : "  (not identifiable from these data)") << "\n";
+          << p.ciHigh << "]" << (p.identifiable ? "" : "  (not identifiable from these data)")
+          << "\n";
     h << "experiment        measured  before   after   error% before -> after\n";
     for (const auto& t : r.table)
-        h << "  " << t.id << "  " << t.measured << "  " << t.simulatedBefore << "  " << t.simulatedAfter
-          << "  " << t.errorPercentBefore << " -> " << t.errorPercentAfter << "\n";
+        h << "  " << t.id << "  " << t.measured << "  " << t.simulatedBefore << "  "
+          << t.simulatedAfter << "  " << t.errorPercentBefore << " -> " << t.errorPercentAfter
+          << "\n";
     emit(a.json, ident::identifyToJson(r), h.str());
     return kExitOk;
 }
@@ -133,7 +137,8 @@ int runDiagnose(const DiagnoseArgs& a) {
     endProgress();
     std::ostringstream h;
     h.precision(3);
-    h << "verdict: " << r.verdict << "\n" << r.explanation << "\n\nranking (" << r.wall_s << " s):\n";
+    h << "verdict: " << r.verdict << "\n"
+      << r.explanation << "\n\nranking (" << r.wall_s << " s):\n";
     for (const auto& c : r.ranking)
         h << "  " << c.effect << (c.significant ? " *" : "  ") << " score " << c.score
           << ", held-out " << c.heldoutBefore << " -> " << c.heldoutAfter << " m, fit "
@@ -158,7 +163,11 @@ int runSynthesize(const SynthesizeArgs& a) {
         throwInputError("", "--noise", "must be default or none", a.noise);
     const ident::Dataset d = ident::synthesizeDataset(truth, o);
     ident::saveDataset(d, a.out);
-    emit(a.json, {{"out", a.out}, {"experiments", d.experiments.size()}, {"noise", a.noise}, {"seed", a.seed}},
+    emit(a.json,
+         {{"out", a.out},
+          {"experiments", d.experiments.size()},
+          {"noise", a.noise},
+          {"seed", a.seed}},
          "wrote " + std::to_string(d.experiments.size()) + " experiments to " + a.out + "\n");
     return kExitOk;
 }
@@ -179,25 +188,32 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
     compare->callback([c, &selected] { selected = [c] { return runCompare(*c); }; });
 
     auto i = std::make_shared<IdentifyArgs>();
-    CLI::App* identify = app.add_subcommand("identify", "Fit the model's parameters to measurements");
+    CLI::App* identify =
+        app.add_subcommand("identify", "Fit the model's parameters to measurements");
     addCommon(identify, *i);
     identify->add_option("--effects", i->effects, "Effects to enable first, e.g. backlash,latency");
     identify->add_option("--optimizer", i->optimizer, "ea (the paper's) or cmaes (default)");
-    identify->add_option("--parameters", i->parameters, "Parameters to fit (default: base + enabled effects')");
-    identify->add_option("--max-evaluations", i->maxEvaluations, "Global search budget (default 60; 0: local only)");
-    identify->add_option("--refine-iterations", i->refine, "Levenberg-Marquardt iterations (default 10)");
+    identify->add_option("--parameters", i->parameters,
+                         "Parameters to fit (default: base + enabled effects')");
+    identify->add_option("--max-evaluations", i->maxEvaluations,
+                         "Global search budget (default 60; 0: local only)");
+    identify->add_option("--refine-iterations", i->refine,
+                         "Levenberg-Marquardt iterations (default 10)");
     identify->add_option("--seed", i->seed, "Random seed");
     identify->add_option("--out", i->out, "Write the identified model here");
     identify->callback([i, &selected] { selected = [i] { return runIdentify(*i); }; });
 
     auto d = std::make_shared<DiagnoseArgs>();
-    CLI::App* diag = app.add_subcommand("diagnose", "Find the physical effect the model is missing");
+    CLI::App* diag =
+        app.add_subcommand("diagnose", "Find the physical effect the model is missing");
     addCommon(diag, *d);
-    diag->add_option("--candidates", d->candidates, "Effects to try (default: all not in the model)");
+    diag->add_option("--candidates", d->candidates,
+                     "Effects to try (default: all not in the model)");
     diag->callback([d, &selected] { selected = [d] { return runDiagnose(*d); }; });
 
     auto s = std::make_shared<SynthesizeArgs>();
-    CLI::App* syn = app.add_subcommand("synthesize", "Make a data set of the standard experiments from a model");
+    CLI::App* syn = app.add_subcommand("synthesize",
+                                       "Make a data set of the standard experiments from a model");
     syn->add_option("--model", s->truth, "The 'true' model (any effects)")->required();
     syn->add_option("--out", s->out, "Data set folder to write")->required();
     syn->add_option("--seed", s->seed, "Noise seed");

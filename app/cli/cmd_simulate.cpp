@@ -26,12 +26,14 @@ int runSimulate(const SimulateArgs& a) {
                         std::to_string(a.time_s));
     if (a.time_s > 600)
         throwInputError("", "--time", "at most 600 s", std::to_string(a.time_s));
-    const sim::SimModel model = a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
+    const sim::SimModel model =
+        a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
     const gait::Gait gait = gait::loadGait(a.gaitPath, model.robot.range_deg);
     const auto t0 = std::chrono::steady_clock::now();
     evaluation::GaitEvaluator evaluator(model);
     const evaluation::GaitEvaluation e = evaluator.evaluate(gait, a.time_s);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const sim::RunResult& r = e.run;
     Json out = {
         {"gait", gait.name},
@@ -55,8 +57,8 @@ int runSimulate(const SimulateArgs& a) {
     h << gait.name << " on " << model.name << " for " << a.time_s << " s:\n"
       << "  distance " << r.distance_m << " m, speed " << r.speed_mps << " m/s, lateral "
       << r.lateral_m << " m, yaw " << r.yaw_deg << " deg\n"
-      << "  fewest legs on the ground " << r.minSupportLegs << ", peak torque "
-      << r.maxTorque_nm << " N m\n"
+      << "  fewest legs on the ground " << r.minSupportLegs << ", peak torque " << r.maxTorque_nm
+      << " N m\n"
       << "  " << (e.feasible ? "feasible" : "NOT feasible") << "\n";
     for (const auto& why : e.reasons)
         h << "    - " << why << "\n";

@@ -10,12 +10,15 @@ Json parseJsonText(const std::string& text, const std::string& sourceName) {
     try {
         return Json::parse(text);
     } catch (const Json::parse_error& e) {
-        throwInputError(sourceName, "", std::string("not valid JSON at byte ") +
-                                            std::to_string(e.byte) + ": " + e.what());
+        throwInputError(sourceName, "",
+                        std::string("not valid JSON at byte ") + std::to_string(e.byte) + ": " +
+                            e.what());
     }
 }
 
-Json loadJsonFile(const std::string& path) { return parseJsonText(readWholeFile(path), path); }
+Json loadJsonFile(const std::string& path) {
+    return parseJsonText(readWholeFile(path), path);
+}
 
 std::string jsonValueText(const Json& value) {
     std::string s = value.dump();
@@ -87,7 +90,9 @@ std::string JsonReader::asString() const {
     return node_->get<std::string>();
 }
 
-double JsonReader::number(const std::string& key) const { return at(key).asNumber(); }
+double JsonReader::number(const std::string& key) const {
+    return at(key).asNumber();
+}
 double JsonReader::number(const std::string& key, double fallback) const {
     return has(key) ? number(key) : fallback;
 }
@@ -97,11 +102,15 @@ double JsonReader::positiveNumber(const std::string& key) const {
         fail(key, "must be positive", jsonValueText(node_->at(key)));
     return v;
 }
-int JsonReader::integer(const std::string& key) const { return at(key).asInteger(); }
+int JsonReader::integer(const std::string& key) const {
+    return at(key).asInteger();
+}
 int JsonReader::integer(const std::string& key, int fallback) const {
     return has(key) ? integer(key) : fallback;
 }
-std::string JsonReader::string(const std::string& key) const { return at(key).asString(); }
+std::string JsonReader::string(const std::string& key) const {
+    return at(key).asString();
+}
 std::string JsonReader::string(const std::string& key, const std::string& fallback) const {
     return has(key) ? string(key) : fallback;
 }

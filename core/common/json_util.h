@@ -22,9 +22,9 @@ public:
     const std::string& path() const { return path_; }
 
     bool has(const std::string& key) const;
-    JsonReader at(const std::string& key) const;  // required key
-    JsonReader at(size_t index) const;            // array element
-    size_t size() const;                          // array length (checked to be an array)
+    JsonReader at(const std::string& key) const; // required key
+    JsonReader at(size_t index) const;           // array element
+    size_t size() const;                         // array length (checked to be an array)
 
     double number(const std::string& key) const;
     double number(const std::string& key, double fallback) const;

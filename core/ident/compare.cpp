@@ -61,7 +61,8 @@ std::string joinNames(const std::vector<std::string>& v) {
 
 } // namespace
 
-std::vector<ResidualTest> residualTests(const Experiment& e, const ExperimentReplay& r, int maxLag) {
+std::vector<ResidualTest> residualTests(const Experiment& e, const ExperimentReplay& r,
+                                        int maxLag) {
     std::vector<ResidualTest> out;
     const std::vector<int> moving = movingJoints(e);
     // Inputs: the summed magnitude of the command changes and of the moving joints' speeds.
@@ -78,8 +79,8 @@ std::vector<ResidualTest> residualTests(const Experiment& e, const ExperimentRep
         ResidualTest t;
         t.experiment = e.id;
         t.channel = channel;
-        t.samples = static_cast<int>(std::count_if(res.begin(), res.end(),
-                                                   [](double v) { return std::isfinite(v); }));
+        t.samples = static_cast<int>(
+            std::count_if(res.begin(), res.end(), [](double v) { return std::isfinite(v); }));
         if (t.samples < 10)
             continue;
         t.maxLag = std::min(maxLag, t.samples / 4);
@@ -126,7 +127,8 @@ std::vector<WorstWindow> findWorstWindows(const Experiment& e, const ExperimentR
         channel = "joint angles";
         series.assign(n, std::numeric_limits<double>::quiet_NaN());
         for (int j = 0; j < robot::kJoints; ++j) {
-            const std::string name = "q" + std::to_string(j / 3 + 1) + "_" + std::to_string(j % 3 + 1);
+            const std::string name =
+                "q" + std::to_string(j / 3 + 1) + "_" + std::to_string(j % 3 + 1);
             const auto res = residualSeries(e, r, name);
             for (size_t i = 0; i < n; ++i)
                 if (std::isfinite(res[i]))
@@ -342,28 +344,30 @@ Json comparisonToJson(const ComparisonResult& r) {
     int adequate = 0;
     for (const auto& t : r.residualTests) {
         adequate += t.adequate();
-        tests.push_back({{"experiment", t.experiment},
-                         {"channel", t.channel},
-                         {"samples", t.samples},
-                         {"band", t.band},
-                         {"autocorrelation_lag1", t.autocorrelation.empty() ? 0.0 : t.autocorrelation[0]},
-                         {"autocorrelation_outside", t.autocorrelationOutside},
-                         {"max_lag", t.maxLag},
-                         {"white", t.white},
-                         {"max_cross_command", t.maxCrossCommand},
-                         {"max_cross_command_lag", t.maxCrossCommandLag},
-                         {"max_cross_velocity", t.maxCrossVelocity},
-                         {"max_cross_velocity_lag", t.maxCrossVelocityLag},
-                         {"uncorrelated", t.uncorrelated},
-                         {"adequate", t.adequate()}});
+        tests.push_back(
+            {{"experiment", t.experiment},
+             {"channel", t.channel},
+             {"samples", t.samples},
+             {"band", t.band},
+             {"autocorrelation_lag1", t.autocorrelation.empty() ? 0.0 : t.autocorrelation[0]},
+             {"autocorrelation_outside", t.autocorrelationOutside},
+             {"max_lag", t.maxLag},
+             {"white", t.white},
+             {"max_cross_command", t.maxCrossCommand},
+             {"max_cross_command_lag", t.maxCrossCommandLag},
+             {"max_cross_velocity", t.maxCrossVelocity},
+             {"max_cross_velocity_lag", t.maxCrossVelocityLag},
+             {"uncorrelated", t.uncorrelated},
+             {"adequate", t.adequate()}});
     }
     return {{"total_error", r.totalError},
             {"heldout_error", r.heldOutError},
             {"experiments", experiments},
             {"worst_windows", windows},
-            {"residual_tests", {{"adequate", adequate},
-                                {"tested", static_cast<int>(r.residualTests.size())},
-                                {"channels", tests}}},
+            {"residual_tests",
+             {{"adequate", adequate},
+              {"tested", static_cast<int>(r.residualTests.size())},
+              {"channels", tests}}},
             {"warnings", r.warnings},
             {"wall_s", r.wall_s}};
 }

@@ -15,13 +15,13 @@ namespace gs::ident {
 
 struct WorstWindow {
     std::string experiment;
-    std::string channel;          // "foot1" (scored channel group) or a measured column
+    std::string channel; // "foot1" (scored channel group) or a measured column
     double t0_s = 0, t1_s = 0;
     double meanResidual = 0;      // mean distance in the window (channel unit)
     double shareOfExperiment = 0; // share of the experiment's residual sum in this window
     std::vector<std::string> moving, reversing, loaded, saturated; // joint names
-    std::vector<int> feetInContact; // legs 1..6
-    std::string activity;         // one sentence
+    std::vector<int> feetInContact;                                // legs 1..6
+    std::string activity;                                          // one sentence
 };
 
 struct ResidualTest {
@@ -29,24 +29,24 @@ struct ResidualTest {
     std::string channel;
     int samples = 0;
     int maxLag = 0;
-    double band = 0;                 // 95 % confidence band: 1.96 / sqrt(N)
+    double band = 0;                     // 95 % confidence band: 1.96 / sqrt(N)
     std::vector<double> autocorrelation; // lags 1..maxLag
-    int autocorrelationOutside = 0;  // lags outside the band
-    bool white = false;              // residual indistinguishable from white noise
-    double maxCrossCommand = 0;      // largest |r| with the command changes, lags 0..maxLag
+    int autocorrelationOutside = 0;      // lags outside the band
+    bool white = false;                  // residual indistinguishable from white noise
+    double maxCrossCommand = 0;          // largest |r| with the command changes, lags 0..maxLag
     int maxCrossCommandLag = 0;
-    double maxCrossVelocity = 0;     // largest |r| with the moving joints' velocity
+    double maxCrossVelocity = 0; // largest |r| with the moving joints' velocity
     int maxCrossVelocityLag = 0;
-    bool uncorrelated = false;       // no cross-correlation outside the band (Bonferroni)
+    bool uncorrelated = false; // no cross-correlation outside the band (Bonferroni)
     bool adequate() const { return white && uncorrelated; }
 };
 
 struct CompareOptions {
-    int threads = 0;           // 0: all cores
+    int threads = 0; // 0: all cores
     int worstWindows = 8;
     double window_s = 0.1;
     int maxLag = 20;
-    bool allLegs = false;      // simulate static stand legs too
+    bool allLegs = false; // simulate static stand legs too
     /// fraction done (0..1); return false to cancel
     std::function<bool(double)> progress;
     /// Experiments to include (empty: all).
@@ -54,8 +54,8 @@ struct CompareOptions {
 };
 
 struct ComparisonResult {
-    double totalError = 0;       // paper eq. 8 over the experiments with weight > 0
-    double heldOutError = 0;     // the same sum, unweighted, over the weight-0 experiments
+    double totalError = 0;   // paper eq. 8 over the experiments with weight > 0
+    double heldOutError = 0; // the same sum, unweighted, over the weight-0 experiments
     std::vector<ExperimentScore> experiments;
     std::vector<ExperimentReplay> replays;
     std::vector<WorstWindow> worstWindows;
@@ -76,8 +76,7 @@ std::vector<ExperimentScore> scoreModel(const sim::SimModel& model, const Datase
 std::vector<WorstWindow> findWorstWindows(const Experiment& e, const ExperimentReplay& r,
                                           const ExperimentScore& s, const sim::SimModel& model,
                                           double window_s, int count);
-std::vector<ResidualTest> residualTests(const Experiment& e, const ExperimentReplay& r,
-                                        int maxLag);
+std::vector<ResidualTest> residualTests(const Experiment& e, const ExperimentReplay& r, int maxLag);
 
 Json comparisonToJson(const ComparisonResult& result);
 

@@ -1,7 +1,7 @@
 #include "ident/diagnose.h"
+#include "common/error.h"
 #include "common/parallel.h"
 #include "ident/objective.h"
-#include "common/error.h"
 #include "sim/parameters.h"
 
 #include <algorithm>
@@ -25,7 +25,8 @@ Visibility visibilityOf(const std::string& effect) {
     return Visibility::Stand;
 }
 
-ExperimentList select(const ExperimentList& list, const std::function<bool(const Experiment&)>& keep) {
+ExperimentList select(const ExperimentList& list,
+                      const std::function<bool(const Experiment&)>& keep) {
     ExperimentList out;
     for (const Experiment* e : list)
         if (keep(*e))
@@ -128,7 +129,8 @@ int pickJoint(const std::string& effect, const ComparisonResult& base, const Dat
         if (!useIt)
             continue;
         for (int j = 0; j < robot::kJoints; ++j) {
-            const std::string name = "q" + std::to_string(j / 3 + 1) + "_" + std::to_string(j % 3 + 1);
+            const std::string name =
+                "q" + std::to_string(j / 3 + 1) + "_" + std::to_string(j % 3 + 1);
             const auto res = residualSeries(e, base.replays[i], name);
             double sum = 0, sq = 0;
             int n = 0;
@@ -172,7 +174,8 @@ std::string describeFit(const CandidateResult& c) {
 
 } // namespace
 
-DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data, const DiagnoseOptions& opt) {
+DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
+                        const DiagnoseOptions& opt) {
     const auto t0 = std::chrono::steady_clock::now();
     const int threads = opt.threads > 0 ? opt.threads : defaultThreadCount();
     DiagnoseResult out;
@@ -184,9 +187,14 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data, const
 
     const ExperimentList fit = fitExperiments(data);
     const ExperimentList held = heldOutExperiments(data);
-    const ExperimentList stand = select(fit, [](const Experiment& e) { return e.setup == Setup::Stand; });
-    const ExperimentList floor = select(fit, [](const Experiment& e) { return e.setup == Setup::Floor; });
-    const ExperimentList foldA = select(stand, [](const Experiment& e) { int l = legOf(e); return l >= 0 && l < 3; });
+    const ExperimentList stand =
+        select(fit, [](const Experiment& e) { return e.setup == Setup::Stand; });
+    const ExperimentList floor =
+        select(fit, [](const Experiment& e) { return e.setup == Setup::Floor; });
+    const ExperimentList foldA = select(stand, [](const Experiment& e) {
+        int l = legOf(e);
+        return l >= 0 && l < 3;
+    });
     const ExperimentList foldB = select(stand, [](const Experiment& e) { return legOf(e) >= 3; });
     if (fit.empty())
         throwInputError(data.folder, "experiments", "no experiment with weight > 0 to fit");
@@ -212,7 +220,8 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data, const
             return 0.0;
         const Fit a = fitParameters(m, data, names, foldA, threads, opt.refineIterations, {});
         const Fit b = fitParameters(m, data, names, foldB, threads, opt.refineIterations, {});
-        return sumError(a.model, data, foldB, threads, true) + sumError(b.model, data, foldA, threads, true);
+        return sumError(a.model, data, foldB, threads, true) +
+               sumError(b.model, data, foldA, threads, true);
     };
     const double baseCv = crossValidate(base, servo);
 
@@ -233,7 +242,8 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data, const
         const sim::EffectInfo* info = sim::findEffect(effect);
         if (!info)
             throwInputError("", "candidates", "unknown effect", effect);
-        if (!report("fitting candidate " + effect, 0.15 + 0.8 * static_cast<double>(c) / candidates.size()))
+        if (!report("fitting candidate " + effect,
+                    0.15 + 0.8 * static_cast<double>(c) / candidates.size()))
             break;
         CandidateResult r;
         r.effect = effect;
@@ -243,11 +253,14 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data, const
             sim::setParameter(start, p, sim::parameterInfo(p).defaultValue);
         if (effect == "weak_servo" || effect == "sensor_offset") {
             const int joint = pickJoint(effect, baseCompare, data);
-            (effect == "weak_servo" ? start.effects.weakServo.joint : start.effects.sensorOffset.joint) = joint;
+            (effect == "weak_servo" ? start.effects.weakServo.joint
+                                    : start.effects.sensorOffset.joint) = joint;
             r.joint = sim::jointName(joint);
         }
         const Visibility vis = visibilityOf(effect);
-        ExperimentList on = vis == Visibility::Stand ? stand : vis == Visibility::Floor ? floor : fit;
+        ExperimentList on = vis == Visibility::Stand   ? stand
+                            : vis == Visibility::Floor ? floor
+                                                       : fit;
         if (on.empty()) {
             r.note = "no experiment in this data set can see it";
             out.ranking.push_back(r);
@@ -258,8 +271,10 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data, const
         if (vis == Visibility::Stand)
             names.insert(names.end(), servo.begin(), servo.end());
         // floor experiments cost ~10x the stand ones: fewer refinement steps there
-        const int iterations = vis == Visibility::Stand ? opt.refineIterations : std::min(opt.refineIterations, 3);
-        const Fit fitted = fitParameters(start, data, names, on, threads, iterations, gridFor(effect));
+        const int iterations =
+            vis == Visibility::Stand ? opt.refineIterations : std::min(opt.refineIterations, 3);
+        const Fit fitted =
+            fitParameters(start, data, names, on, threads, iterations, gridFor(effect));
         r.model = fitted.model;
         r.parameters = names;
         for (const auto& p : names)
@@ -273,8 +288,9 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data, const
         const std::vector<double> r0 = before.residuals({}), r1 = after.residuals({});
         const double n = static_cast<double>(r0.size());
         const double k = static_cast<double>(info->parameters.size());
-        r.deltaBic = n * std::log(std::max(sumSquares(r1), 1e-30) / std::max(sumSquares(r0), 1e-30)) +
-                     k * std::log(n);
+        r.deltaBic =
+            n * std::log(std::max(sumSquares(r1), 1e-30) / std::max(sumSquares(r0), 1e-30)) +
+            k * std::log(n);
         // held-out improvement: verification gaits, and the stand cross-validation
         const double rHeld = r.heldoutBefore > 0 ? 1.0 - r.heldoutAfter / r.heldoutBefore : 0.0;
         double rCv = 0;
@@ -301,6 +317,17 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data, const
                          return a.score > b.score;
                      });
 
+    // The winner of a stand fit is re-identified once more on the floor (trunk mass), as the
+    // base model was, before its held-out error is taken.
+    if (!out.ranking.empty() && out.ranking[0].significant && !floor.empty() && !out.cancelled &&
+        visibilityOf(out.ranking[0].effect) == Visibility::Stand) {
+        report("re-identifying " + out.ranking[0].effect + " on the floor", 0.95);
+        CandidateResult& best = out.ranking[0];
+        best.model = fitParameters(best.model, data, {"trunk_mass"}, floor, threads, 2, {}).model;
+        best.values["trunk_mass"] = sim::getParameter(best.model, "trunk_mass");
+        best.heldoutAfter = sumError(best.model, data, held, threads, false);
+    }
+
     // 3. Verdict and explanation.
     std::ostringstream ex;
     ex.precision(3);
@@ -312,7 +339,8 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data, const
             reversing += !w.reversing.empty();
             saturated += !w.saturated.empty();
         }
-        const double shareHeld = best.heldoutBefore > 0 ? 1 - best.heldoutAfter / best.heldoutBefore : 0;
+        const double shareHeld =
+            best.heldoutBefore > 0 ? 1 - best.heldoutAfter / best.heldoutBefore : 0;
         const double shareFit = best.errorBefore > 0 ? 1 - best.errorAfter / best.errorBefore : 0;
         if (best.effect == "backlash" && reversing > 0)
             ex << reversing << " of the " << out.evidence.size()
@@ -369,9 +397,9 @@ Json diagnoseToJson(const DiagnoseResult& r) {
     Json base = Json::object();
     for (const auto& name : sim::freeParameterNames(r.baseModel))
         base[name] = sim::getParameter(r.baseModel, name);
-    return {{"verdict", r.verdict},   {"base_error", r.baseError}, {"base_heldout", r.baseHeldout},
-            {"base_parameters", base}, {"ranking", ranking},       {"explanation", r.explanation},
-            {"evidence", evidence},   {"wall_s", r.wall_s},       {"cancelled", r.cancelled}};
+    return {{"verdict", r.verdict},    {"base_error", r.baseError}, {"base_heldout", r.baseHeldout},
+            {"base_parameters", base}, {"ranking", ranking},        {"explanation", r.explanation},
+            {"evidence", evidence},    {"wall_s", r.wall_s},        {"cancelled", r.cancelled}};
 }
 
 } // namespace gs::ident

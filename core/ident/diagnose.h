@@ -23,27 +23,27 @@ struct DiagnoseOptions {
 
 struct CandidateResult {
     std::string effect;
-    std::vector<std::string> parameters;     // fitted: the effect's and the servo's
-    std::map<std::string, double> values;    // fitted values
-    std::string joint;                       // for per-joint effects
-    std::vector<std::string> fitExperiments; // ids the candidate was fitted on
-    double errorBefore = 0, errorAfter = 0;  // eq. 8 on its fit experiments
+    std::vector<std::string> parameters;        // fitted: the effect's and the servo's
+    std::map<std::string, double> values;       // fitted values
+    std::string joint;                          // for per-joint effects
+    std::vector<std::string> fitExperiments;    // ids the candidate was fitted on
+    double errorBefore = 0, errorAfter = 0;     // eq. 8 on its fit experiments
     double heldoutBefore = 0, heldoutAfter = 0; // verification gaits (+ stand CV folds)
-    double deltaBic = 0;                     // < 0: the added parameters pay for themselves
-    double score = 0;                        // ranking score (higher: more likely)
+    double deltaBic = 0;                        // < 0: the added parameters pay for themselves
+    double score = 0;                           // ranking score (higher: more likely)
     bool significant = false;
     std::string note;
-    sim::SimModel model;                     // the base model with this effect, fitted
+    sim::SimModel model; // the base model with this effect, fitted
 };
 
 struct DiagnoseResult {
-    std::string verdict;    // an effect name or "none"
-    double baseError = 0;   // eq. 8 of the re-identified base model on the fit experiments
+    std::string verdict;  // an effect name or "none"
+    double baseError = 0; // eq. 8 of the re-identified base model on the fit experiments
     double baseHeldout = 0;
     sim::SimModel baseModel;
     std::vector<CandidateResult> ranking; // best first
     std::string explanation;
-    std::vector<WorstWindow> evidence;    // the base model's worst windows
+    std::vector<WorstWindow> evidence; // the base model's worst windows
     double wall_s = 0;
     bool cancelled = false;
 };

@@ -1,7 +1,7 @@
 #include "ident/identify.h"
+#include "common/error.h"
 #include "common/parallel.h"
 #include "ident/compare.h"
-#include "common/error.h"
 #include "sim/parameters.h"
 
 #include <algorithm>
@@ -44,7 +44,8 @@ void narrowBounds(Objective& f, double keepShare = 0.2) {
     auto log = f.log();
     if (log.size() < 8)
         return;
-    std::sort(log.begin(), log.end(), [](const auto& a, const auto& b) { return a.error < b.error; });
+    std::sort(log.begin(), log.end(),
+              [](const auto& a, const auto& b) { return a.error < b.error; });
     const size_t keep = std::max<size_t>(3, static_cast<size_t>(log.size() * keepShare));
     for (size_t i = 0; i < f.dimension(); ++i) {
         double lo = 1, hi = 0;
@@ -100,10 +101,12 @@ std::vector<TableRow> makeTable(const Dataset& data, const sim::SimModel& before
     return rows;
 }
 
-IdentifyResult identify(const sim::SimModel& start, const Dataset& data, const IdentifyOptions& opt) {
+IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
+                        const IdentifyOptions& opt) {
     const auto t0 = std::chrono::steady_clock::now();
     IdentifyResult r;
-    std::vector<std::string> names = opt.parameters.empty() ? sim::freeParameterNames(start) : opt.parameters;
+    std::vector<std::string> names =
+        opt.parameters.empty() ? sim::freeParameterNames(start) : opt.parameters;
     Objective f(start, data, names, fitExperiments(data, opt.experiments), opt.threads);
     if (f.experiments().empty())
         throwInputError(data.folder, "experiments", "no experiment to fit (all weights are 0?)");
@@ -173,9 +176,9 @@ IdentifyResult identify(const sim::SimModel& start, const Dataset& data, const I
             p.identifiable = false;
         }
         if (!p.identifiable)
-            r.warnings.push_back(p.name + ": the data cannot pin this parameter down (95 % interval " +
-                                 std::to_string(p.ciLow) + " .. " + std::to_string(p.ciHigh) + " " +
-                                 p.unit + ")");
+            r.warnings.push_back(
+                p.name + ": the data cannot pin this parameter down (95 % interval " +
+                std::to_string(p.ciLow) + " .. " + std::to_string(p.ciHigh) + " " + p.unit + ")");
         r.parameters.push_back(p);
     }
     const auto held = heldOutExperiments(data);
@@ -198,9 +201,9 @@ IdentifyResult identify(const sim::SimModel& start, const Dataset& data, const I
 Json identifyToJson(const IdentifyResult& r) {
     Json params = Json::object();
     for (const auto& p : r.parameters)
-        params[p.name] = {{"value", p.value},     {"initial", p.initial},
-                          {"ci_low", p.ciLow},    {"ci_high", p.ciHigh},
-                          {"unit", p.unit},       {"identifiable", p.identifiable}};
+        params[p.name] = {{"value", p.value},  {"initial", p.initial},
+                          {"ci_low", p.ciLow}, {"ci_high", p.ciHigh},
+                          {"unit", p.unit},    {"identifiable", p.identifiable}};
     Json table = Json::array();
     for (const auto& t : r.table)
         table.push_back({{"id", t.id},
@@ -212,11 +215,16 @@ Json identifyToJson(const IdentifyResult& r) {
                          {"error_after", t.errorAfter},
                          {"error_percent_before", t.errorPercentBefore},
                          {"error_percent_after", t.errorPercentAfter}});
-    return {{"error_before", r.errorBefore}, {"error_after", r.errorAfter},
-            {"heldout_before", r.heldOutBefore}, {"heldout_after", r.heldOutAfter},
-            {"parameters", params},          {"table", table},
-            {"history", r.history},          {"evaluations", r.evaluations},
-            {"wall_s", r.wall_s},            {"cancelled", r.cancelled},
+    return {{"error_before", r.errorBefore},
+            {"error_after", r.errorAfter},
+            {"heldout_before", r.heldOutBefore},
+            {"heldout_after", r.heldOutAfter},
+            {"parameters", params},
+            {"table", table},
+            {"history", r.history},
+            {"evaluations", r.evaluations},
+            {"wall_s", r.wall_s},
+            {"cancelled", r.cancelled},
             {"warnings", r.warnings}};
 }
 

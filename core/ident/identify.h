@@ -16,7 +16,7 @@ struct IdentifyOptions {
     std::vector<std::string> experiments; // fit set; empty: every experiment with weight > 0
     int maxEvaluations = 60;              // global search budget (0: local refinement only)
     int refineIterations = 10;
-    bool staged = true;                   // narrow the bounds of fast-converging parameters
+    bool staged = true; // narrow the bounds of fast-converging parameters
     uint64_t seed = 1;
     int threads = 0;
     SearchCallback progress;
@@ -30,19 +30,19 @@ struct ParameterEstimate {
 
 struct TableRow {
     std::string id;
-    std::string quantity;  // what "measured" and "simulated" are
+    std::string quantity; // what "measured" and "simulated" are
     double measured = 0, simulatedBefore = 0, simulatedAfter = 0;
-    double errorBefore = 0, errorAfter = 0;          // F_j
+    double errorBefore = 0, errorAfter = 0; // F_j
     double errorPercentBefore = 0, errorPercentAfter = 0;
 };
 
 struct IdentifyResult {
     sim::SimModel model;
-    double errorBefore = 0, errorAfter = 0;      // eq. 8 on the fit set
-    double heldOutBefore = 0, heldOutAfter = 0;  // weight-0 experiments
+    double errorBefore = 0, errorAfter = 0;     // eq. 8 on the fit set
+    double heldOutBefore = 0, heldOutAfter = 0; // weight-0 experiments
     std::vector<ParameterEstimate> parameters;
     std::vector<TableRow> table;
-    std::vector<double> history;                 // best eq. 8 error as the fit proceeds
+    std::vector<double> history; // best eq. 8 error as the fit proceeds
     int evaluations = 0;
     double wall_s = 0;
     bool cancelled = false;

@@ -1,11 +1,11 @@
 #include "ident/optimizers.h"
 #include "common/rng.h"
 
-#include <algorithm>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <ceres/ceres.h>
-#include <glog/logging.h>
 #include <cmath>
+#include <glog/logging.h>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
 #include <pagmo/population.hpp>
@@ -34,7 +34,8 @@ SearchResult searchEA(const Objective& f, const std::vector<double>& start, int 
         return Individual{x, f.error(x)};
     };
     pop.push_back(evaluate(start));
-    const int initial = std::max(2, static_cast<int>(rng.below(static_cast<uint64_t>(maxPopulation / 2))) + 2);
+    const int initial =
+        std::max(2, static_cast<int>(rng.below(static_cast<uint64_t>(maxPopulation / 2))) + 2);
     while (static_cast<int>(pop.size()) < initial && evals < maxEvaluations) {
         std::vector<double> x(p);
         for (double& v : x)
@@ -42,8 +43,9 @@ SearchResult searchEA(const Objective& f, const std::vector<double>& start, int 
         pop.push_back(evaluate(x));
     }
     auto bestOf = [&] {
-        return *std::min_element(pop.begin(), pop.end(),
-                                 [](const Individual& a, const Individual& b) { return a.f < b.f; });
+        return *std::min_element(
+            pop.begin(), pop.end(),
+            [](const Individual& a, const Individual& b) { return a.f < b.f; });
     };
     Individual best = bestOf();
     while (evals < maxEvaluations && pop.size() >= 2) {
@@ -229,7 +231,8 @@ RefineResult refineLM(const Objective& f, const std::vector<double>& start, int 
     co.null_space_rank = 0; // fail on a rank-deficient problem rather than hide it
     co.min_reciprocal_condition_number = 1e-12;
     ceres::Covariance covariance(co);
-    std::vector<std::pair<const double*, const double*>> blocks = {{out.best.data(), out.best.data()}};
+    std::vector<std::pair<const double*, const double*>> blocks = {
+        {out.best.data(), out.best.data()}};
     if (covariance.Compute(blocks, &problem)) {
         std::vector<double> cov(p * p);
         covariance.GetCovarianceBlock(out.best.data(), out.best.data(), cov.data());
@@ -266,7 +269,8 @@ RefineResult refineLM(const Objective& f, const std::vector<double>& start, int 
         }
         for (size_t i = 0; i < p; ++i)
             if (!undetermined[i])
-                out.stddev[i] = std::sqrt(std::max(0.0, pinv(static_cast<long>(i), static_cast<long>(i)) * sigma2));
+                out.stddev[i] = std::sqrt(
+                    std::max(0.0, pinv(static_cast<long>(i), static_cast<long>(i)) * sigma2));
     }
     return out;
 }

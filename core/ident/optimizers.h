@@ -34,11 +34,11 @@ SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, i
 
 struct RefineResult {
     std::vector<double> best;
-    double cost = 0;               // Ceres: 1/2 sum of squared residuals
+    double cost = 0; // Ceres: 1/2 sum of squared residuals
     int residuals = 0;
-    std::vector<double> stddev;    // per parameter, normalised units (NaN: not determined)
+    std::vector<double> stddev; // per parameter, normalised units (NaN: not determined)
     bool covarianceOk = false;
-    std::vector<double> history;   // eq. 8 error after each iteration
+    std::vector<double> history; // eq. 8 error after each iteration
     std::string report;
 };
 

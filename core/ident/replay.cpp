@@ -8,7 +8,6 @@ namespace gs::ident {
 namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-
 int legOfChannel(const std::string& name) {
     // q<L>_<J> and foot<L>_<axis>
     if (name.size() >= 2 && name[0] == 'q' && std::isdigit(static_cast<unsigned char>(name[1])))
@@ -49,7 +48,8 @@ void appendChannels(const sim::TraceSample& s, sim::Setup setup, const sim::LegM
             continue;
         const std::string L = std::to_string(leg + 1);
         for (int j = 0; j < robot::kJointsPerLeg; ++j)
-            out["q" + L + "_" + std::to_string(j + 1)].push_back(s.q_deg[robot::jointIndex(leg, j)]);
+            out["q" + L + "_" + std::to_string(j + 1)].push_back(
+                s.q_deg[robot::jointIndex(leg, j)]);
         for (int a = 0; a < 3; ++a)
             out["foot" + L + axes[a]].push_back(s.foot_trunk_m[leg][a]);
     }

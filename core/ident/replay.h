@@ -55,7 +55,7 @@ private:
 sim::LegMask legsNeeded(const Experiment& experiment);
 
 /// Converts a simulation sample into the format's measured columns.
-void appendChannels(const sim::TraceSample& sample, sim::Setup setup,
-                    const sim::LegMask& legs, std::map<std::string, std::vector<double>>& out);
+void appendChannels(const sim::TraceSample& sample, sim::Setup setup, const sim::LegMask& legs,
+                    std::map<std::string, std::vector<double>>& out);
 
 } // namespace gs::ident

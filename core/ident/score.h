@@ -11,7 +11,7 @@ namespace gs::ident {
 
 struct ChannelError {
     std::string channel;
-    double rms = 0;        // root mean square of (measured - simulated), in the channel's unit
+    double rms = 0; // root mean square of (measured - simulated), in the channel's unit
     double maxAbs = 0;
     double measuredSpan = 0; // max - min of the measurement (for relative figures)
     int samples = 0;
@@ -22,8 +22,8 @@ struct ExperimentScore {
     std::string id;
     Score score = Score::Trajectory;
     double weight = 0;
-    double error = 0;     // F_j of paper eq. 7 (m): sum of distances, or the end distance
-    double weighted = 0;  // c_j F_j
+    double error = 0;       // F_j of paper eq. 7 (m): sum of distances, or the end distance
+    double weighted = 0;    // c_j F_j
     double rmsDistance = 0; // RMS of the per-sample distance of the scored channels (m)
     std::vector<ChannelError> channels; // every measured column that was simulated
     std::vector<double> distance;       // per-sample distance of the scored channels

@@ -84,9 +84,9 @@ std::vector<ExperimentPlan> jointSteps(int leg, double tp) {
             a[idx] = step * tp < 0.5 - 1e-9 ? s.from : s.to;
             return a;
         };
-        const std::string id = leg == 0 ? "exp" + std::to_string(s.joint + 1)
-                                        : "leg" + std::to_string(leg + 1) + "_j" +
-                                              std::to_string(s.joint + 1);
+        const std::string id =
+            leg == 0 ? "exp" + std::to_string(s.joint + 1)
+                     : "leg" + std::to_string(leg + 1) + "_j" + std::to_string(s.joint + 1);
         out.push_back(plan(id,
                            "leg " + std::to_string(leg + 1) + ", " + kJointWord[s.joint] + " " +
                                s.text + ", step at t = 0.5 s",
@@ -129,8 +129,8 @@ std::vector<ExperimentPlan> standardExperiments(const robot::RobotDescription& r
     auto trunkHeight = [&](double dz) {
         robot::JointArray a{};
         for (int leg = 0; leg < robot::kLegs; ++leg) {
-            const Eigen::Vector3d foot =
-                robot::footPosition(robot, leg, robot::LegAngles::Zero()) - Eigen::Vector3d(0, 0, dz);
+            const Eigen::Vector3d foot = robot::footPosition(robot, leg, robot::LegAngles::Zero()) -
+                                         Eigen::Vector3d(0, 0, dz);
             const robot::LegAngles q = robot::inverseKinematics(robot, leg, foot) * (180.0 / M_PI);
             for (int j = 0; j < 3; ++j)
                 a[robot::jointIndex(leg, j)] = q[j];
@@ -155,26 +155,32 @@ std::vector<ExperimentPlan> standardExperiments(const robot::RobotDescription& r
     };
     const GaitDef gaits[4] = {
         {"exp5", "gait: strict tripod, 2-step cycle, tripod A states [1,4], 3.2 s", {1, 4}, {4, 1}},
-        {"exp6", "gait: tripod, 3-step cycle, tripod A [5,1,4], tripod B [4,5,1], 3.2 s",
-         {5, 1, 4}, {4, 5, 1}},
-        {"exp7", "gait: tripod, 4-step cycle, tripod A states [5,1,2,4], 3.2 s", {5, 1, 2, 4},
+        {"exp6",
+         "gait: tripod, 3-step cycle, tripod A [5,1,4], tripod B [4,5,1], 3.2 s",
+         {5, 1, 4},
+         {4, 5, 1}},
+        {"exp7",
+         "gait: tripod, 4-step cycle, tripod A states [5,1,2,4], 3.2 s",
+         {5, 1, 2, 4},
          {2, 4, 5, 1}},
-        {"exp8", "gait: tripod, 6-step cycle, tripod A states [0,1,2,3,4,5], 3.2 s",
-         {0, 1, 2, 3, 4, 5}, {3, 4, 5, 0, 1, 2}},
+        {"exp8",
+         "gait: tripod, 6-step cycle, tripod A states [0,1,2,3,4,5], 3.2 s",
+         {0, 1, 2, 3, 4, 5},
+         {3, 4, 5, 0, 1, 2}},
     };
     for (const GaitDef& g : gaits)
-        out.push_back(plan(g.id, g.title, Setup::Floor, Score::EndPosition, {"trunk_x", "trunk_y"},
-                           6.0, tableFor(3.2, tp, [&](int s) {
-                               return tripodRefs(table, table, g.a, g.b, 1, s);
-                           })));
+        out.push_back(plan(
+            g.id, g.title, Setup::Floor, Score::EndPosition, {"trunk_x", "trunk_y"}, 6.0,
+            tableFor(3.2, tp, [&](int s) { return tripodRefs(table, table, g.a, g.b, 1, s); })));
 
     // ver1: an irregular mix of 6-, 4-, 3- and 2-step tripod cycles, step length 70 mm.
     const robot::LegStateTable long70 = tableWithStep(robot, 0.070);
     const std::vector<int> mixA = {0, 1, 2, 3, 4, 5, 5, 1, 2, 4, 5, 1, 2, 4, 5, 1, 4, 5, 1, 4,
                                    1, 4, 1, 4, 1, 4, 0, 1, 2, 3, 4, 5, 5, 1, 2, 4, 5, 1, 2, 4};
     std::vector<int> mixB;
-    const std::vector<int> mixBStates = {3, 4, 5, 0, 1, 2, 2, 4, 5, 1, 2, 4, 5, 1, 4, 5, 1, 4, 5, 1,
-                                         4, 1, 4, 1, 4, 1, 3, 4, 5, 0, 1, 2, 2, 4, 5, 1, 2, 4, 5, 1};
+    const std::vector<int> mixBStates = {3, 4, 5, 0, 1, 2, 2, 4, 5, 1, 2, 4, 5, 1,
+                                         4, 5, 1, 4, 5, 1, 4, 1, 4, 1, 4, 1, 3, 4,
+                                         5, 0, 1, 2, 2, 4, 5, 1, 2, 4, 5, 1};
     mixB = mixBStates;
     out.push_back(plan("ver1",
                        "verification gait: irregular mix of 6-, 4-, 3- and 2-step tripod cycles, "

@@ -12,8 +12,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 std::string describeTarget(int leg, const Eigen::Vector3d& p) {
     std::ostringstream s;
-    s << "leg " << leg + 1 << ": foot target (" << p.x() << ", " << p.y() << ", " << p.z()
-      << ") m";
+    s << "leg " << leg + 1 << ": foot target (" << p.x() << ", " << p.y() << ", " << p.z() << ") m";
     return s.str();
 }
 
@@ -73,12 +72,12 @@ LegAngles inverseKinematics(const RobotDescription& robot, int leg, const Eigen:
         throw IkError(describeTarget(leg, foot) + " is out of reach (distance " +
                       std::to_string(reach) + " m from the femur joint, reach " +
                       std::to_string(std::abs(lf - lt)) + ".." + std::to_string(lf + lt) + ")");
-    const double cosKnee = std::clamp((reach * reach - lf * lf - lt * lt) / (2 * lf * lt), -1.0, 1.0);
+    const double cosKnee =
+        std::clamp((reach * reach - lf * lf - lt * lt) / (2 * lf * lt), -1.0, 1.0);
     const double knee = -std::acos(cosKnee); // knee up: the tibia folds down
     const double femurAbs =
         std::atan2(b, a) - std::atan2(lt * std::sin(knee), lf + lt * std::cos(knee));
-    LegAngles rel(coxa, femurAbs - robot.neutral_deg[1] * kDeg,
-                  knee - robot.neutral_deg[2] * kDeg);
+    LegAngles rel(coxa, femurAbs - robot.neutral_deg[1] * kDeg, knee - robot.neutral_deg[2] * kDeg);
     if (!withinRange(robot, rel)) {
         std::ostringstream s;
         s << describeTarget(leg, foot) << " needs joint angles (" << rel[0] / kDeg << ", "

@@ -6,13 +6,20 @@ namespace gs::robot {
 
 const char* legStateName(int state) {
     switch (state) {
-    case 0: return "support neutral";
-    case 1: return "support posterior";
-    case 2: return "transfer posterior";
-    case 3: return "transfer neutral";
-    case 4: return "transfer anterior";
-    case 5: return "support anterior";
-    default: return "invalid";
+    case 0:
+        return "support neutral";
+    case 1:
+        return "support posterior";
+    case 2:
+        return "transfer posterior";
+    case 3:
+        return "transfer neutral";
+    case 4:
+        return "transfer anterior";
+    case 5:
+        return "support anterior";
+    default:
+        return "invalid";
     }
 }
 

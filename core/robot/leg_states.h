@@ -16,9 +16,13 @@ enum class LegState : int {
 };
 constexpr int kLegStateCount = 6;
 
-inline bool isSupport(int state) { return state == 0 || state == 1 || state == 5; }
+inline bool isSupport(int state) {
+    return state == 0 || state == 1 || state == 5;
+}
 /// Paper eq. 6: the state half a cycle away.
-inline int phaseShift(int state) { return state <= 2 ? state + 3 : state - 3; }
+inline int phaseShift(int state) {
+    return state <= 2 ? state + 3 : state - 3;
+}
 const char* legStateName(int state);
 
 /// Foot target of a state in the trunk frame: the neutral foot point moved ±Ls/2 along y and

@@ -15,7 +15,9 @@ constexpr int kJoints = kLegs * kJointsPerLeg;
 /// 2 tibia). Used for references and measured angles alike; the unit is in the variable name.
 using JointArray = std::array<double, kJoints>;
 
-inline int jointIndex(int leg, int joint) { return leg * kJointsPerLeg + joint; }
+inline int jointIndex(int leg, int joint) {
+    return leg * kJointsPerLeg + joint;
+}
 
 struct LinkSpec {
     double length_m = 0;
@@ -34,20 +36,20 @@ struct LegSpec {
 };
 
 struct ServoSpec {
-    double gain_per_s = 8.0;       // k of paper eq. 1
-    double omega_max_rad_s = 4.0;  // clamp of the target velocity
-    double torque_limit_nm = 0.9;  // ODE motor fmax
+    double gain_per_s = 8.0;      // k of paper eq. 1
+    double omega_max_rad_s = 4.0; // clamp of the target velocity
+    double torque_limit_nm = 0.9; // ODE motor fmax
 };
 
 struct RobotDescription {
     std::string id = "ragno-v1";
     std::string name = "Ragno";
-    std::string sourceFile;        // where it was loaded from (for messages)
+    std::string sourceFile; // where it was loaded from (for messages)
 
     Eigen::Vector3d trunkSize_m{0.12, 0.22, 0.05}; // x (right) × y (forward) × z (up)
     double trunkMass_kg = 1.010;
     std::array<LegSpec, kLegs> legs;
-    double linkSection_m = 0.02;  // square cross-section of every link box
+    double linkSection_m = 0.02; // square cross-section of every link box
     LinkSpec coxa{0.030, 0.040};
     LinkSpec femur{0.070, 0.080};
     LinkSpec tibia{0.100, 0.070};
@@ -55,15 +57,15 @@ struct RobotDescription {
     /// Absolute neutral angles: coxa 90 (sideways), femur 45 above horizontal, tibia -117
     /// relative to the femur.
     std::array<double, kJointsPerLeg> neutral_deg{90.0, 45.0, -117.0};
-    std::array<JointRange, kJointsPerLeg> range_deg{
-        JointRange{-60, 60}, JointRange{-60, 60}, JointRange{-40, 120}};
+    std::array<JointRange, kJointsPerLeg> range_deg{JointRange{-60, 60}, JointRange{-60, 60},
+                                                    JointRange{-40, 120}};
     ServoSpec servo;
 
-    double controlPeriod_s = 0.1;  // Tp
+    double controlPeriod_s = 0.1; // Tp
     double simStep_s = 0.001;
     double floorMu = 2.0;
-    double standHeight_m = 0.3;    // trunk height on the stand
-    double stepLength_m = 0.050;   // Ls of the discrete leg states
+    double standHeight_m = 0.3;  // trunk height on the stand
+    double stepLength_m = 0.050; // Ls of the discrete leg states
     double liftHeight_m = 0.030;
 
     double totalMass_kg() const {

@@ -109,7 +109,9 @@ RobotDescription loadRobot(const std::string& path) {
     return parseRobot(readWholeFile(path), path);
 }
 
-RobotDescription loadDefaultRobot() { return loadRobot(resourcePath("robots/ragno-v1.json")); }
+RobotDescription loadDefaultRobot() {
+    return loadRobot(resourcePath("robots/ragno-v1.json"));
+}
 
 std::string robotToJson(const RobotDescription& r) {
     Json legs = Json::array();

@@ -51,7 +51,9 @@ SimModel modelForRobot(const robot::RobotDescription& robot) {
     return m;
 }
 
-SimModel defaultModel() { return modelForRobot(robot::loadDefaultRobot()); }
+SimModel defaultModel() {
+    return modelForRobot(robot::loadDefaultRobot());
+}
 
 SimModel parseModel(const std::string& jsonText, const std::string& sourceName) {
     const Json doc = parseJsonText(jsonText, sourceName);
@@ -124,8 +126,9 @@ SimModel parseModel(const std::string& jsonText, const std::string& sourceName) 
                 const double v = e.number(key);
                 const ParameterInfo& pi = parameterInfo(param);
                 if (v < pi.min || v > pi.max)
-                    e.fail(key, "outside the physical range " + std::to_string(pi.min) + " .. " +
-                                    std::to_string(pi.max) + " " + pi.unit,
+                    e.fail(key,
+                           "outside the physical range " + std::to_string(pi.min) + " .. " +
+                               std::to_string(pi.max) + " " + pi.unit,
                            std::to_string(v));
                 setParameter(m, param, v);
             }
@@ -181,7 +184,9 @@ SimModel parseModel(const std::string& jsonText, const std::string& sourceName) 
     return m;
 }
 
-SimModel loadModel(const std::string& path) { return parseModel(readWholeFile(path), path); }
+SimModel loadModel(const std::string& path) {
+    return parseModel(readWholeFile(path), path);
+}
 
 std::string modelToJson(const SimModel& m) {
     Json base = Json::object();

@@ -16,19 +16,19 @@ struct BaseParameters {
     double coxaMass_kg = 0.040;
     double femurMass_kg = 0.080;
     double tibiaMass_kg = 0.070;
-    double servoGain_per_s = 8.0;   // k
-    double omegaMax_rad_s = 4.0;    // ω_max
+    double servoGain_per_s = 8.0; // k
+    double omegaMax_rad_s = 4.0;  // ω_max
 };
 
 /// Effects the base model lacks. Each is off unless `enabled`; joints = empty means all 18.
 struct BacklashEffect {
     bool enabled = false;
-    double width_deg = 2.0;         // full width of the lost-motion band
-    std::vector<int> joints;        // joint indices (leg*3 + j), empty = all
+    double width_deg = 2.0;  // full width of the lost-motion band
+    std::vector<int> joints; // joint indices (leg*3 + j), empty = all
 };
 struct LatencyEffect {
     bool enabled = false;
-    double delay_ms = 20.0;         // command transport delay
+    double delay_ms = 20.0; // command transport delay
 };
 struct JointFrictionEffect {
     bool enabled = false;
@@ -37,7 +37,7 @@ struct JointFrictionEffect {
 };
 struct DeadbandEffect {
     bool enabled = false;
-    double width_deg = 1.0;         // full width: no motion while |ref - angle| < width/2
+    double width_deg = 1.0; // full width: no motion while |ref - angle| < width/2
 };
 struct SoftFloorEffect {
     bool enabled = false;
@@ -46,24 +46,24 @@ struct SoftFloorEffect {
 };
 struct FootFrictionEffect {
     bool enabled = false;
-    double mu = 0.6;                // replaces the robot's floor μ
+    double mu = 0.6; // replaces the robot's floor μ
 };
 struct PayloadEffect {
     bool enabled = false;
     double mass_kg = 0.2;
-    double offsetX_m = 0.0;         // trunk frame
+    double offsetX_m = 0.0; // trunk frame
     double offsetY_m = 0.0;
     double offsetZ_m = 0.03;
 };
 struct WeakServoEffect {
     bool enabled = false;
-    int joint = 4;                  // joint index leg*3 + j (default leg 2 femur)
+    int joint = 4; // joint index leg*3 + j (default leg 2 femur)
     double torqueLimit_nm = 0.45;
 };
 struct SensorOffsetEffect {
     bool enabled = false;
     int joint = 4;
-    double offset_deg = 2.0;        // added to the measured angle of that joint
+    double offset_deg = 2.0; // added to the measured angle of that joint
 };
 
 struct Effects {
@@ -85,7 +85,7 @@ enum class Stepper { Exact, Quick };
 struct SolverSettings {
     Stepper stepper = Stepper::Exact;
     int quickIterations = 20;
-    double step_s = 0.0;            // 0 = the robot's sim_step_s
+    double step_s = 0.0; // 0 = the robot's sim_step_s
     double erp = 0.2;
     double cfm = 1e-9;
 };

@@ -10,17 +10,17 @@
 namespace gs::sim {
 
 struct ParameterInfo {
-    std::string name;      // "k", "backlash.width_deg"
-    std::string effect;    // "" for base parameters, else the effect's name
+    std::string name;   // "k", "backlash.width_deg"
+    std::string effect; // "" for base parameters, else the effect's name
     std::string unit;
     std::string meaning;
     double min = 0, max = 0, defaultValue = 0;
 };
 
 struct EffectInfo {
-    std::string name;      // "backlash"
-    std::string meaning;   // one sentence of physics
-    std::string evidence;  // which experiments can see it
+    std::string name;     // "backlash"
+    std::string meaning;  // one sentence of physics
+    std::string evidence; // which experiments can see it
     std::vector<std::string> parameters;
     bool perJoint = false; // has a "joint" selector (weak_servo, sensor_offset)
 };

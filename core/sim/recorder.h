@@ -10,15 +10,15 @@ namespace gs::sim {
 
 struct TraceSample {
     double t_s = 0;
-    robot::JointArray q_deg{};      // measured joint angles (with sensor offsets)
-    robot::JointArray ref_deg{};    // the reference sent at that time
+    robot::JointArray q_deg{};   // measured joint angles (with sensor offsets)
+    robot::JointArray ref_deg{}; // the reference sent at that time
     robot::JointArray torque_nm{};
     std::array<Eigen::Vector3d, robot::kLegs> foot_trunk_m;
     std::array<bool, robot::kLegs> footContact{};
-    Eigen::Vector3d trunk_m = Eigen::Vector3d::Zero();   // world, relative to t = 0 (z: height)
-    double roll_deg = 0, pitch_deg = 0, yaw_deg = 0;     // R = Rz(yaw) Rx(pitch) Ry(roll)
-    double accX = 0, accY = 0;                           // m/s², trunk frame
-    Eigen::Vector3d gyro_deg_s = Eigen::Vector3d::Zero();// trunk frame
+    Eigen::Vector3d trunk_m = Eigen::Vector3d::Zero();    // world, relative to t = 0 (z: height)
+    double roll_deg = 0, pitch_deg = 0, yaw_deg = 0;      // R = Rz(yaw) Rx(pitch) Ry(roll)
+    double accX = 0, accY = 0;                            // m/s², trunk frame
+    Eigen::Vector3d gyro_deg_s = Eigen::Vector3d::Zero(); // trunk frame
 };
 
 /// Roll, pitch, yaw (degrees) of a trunk rotation, in the measurement format's convention.

@@ -111,7 +111,8 @@ RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const R
         reason(s.str());
     }
     if (floor && r.minSupportLegs < opt.limits.minSupportLegs)
-        reason("only " + std::to_string(r.minSupportLegs) + " legs on the ground in some control step");
+        reason("only " + std::to_string(r.minSupportLegs) +
+               " legs on the ground in some control step");
     r.feasible = r.reasons.empty() && !r.cancelled;
     return r;
 }

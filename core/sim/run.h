@@ -13,9 +13,9 @@ namespace gs::sim {
 using ReferenceSchedule = std::function<robot::JointArray(int index)>;
 
 struct FeasibilityLimits {
-    double maxTilt_deg = 35.0;             // trunk roll or pitch beyond this is a fall
+    double maxTilt_deg = 35.0;              // trunk roll or pitch beyond this is a fall
     double torqueSaturationFraction = 0.98; // |τ| above this share of the limit is "at the limit"
-    double maxSaturation_s = 0.25;         // ... for longer than this, continuously
+    double maxSaturation_s = 0.25;          // ... for longer than this, continuously
     int minSupportLegs = 3;
     // A leg supports in a control step if its foot is within groundClearance_m of the floor
     // for at least this share of the step. (Contact alone flickers: a hexapod on a rigid
@@ -25,25 +25,25 @@ struct FeasibilityLimits {
 };
 
 struct RunOptions {
-    double duration_s = 1.6;               // Ts
-    double samplePeriod_s = 0.0;           // > 0: record a trace at this period
+    double duration_s = 1.6;     // Ts
+    double samplePeriod_s = 0.0; // > 0: record a trace at this period
     FeasibilityLimits limits;
     /// Called every sample (or every control step without a trace); false cancels.
     std::function<bool(double t_s)> progress;
 };
 
 struct RunResult {
-    double distance_m = 0;        // forward (+y) displacement of the trunk at the end
+    double distance_m = 0; // forward (+y) displacement of the trunk at the end
     double lateral_m = 0;
-    double speed_mps = 0;         // distance / duration (paper: F = y(Ts)/Ts)
+    double speed_mps = 0; // distance / duration (paper: F = y(Ts)/Ts)
     double yaw_deg = 0;
     bool fell = false;
     bool blewUp = false;
     bool selfCollision = false;
     bool torqueSaturatedLong = false;
-    int saturatedJoint = -1;      // the joint that stayed at its torque limit longest
+    int saturatedJoint = -1; // the joint that stayed at its torque limit longest
     double longestSaturation_s = 0;
-    int minSupportLegs = 6;       // fewest legs on the ground over the control steps
+    int minSupportLegs = 6; // fewest legs on the ground over the control steps
     double maxTorque_nm = 0;
     bool feasible = true;
     bool cancelled = false;

@@ -22,7 +22,9 @@ constexpr double kTibiaTipClearance_m = 0.02;
 // engaged face is pulled back onto the edge with this Baumgarte factor per step.
 constexpr double kBacklashEdgeGain = 0.2;
 
-Eigen::Vector3d toEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
+Eigen::Vector3d toEigen(const dReal* v) {
+    return {v[0], v[1], v[2]};
+}
 
 Eigen::Matrix3d rotationOf(dBodyID b) {
     const dReal* r = dBodyGetRotation(b); // row-major 3x4
@@ -32,8 +34,8 @@ Eigen::Matrix3d rotationOf(dBodyID b) {
 }
 
 void setRotation(dBodyID b, const Eigen::Matrix3d& m) {
-    dMatrix3 r = {m(0, 0), m(0, 1), m(0, 2), 0, m(1, 0), m(1, 1), m(1, 2), 0,
-                  m(2, 0), m(2, 1), m(2, 2), 0};
+    dMatrix3 r = {m(0, 0), m(0, 1), m(0, 2), 0,       m(1, 0), m(1, 1),
+                  m(1, 2), 0,       m(2, 0), m(2, 1), m(2, 2), 0};
     dBodySetRotation(b, r);
 }
 
@@ -189,13 +191,13 @@ struct Simulator::Impl {
         ensureOdeReadyForThisThread();
         const robot::RobotDescription& r = model.robot;
         const BaseParameters& p = model.base;
-        if (!(p.trunkMass_kg > 0 && p.coxaMass_kg > 0 && p.femurMass_kg > 0 &&
-              p.tibiaMass_kg > 0 && p.servoGain_per_s > 0 && p.omegaMax_rad_s > 0))
+        if (!(p.trunkMass_kg > 0 && p.coxaMass_kg > 0 && p.femurMass_kg > 0 && p.tibiaMass_kg > 0 &&
+              p.servoGain_per_s > 0 && p.omegaMax_rad_s > 0))
             throwInputError(model.sourceFile, "base", "masses, k and omega_max must be positive");
         world = dWorldCreate();
         threading = dThreadingAllocateSelfThreadedImplementation();
-        dWorldSetStepThreadingImplementation(
-            world, dThreadingImplementationGetFunctions(threading), threading);
+        dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                             threading);
         dWorldSetGravity(world, 0, 0, -9.81);
         dWorldSetERP(world, model.solver.erp);
         dWorldSetCFM(world, model.solver.cfm);
@@ -255,13 +257,15 @@ struct Simulator::Impl {
             }
         }
         if (setup == Setup::Floor) {
-            dGeomID g = dCreateBox(nullptr, r.trunkSize_m.x(), r.trunkSize_m.y(), r.trunkSize_m.z());
+            dGeomID g =
+                dCreateBox(nullptr, r.trunkSize_m.x(), r.trunkSize_m.y(), r.trunkSize_m.z());
             dGeomSetBody(g, trunk);
             links[0].floorGeom = g;
         }
         if (model.effects.payload.enabled && model.effects.payload.mass_kg > 0) {
             const auto& pl = model.effects.payload;
-            const Eigen::Vector3d pos = origin + Eigen::Vector3d(pl.offsetX_m, pl.offsetY_m, pl.offsetZ_m);
+            const Eigen::Vector3d pos =
+                origin + Eigen::Vector3d(pl.offsetX_m, pl.offsetY_m, pl.offsetZ_m);
             payload = makeBox(Eigen::Vector3d(0.03, 0.03, 0.02), pl.mass_kg, pos,
                               Eigen::Matrix3d::Identity());
             dJointID fixed = dJointCreateFixed(world, nullptr);
@@ -270,9 +274,10 @@ struct Simulator::Impl {
         }
         for (const auto& d : drives)
             hasAnyBacklash = hasAnyBacklash || d.hasBacklash;
-        latencySteps = model.effects.latency.enabled
-                           ? static_cast<int>(std::lround(model.effects.latency.delay_ms * 1e-3 / h))
-                           : 0;
+        latencySteps =
+            model.effects.latency.enabled
+                ? static_cast<int>(std::lround(model.effects.latency.delay_ms * 1e-3 / h))
+                : 0;
         startPos = origin;
     }
 
@@ -335,7 +340,8 @@ struct Simulator::Impl {
             if (d.contact != 0) {
                 // engaged: the motor drives the link, held onto the face it touches
                 const double edge = d.motor_rad + d.contact * d.halfBand_rad;
-                dJointSetHingeParam(d.motorHinge, dParamVel, omega + kBacklashEdgeGain * (edge - q) / h);
+                dJointSetHingeParam(d.motorHinge, dParamVel,
+                                    omega + kBacklashEdgeGain * (edge - q) / h);
                 dJointSetHingeParam(d.motorHinge, dParamFMax, d.torqueLimit_nm);
             } else {
                 dJointSetHingeParam(d.motorHinge, dParamVel, 0.0);
@@ -350,7 +356,8 @@ struct Simulator::Impl {
                     continue;
                 dJointID hinge = d.motorHinge;
                 const double w = dJointGetHingeAngleRate(hinge);
-                const double tau = -(f.coulomb_nm * std::tanh(w / 0.02) + f.viscous_nms_per_rad * w);
+                const double tau =
+                    -(f.coulomb_nm * std::tanh(w / 0.02) + f.viscous_nms_per_rad * w);
                 dJointAddHingeTorque(hinge, tau);
             }
         }
@@ -447,7 +454,8 @@ struct Simulator::Impl {
         const double q = sensors.q_rad[j];
         const double tau = sensors.torque_nm[j];
         constexpr double kReleaseTorque_nm = 1e-4;
-        if ((d.contact > 0 && tau > kReleaseTorque_nm) || (d.contact < 0 && tau < -kReleaseTorque_nm))
+        if ((d.contact > 0 && tau > kReleaseTorque_nm) ||
+            (d.contact < 0 && tau < -kReleaseTorque_nm))
             d.contact = 0;
         if (d.contact != 0)
             d.motor_rad = q - d.contact * d.halfBand_rad;
@@ -503,8 +511,9 @@ struct Simulator::Impl {
             dVector3 tip;
             dBodyGetRelPointPos(links[linkIndex[leg][2]].body, 0.5 * lt, 0, 0, tip);
             const Eigen::Vector3d world = toEigen(tip);
-            sensors.foot_world_m[leg] = headingInv * (world - startPos) +
-                                        Eigen::Vector3d(0, 0, setup == Setup::Floor ? startPos.z() : 0);
+            sensors.foot_world_m[leg] =
+                headingInv * (world - startPos) +
+                Eigen::Vector3d(0, 0, setup == Setup::Floor ? startPos.z() : 0);
             sensors.foot_trunk_m[leg] = rotT * (world - pos);
         }
         if (!pos.allFinite() || pos.norm() > 100 || sensors.trunkVel_m_s.norm() > 50)
@@ -616,7 +625,9 @@ void Simulator::reset() {
     impl_->startClock();
 }
 
-void Simulator::setReferences(const robot::JointArray& refs_deg) { impl_->refs_deg = refs_deg; }
+void Simulator::setReferences(const robot::JointArray& refs_deg) {
+    impl_->refs_deg = refs_deg;
+}
 
 void Simulator::step() {
     Impl& s = *impl_;
@@ -629,14 +640,30 @@ void Simulator::step() {
     s.readSensors();
 }
 
-double Simulator::time_s() const { return impl_->time; }
-double Simulator::step_s() const { return impl_->h; }
-const SensorFrame& Simulator::sensors() const { return impl_->sensors; }
-const SimModel& Simulator::model() const { return impl_->model; }
-Setup Simulator::setup() const { return impl_->setup; }
-bool Simulator::blewUp() const { return impl_->blewUp; }
-bool Simulator::selfCollision() const { return impl_->selfCollision; }
-const LegMask& Simulator::legs() const { return impl_->legMask; }
+double Simulator::time_s() const {
+    return impl_->time;
+}
+double Simulator::step_s() const {
+    return impl_->h;
+}
+const SensorFrame& Simulator::sensors() const {
+    return impl_->sensors;
+}
+const SimModel& Simulator::model() const {
+    return impl_->model;
+}
+Setup Simulator::setup() const {
+    return impl_->setup;
+}
+bool Simulator::blewUp() const {
+    return impl_->blewUp;
+}
+bool Simulator::selfCollision() const {
+    return impl_->selfCollision;
+}
+const LegMask& Simulator::legs() const {
+    return impl_->legMask;
+}
 
 std::vector<BodyBox> Simulator::boxes() const {
     std::vector<BodyBox> out;

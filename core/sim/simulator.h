@@ -16,8 +16,8 @@ struct BodyBox {
     Eigen::Vector3d size_m;
     Eigen::Vector3d position_m;
     Eigen::Quaterniond orientation;
-    int leg = -1;  // -1 trunk, 0..5 legs
-    int part = 0;  // 0 trunk / coxa, 1 femur, 2 tibia, 3 payload
+    int leg = -1; // -1 trunk, 0..5 legs
+    int part = 0; // 0 trunk / coxa, 1 femur, 2 tibia, 3 payload
 };
 
 /// Which legs to build. On the stand the legs do not interact (the trunk is clamped), so an

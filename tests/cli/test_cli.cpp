@@ -53,7 +53,8 @@ private slots:
         const Run r = cli({"simulate", write(dir, "good.json", kGoodGait), "--json"});
         QCOMPARE(r.code, 0);
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
-        for (const char* key : {"distance_m", "speed_mps", "fell", "min_support_legs", "max_torque_nm", "feasible"})
+        for (const char* key :
+             {"distance_m", "speed_mps", "fell", "min_support_legs", "max_torque_nm", "feasible"})
             QVERIFY2(o.contains(key), key);
         QVERIFY(o["speed_mps"].toDouble() > 0.05);
     }
@@ -71,14 +72,17 @@ private slots:
     }
 
     void negativeTime() {
-        expectBadInput({"simulate", write(dir, "good.json", kGoodGait), "--time", "-2"}, {"--time", "-2"});
+        expectBadInput({"simulate", write(dir, "good.json", kGoodGait), "--time", "-2"},
+                       {"--time", "-2"});
     }
 
     void brokenRobotInModel() {
-        const QString m = write(dir, "model.json",
-                                R"({"format":"gaitstudio-model","version":1,"robot":{"format":"gaitstudio-robot","version":1,"id":"x",
+        const QString m = write(
+            dir, "model.json",
+            R"({"format":"gaitstudio-model","version":1,"robot":{"format":"gaitstudio-robot","version":1,"id":"x",
             "trunk":{"size_m":[0.12,0.22,0.05],"mass_kg":1.0},"legs":[]}})");
-        expectBadInput({"simulate", write(dir, "good.json", kGoodGait), "--model", m}, {"model.json", "legs"});
+        expectBadInput({"simulate", write(dir, "good.json", kGoodGait), "--model", m},
+                       {"model.json", "legs"});
     }
 
     void unreachableIkTarget() {
@@ -88,9 +92,11 @@ private slots:
         QByteArray text = robot.readAll();
         text.replace("\"step_length_m\": 0.050", "\"step_length_m\": 0.500");
         const QString r = write(dir, "far-robot.json", text);
-        const QString m = write(dir, "far-model.json",
-                                "{\"format\":\"gaitstudio-model\",\"version\":1,\"robot\":\"far-robot.json\"}");
-        expectBadInput({"simulate", write(dir, "good.json", kGoodGait), "--model", m}, {"leg", "reach"});
+        const QString m =
+            write(dir, "far-model.json",
+                  "{\"format\":\"gaitstudio-model\",\"version\":1,\"robot\":\"far-robot.json\"}");
+        expectBadInput({"simulate", write(dir, "good.json", kGoodGait), "--model", m},
+                       {"leg", "reach"});
     }
 
     void missingDataSet() { expectBadInput({"compare", dir.filePath("nope")}, {"nope"}); }
@@ -104,7 +110,8 @@ private slots:
         for (int l = 1; l <= 6; ++l)
             for (int j = 1; j <= 3; ++j)
                 csv += ",ref" + QByteArray::number(l) + "_" + QByteArray::number(j);
-        csv += ",foot1_x\n0" + QByteArray(",0").repeated(18) + ",0.17\n0.01" + QByteArray(",0").repeated(18) + ",0.1x7\n";
+        csv += ",foot1_x\n0" + QByteArray(",0").repeated(18) + ",0.17\n0.01" +
+               QByteArray(",0").repeated(18) + ",0.1x7\n";
         write(dir, "ds/e.csv", csv);
         expectBadInput({"compare", dir.filePath("ds")}, {"e.csv", "line 3", "foot1_x", "0.1x7"});
     }

@@ -18,8 +18,8 @@ private slots:
         evaluation::GaitEvaluator ev(sim::defaultModel());
         const auto g = gait::loadGait(resourcePath("gaits/hand-tripod.json"));
         const auto e = ev.evaluate(g, 1.6);
-        qInfo("hand tripod: %.4f m/s, lateral %.4f m, yaw %.2f deg", e.run.speed_mps, e.run.lateral_m,
-              e.run.yaw_deg);
+        qInfo("hand tripod: %.4f m/s, lateral %.4f m, yaw %.2f deg", e.run.speed_mps,
+              e.run.lateral_m, e.run.yaw_deg);
         QVERIFY(e.feasible);
         QVERIFY(e.run.speed_mps >= 0.06 && e.run.speed_mps <= 0.12);
         QVERIFY(std::abs(e.run.lateral_m) < 0.01);

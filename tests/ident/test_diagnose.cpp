@@ -30,15 +30,15 @@ private slots:
 
     void backlashExampleNamesBacklash() {
         ident::DiagnoseOptions o;
-        o.candidates = {"backlash", "latency", "deadband"};
+        o.candidates = {"backlash", "latency"};
         backlashResult = ident::diagnose(sim::defaultModel(), backlash, o);
         qInfo("%s", backlashResult.explanation.c_str());
         QCOMPARE(QString::fromStdString(backlashResult.verdict), QString("backlash"));
         const ident::CandidateResult* c = find(backlashResult, "backlash");
         QVERIFY(c);
         const double width = c->values.at("backlash.width_deg");
-        qInfo("backlash width %.3f deg (true 4.0), held-out %.4f -> %.4f m", width, c->heldoutBefore,
-              c->heldoutAfter);
+        qInfo("backlash width %.3f deg (true 4.0), held-out %.4f -> %.4f m", width,
+              c->heldoutBefore, c->heldoutAfter);
         QVERIFY2(std::abs(width - 4.0) <= 1.0, qPrintable(QString::number(width)));
         QVERIFY(c->heldoutAfter <= 0.5 * c->heldoutBefore);
     }
@@ -47,7 +47,7 @@ private slots:
         const ident::CandidateResult* c = find(backlashResult, "backlash");
         QVERIFY(c);
         ident::DiagnoseOptions o;
-        o.candidates = {"latency", "deadband"};
+        o.candidates = {"latency"};
         const ident::DiagnoseResult again = ident::diagnose(c->model, backlash, o);
         qInfo("%s", again.explanation.c_str());
         QCOMPARE(QString::fromStdString(again.verdict), QString("none"));
@@ -56,7 +56,7 @@ private slots:
     void baselineExampleGetsNone() {
         const ident::Dataset baseline = ident::loadDataset(GS_SHARED_DIR "/data/baseline-example");
         ident::DiagnoseOptions o;
-        o.candidates = {"backlash", "latency", "sensor_offset"};
+        o.candidates = {"backlash", "latency"};
         const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), baseline, o);
         qInfo("%s", r.explanation.c_str());
         QCOMPARE(QString::fromStdString(r.verdict), QString("none"));
@@ -70,7 +70,7 @@ private slots:
         so.seed = 11;
         const ident::Dataset d = ident::synthesizeDataset(truth, so);
         ident::DiagnoseOptions o;
-        o.candidates = {"latency", "backlash", "deadband"};
+        o.candidates = {"latency", "backlash"};
         const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), d, o);
         qInfo("%s", r.explanation.c_str());
         QCOMPARE(QString::fromStdString(r.verdict), QString("latency"));

@@ -38,7 +38,8 @@ private slots:
             for (size_t r = 0; r < mine.table.rows(); ++r) {
                 QVERIFY(std::abs(mine.table.t_s[r] - theirs.table.t_s[r]) < 1e-9);
                 for (int j = 0; j < 18; ++j)
-                    QVERIFY2(std::abs(mine.table.refs_deg[r][j] - theirs.table.refs_deg[r][j]) < 0.0011,
+                    QVERIFY2(std::abs(mine.table.refs_deg[r][j] - theirs.table.refs_deg[r][j]) <
+                                 0.0011,
                              qPrintable(QString("%1 row %2 ref %3: %4 vs %5")
                                             .arg(mine.id.c_str())
                                             .arg(r)
@@ -56,13 +57,17 @@ private slots:
         for (const auto& s : c.experiments) {
             if (s.score == ident::Score::Trajectory) {
                 // 0.5 mm noise per axis: the 3-D distance has an RMS of 0.87 mm
-                QVERIFY2(s.rmsDistance < 0.0015, qPrintable(QString("%1: %2 m").arg(s.id.c_str()).arg(s.rmsDistance)));
+                QVERIFY2(s.rmsDistance < 0.0015,
+                         qPrintable(QString("%1: %2 m").arg(s.id.c_str()).arg(s.rmsDistance)));
             } else {
-                QVERIFY2(s.error < 0.010, qPrintable(QString("%1: end %2 m").arg(s.id.c_str()).arg(s.error)));
+                QVERIFY2(s.error < 0.010,
+                         qPrintable(QString("%1: end %2 m").arg(s.id.c_str()).arg(s.error)));
             }
             for (const auto& ch : s.channels)
                 if (ch.channel[0] == 'q')
-                    QVERIFY2(ch.rms < 0.6, qPrintable(QString("%1 %2: %3 deg").arg(s.id.c_str(), ch.channel.c_str()).arg(ch.rms)));
+                    QVERIFY2(ch.rms < 0.6, qPrintable(QString("%1 %2: %3 deg")
+                                                          .arg(s.id.c_str(), ch.channel.c_str())
+                                                          .arg(ch.rms)));
         }
         QVERIFY(!c.worstWindows.empty());
         QVERIFY(!c.residualTests.empty());
@@ -73,7 +78,8 @@ private slots:
                 ++stand;
                 white += t.white;
             }
-        QVERIFY2(white * 10 >= stand * 7, qPrintable(QString("%1 of %2 white").arg(white).arg(stand)));
+        QVERIFY2(white * 10 >= stand * 7,
+                 qPrintable(QString("%1 of %2 white").arg(white).arg(stand)));
     }
 
     void synthesizedDataReplaysExactly() {
@@ -86,7 +92,8 @@ private slots:
         const ident::Dataset back = ident::loadDataset(dir.path().toStdString());
         const ident::ComparisonResult c = ident::compareModel(model, back);
         for (const auto& s : c.experiments)
-            QVERIFY2(s.rmsDistance < 1e-5, qPrintable(QString("%1 %2").arg(s.id.c_str()).arg(s.rmsDistance)));
+            QVERIFY2(s.rmsDistance < 1e-5,
+                     qPrintable(QString("%1 %2").arg(s.id.c_str()).arg(s.rmsDistance)));
     }
 
     void noiseIsSeededAndSized() {

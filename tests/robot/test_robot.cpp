@@ -69,9 +69,9 @@ private slots:
         // the shared data sets, e.g. baseline-example/exp8.csv).
         const RobotDescription r = loadDefaultRobot();
         const LegStateTable t = makeLegStateTable(r);
-        const double expected[6][3] = {{0, 0, 0},           {-12.759, -0.813, 2.082},
-                                       {-12.759, 24.339, -6.539}, {0, 25.954, -8.815},
-                                       {12.759, 24.339, -6.539},  {12.759, -0.813, 2.082}};
+        const double expected[6][3] = {
+            {0, 0, 0},           {-12.759, -0.813, 2.082}, {-12.759, 24.339, -6.539},
+            {0, 25.954, -8.815}, {12.759, 24.339, -6.539}, {12.759, -0.813, 2.082}};
         for (int leg = 0; leg < kLegs; ++leg)
             for (int s = 0; s < 6; ++s)
                 for (int j = 0; j < 3; ++j)
@@ -84,7 +84,8 @@ private slots:
         // foot targets: ±25 mm along y, transfer states 30 mm up
         const Eigen::Vector3d n = legStateFootTarget(r, 0, 0);
         QVERIFY((legStateFootTarget(r, 0, 5) - n - Eigen::Vector3d(0, 0.025, 0)).norm() < 1e-12);
-        QVERIFY((legStateFootTarget(r, 0, 2) - n - Eigen::Vector3d(0, -0.025, 0.03)).norm() < 1e-12);
+        QVERIFY((legStateFootTarget(r, 0, 2) - n - Eigen::Vector3d(0, -0.025, 0.03)).norm() <
+                1e-12);
     }
 
     void phaseShiftIsEq6() {

@@ -21,7 +21,9 @@ sim::ReferenceSchedule tripod(const robot::LegStateTable& table, std::vector<int
     };
 }
 
-robot::JointArray zero() { return robot::JointArray{}; }
+robot::JointArray zero() {
+    return robot::JointArray{};
+}
 
 uint64_t hashTrace(const sim::RunResult& r) {
     uint64_t h = 1469598103934665603ULL;
@@ -63,10 +65,17 @@ private slots:
         o.duration_s = 1.0;
         o.samplePeriod_s = 0.01;
         auto r = sim::runSchedule(
-            s, [](int) { robot::JointArray a{}; a[0] = -45; return a; }, o);
+            s,
+            [](int) {
+                robot::JointArray a{};
+                a[0] = -45;
+                return a;
+            },
+            o);
         QCOMPARE(r.trace.size(), size_t(101));
         const double after50ms = r.trace[5].q_deg[0];
-        QVERIFY2(std::abs(after50ms + 4.0 * 0.05 * 180 / M_PI) < 1.0, qPrintable(QString::number(after50ms)));
+        QVERIFY2(std::abs(after50ms + 4.0 * 0.05 * 180 / M_PI) < 1.0,
+                 qPrintable(QString::number(after50ms)));
         QVERIFY(std::abs(r.trace.back().q_deg[0] + 45) < 0.2);
         // the foot swings backwards (-y) and stays at its height
         QVERIFY(r.trace.back().foot_trunk_m[0].y() < 0.02);
@@ -111,7 +120,8 @@ private slots:
     void standingStillIsFeasible() {
         sim::Simulator s(sim::defaultModel(), sim::Setup::Floor);
         sim::RunOptions o;
-        auto r = sim::runSchedule(s, [](int) { return zero(); }, o);
+        auto r = sim::runSchedule(
+            s, [](int) { return zero(); }, o);
         QVERIFY(r.feasible);
         QVERIFY(std::abs(r.distance_m) < 0.001);
         QCOMPARE(r.minSupportLegs, 6);
@@ -147,7 +157,11 @@ private slots:
         o.duration_s = 1.0;
         o.samplePeriod_s = 0.01;
         // femur step down: gravity keeps the link on one face; the step up reverses it
-        auto sched = [](int i) { robot::JointArray a{}; a[1] = i < 5 ? -20 : 10; return a; };
+        auto sched = [](int i) {
+            robot::JointArray a{};
+            a[1] = i < 5 ? -20 : 10;
+            return a;
+        };
         auto rb = sim::runSchedule(withBacklash, sched, o);
         auto r0 = sim::runSchedule(base, sched, o);
         double maxDiff = 0;
@@ -164,7 +178,14 @@ private slots:
         sim::RunOptions o;
         o.duration_s = 0.5;
         o.samplePeriod_s = 0.01;
-        auto r = sim::runSchedule(s, [](int) { robot::JointArray a{}; a[0] = -30; return a; }, o);
+        auto r = sim::runSchedule(
+            s,
+            [](int) {
+                robot::JointArray a{};
+                a[0] = -30;
+                return a;
+            },
+            o);
         QVERIFY(std::abs(r.trace[4].q_deg[0]) < 0.01); // nothing moves for 50 ms
         QVERIFY(std::abs(r.trace[10].q_deg[0]) > 5);
     }
@@ -190,10 +211,12 @@ private slots:
         expectError(R"({"format":"gaitstudio-model","version":1,"base":{"k":-3}})", "base.k");
         expectError(R"({"format":"gaitstudio-model","version":1,"effects":{"magic":{}}})",
                     "effects.magic");
-        expectError(R"({"format":"gaitstudio-model","version":1,"effects":{"backlash":{"width_deg":99}}})",
-                    "effects.backlash.width_deg");
-        expectError(R"({"format":"gaitstudio-model","version":1,"effects":{"weak_servo":{"joint":"leg9_knee"}}})",
-                    "effects.weak_servo.joint");
+        expectError(
+            R"({"format":"gaitstudio-model","version":1,"effects":{"backlash":{"width_deg":99}}})",
+            "effects.backlash.width_deg");
+        expectError(
+            R"({"format":"gaitstudio-model","version":1,"effects":{"weak_servo":{"joint":"leg9_knee"}}})",
+            "effects.weak_servo.joint");
         expectError(R"({"format":"gaitstudio-model","version":2})", "version");
     }
 
