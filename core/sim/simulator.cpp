@@ -633,11 +633,14 @@ void Simulator::step() {
     Impl& s = *impl_;
     if (s.blewUp)
         return;
-    s.rawStep();
+    // The clock advances first so that the sensors read inside rawStep (with backlash, for
+    // the gear update) carry this step's time and need not be read a second time.
     s.time = static_cast<double>(++s.stepCount) * s.h;
+    s.rawStep();
     if (s.stepCount % kSelfCollisionEvery == 0)
         s.checkSelfCollision();
-    s.readSensors();
+    if (!s.hasAnyBacklash)
+        s.readSensors();
 }
 
 double Simulator::time_s() const {
