@@ -19,6 +19,7 @@ PACKAGES=(
     libpagmo-dev libceres-dev
     libopenmpi-dev openmpi-bin
     clang xvfb xauth
+    help2man appstream python3
 )
 
 install_packages() {

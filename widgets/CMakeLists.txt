@@ -6,8 +6,6 @@ find_package(QCustomPlotQt6 REQUIRED)
 set(CMAKE_AUTOMOC ON)
 
 add_library(gs_widgets STATIC
-    recording.cpp
-    scene_builder.cpp
     orbit_camera.cpp
     robot_view.cpp
     robot_image_view.cpp
@@ -37,10 +35,21 @@ add_library(gs_widgets STATIC
     diagnosis_view.cpp
     identification_view.cpp
     reality_gap_panel.cpp
+    safety_gate.cpp
+    robot_address_bar.cpp
+    link_status_view.cpp
+    joint_feedback_table.cpp
+    joint_trace_chart.cpp
+    jog_control.cpp
+    robot_gait_controls.cpp
+    robot_recording_box.cpp
+    robot_connection_panel.cpp
+    experiment_replay_view.cpp
     wizard_pages.h # moc: its pages live in wizard_setup_pages.cpp and wizard_run_pages.cpp
 )
 target_include_directories(gs_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(gs_widgets
-    PUBLIC gs_evaluation gs_evo gs_render gs_gait gs_sim gs_ident
+    PUBLIC gs_evaluation gs_evo gs_render gs_robot_scene gs_gait gs_sim gs_ident gs_safety
+           gs_link_recording
            Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent
            QCustomPlotQt6::QCustomPlotQt6)

@@ -1,5 +1,7 @@
 #include "orbit_camera.h"
 
+#include "render/camera_presets.h"
+
 #include <QMouseEvent>
 #include <QWheelEvent>
 
@@ -18,11 +20,11 @@ OrbitCamera::OrbitCamera() {
 }
 
 void OrbitCamera::reset() {
-    target_ = {0.0, 0.0, 0.05};
+    target_ = {0.0, 0.0, render::kViewTargetHeight_m};
     panOffset_.setZero();
-    yaw_ = -40.0 * kDeg;
-    pitch_ = 28.0 * kDeg;
-    distance_ = 0.58;
+    yaw_ = render::kDefaultYaw_deg * kDeg;
+    pitch_ = render::kDefaultPitch_deg * kDeg;
+    distance_ = render::kDefaultDistance_m;
 }
 
 render::Camera OrbitCamera::camera() const {

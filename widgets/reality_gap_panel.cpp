@@ -3,6 +3,7 @@
 #include "channel_chart.h"
 #include "diagnosis_view.h"
 #include "error_heat_map.h"
+#include "experiment_replay_view.h"
 #include "experiment_table.h"
 #include "identification_view.h"
 #include "sim/parameters.h"
@@ -30,6 +31,7 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
     heat_ = new ErrorHeatMap;
     diagnosis_ = new DiagnosisView(this);
     identification_ = new IdentificationView(this);
+    replay3d_ = new ExperimentReplayView(defaultViewBackend(), this);
     auto* heatScroll = new QScrollArea(this);
     heatScroll->setWidget(heat_);
     heatScroll->setWidgetResizable(false);
@@ -40,6 +42,7 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
     tabs_->addTab(chart_, tr("Measured vs simulated"));
     tabs_->addTab(diagnosis_, tr("Diagnosis"));
     tabs_->addTab(identification_, tr("Identification"));
+    tabs_->addTab(replay3d_, tr("3D replay"));
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(left);
     split->addWidget(tabs_);
@@ -54,11 +57,13 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
     connect(table_, &ExperimentTable::experimentSelected, this, [this](const QString& id) {
         if (data_)
             chart_->show(*data_, comparison_.get(), id, chart_->channel());
+        showReplay(id);
     });
     connect(heat_, &ErrorHeatMap::cellClicked, this, [this](const QString& e, const QString& c) {
         table_->selectExperiment(e);
         if (data_)
             chart_->show(*data_, comparison_.get(), e, c);
+        showReplay(e);
         tabs_->setCurrentWidget(chart_);
     });
     connect(diagnosis_, &DiagnosisView::addEffect, this, &RealityGapPanel::addEffect);
@@ -160,6 +165,7 @@ bool RealityGapPanel::openDataset(const QString& path, QString* error, bool comp
     title_->setToolTip(QString::fromStdString(data_->description));
     table_->setData(*data_, nullptr);
     heat_->setResult(nullptr);
+    replay3d_->clear();
     for (const std::string& w : data_->warnings)
         emit message(QString::fromStdString(w));
     for (QToolButton* b : {compare_, diagnose_, identify_})
@@ -214,9 +220,27 @@ void RealityGapPanel::showComparison(std::shared_ptr<const ident::ComparisonResu
         emit message(QString::fromStdString(w));
     if (table_->rowCount() > 0 && table_->currentRow() < 0)
         table_->selectRow(0);
-    else if (table_->currentRow() >= 0)
-        chart_->show(*data_, comparison_.get(), table_->experimentAt(table_->currentRow()),
-                     chart_->channel());
+    else if (table_->currentRow() >= 0) {
+        const QString id = table_->experimentAt(table_->currentRow());
+        chart_->show(*data_, comparison_.get(), id, chart_->channel());
+        showReplay(id);
+    }
+}
+
+void RealityGapPanel::showReplay(const QString& experimentId) {
+    const ident::Experiment* e = data_ ? data_->find(experimentId.toStdString()) : nullptr;
+    if (!e) {
+        replay3d_->clear();
+        return;
+    }
+    const ident::ExperimentReplay* replay = nullptr;
+    if (comparison_) {
+        for (const ident::ExperimentReplay& r : comparison_->replays) {
+            if (r.id == e->id)
+                replay = &r;
+        }
+    }
+    replay3d_->setExperiment(model_.robot, *e, replay);
 }
 
 } // namespace gs::widgets

@@ -1,7 +1,8 @@
 #pragma once
 // The reality-gap workbench: open a measurement data set, compare the model with it
 // (experiment list with errors, measured vs simulated per channel with the residual and the
-// worst windows, a heat map experiment × channel), diagnose the missing effect, add it and
+// worst windows, a heat map experiment × channel, a 3D replay with the measured robot as a
+// ghost), diagnose the missing effect, add it and
 // re-identify while the error falls, and read the before/after table and the estimates.
 // Engine calls run in its RealityGapRunner; the identified model is offered to the app.
 #include "reality_gap_runner.h"
@@ -18,6 +19,7 @@ namespace gs::widgets {
 class ChannelChart;
 class DiagnosisView;
 class ErrorHeatMap;
+class ExperimentReplayView;
 class ExperimentTable;
 class IdentificationView;
 
@@ -43,6 +45,8 @@ public:
     ErrorHeatMap* heatMap() const { return heat_; }
     DiagnosisView* diagnosis() const { return diagnosis_; }
     IdentificationView* identification() const { return identification_; }
+    /// The selected experiment in 3D: simulated robot, measured ghost.
+    ExperimentReplayView* replayView() const { return replay3d_; }
     const ident::ComparisonResult* comparison() const { return comparison_.get(); }
 
 signals:
@@ -55,6 +59,7 @@ signals:
 private:
     QWidget* makeToolbar();
     void showComparison(std::shared_ptr<const ident::ComparisonResult> result);
+    void showReplay(const QString& experimentId);
 
     RealityGapRunner* runner_;
     sim::SimModel model_;
@@ -66,6 +71,7 @@ private:
     ErrorHeatMap* heat_;
     DiagnosisView* diagnosis_;
     IdentificationView* identification_;
+    ExperimentReplayView* replay3d_;
     QTabWidget* tabs_;
     QLabel* title_;
     QLabel* status_;

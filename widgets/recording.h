@@ -1,48 +1,15 @@
 #pragma once
-// A recorded simulation for playback: the robot's boxes, foot tips, contacts and centre of mass
-// sampled at a fixed period. Plain values, made on a worker thread, shared read-only with the
-// GUI through std::shared_ptr<const Recording>.
-#include "evaluation/gait_evaluator.h"
-#include "sim/simulator.h"
-
-#include <Eigen/Core>
-
-#include <array>
-#include <functional>
-#include <memory>
-#include <vector>
+// The studio's playback recordings are the engine's (core/render/robot_recording.h), shared
+// with gaitstudio-cli render; these names keep the widgets' spelling.
+#include "render/robot_recording.h"
 
 namespace gs::widgets {
 
-struct PlaybackFrame {
-    double t_s = 0;
-    std::vector<sim::BodyBox> boxes;                    // world frame (ODE's)
-    std::array<Eigen::Vector3d, robot::kLegs> foot_m{}; // foot tips, world frame
-    std::array<bool, robot::kLegs> support{};           // foot on (or within 4 mm of) floor
-    Eigen::Vector3d centreOfMass_m = Eigen::Vector3d::Zero();
-};
-
-struct Recording {
-    std::vector<PlaybackFrame> frames;
-    double period_s = 0.02;
-    sim::RunResult run; // the run the frames come from (speed, feasibility)
-
-    bool empty() const { return frames.empty(); }
-    double duration_s() const { return frames.empty() ? 0.0 : frames.back().t_s; }
-};
-
-using RecordingPtr = std::shared_ptr<const Recording>;
-
-/// Height below which a foot counts as supporting in the drawing.
-inline constexpr double kSupportHeight_m = 0.004;
-
-/// Walks `gait` for duration_s in the evaluator's simulator and samples a frame every
-/// framePeriod_s. `keepGoing` (optional) is polled every frame; false stops early.
-Recording recordGait(evaluation::GaitEvaluator& evaluator, const gait::Gait& gait,
-                     double duration_s, double framePeriod_s = 0.02,
-                     const std::function<bool()>& keepGoing = {});
-
-/// One frame from the simulator's current state (masses from its model).
-PlaybackFrame captureFrame(const sim::Simulator& sim);
+using render::captureFrame;
+using render::kSupportHeight_m;
+using render::PlaybackFrame;
+using render::recordGait;
+using render::Recording;
+using render::RecordingPtr;
 
 } // namespace gs::widgets

@@ -1,30 +1,14 @@
 #pragma once
-// Turns a recorded frame into the renderer's Scene: boxes coloured per leg, planar shadows,
-// contact markers, the support polygon with the projected centre of mass, foot trails and an
-// optional translucent ghost (e.g. the measured robot beside the simulated one).
+// The studio draws the engine's robot scenes (core/render/robot_scene.h), the same scenes
+// gaitstudio-cli render writes; these names keep the widgets' spelling.
 #include "recording.h"
-#include "render/scene.h"
+#include "render/robot_scene.h"
 
 namespace gs::widgets {
 
-struct SceneOptions {
-    bool shadows = true;
-    bool contacts = true;
-    bool supportPolygon = true;
-    bool centreOfMass = true;
-    bool trails = true;
-    double trail_s = 1.2; // how far back the foot trails reach
-};
-
-/// The colour of a leg (0..5) used everywhere in the studio: 3D view, gait diagram, charts.
-render::Rgba legColour(int leg);
-
-/// Convex hull (counter-clockwise) of points projected on the floor.
-std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
-
-/// The scene of frame `index` of `rec` seen through `camera`. `ghost` (optional) is drawn
-/// translucent at the same time.
-render::Scene buildScene(const Recording& rec, int index, const SceneOptions& options,
-                         const render::Camera& camera, const Recording* ghost = nullptr);
+using render::buildScene;
+using render::convexHull;
+using render::legColour;
+using render::SceneOptions;
 
 } // namespace gs::widgets

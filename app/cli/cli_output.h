@@ -38,5 +38,6 @@ void addEvolveCommand(CLI::App& app, std::function<int()>& selected);
 void addIdentCommands(CLI::App& app, std::function<int()>& selected);
 void addRenderCommand(CLI::App& app, std::function<int()>& selected);
 void addRobotCommand(CLI::App& app, std::function<int()>& selected);
+void addCheckGaitCommand(CLI::App& app, std::function<int()>& selected);
 
 } // namespace gs::cli

@@ -6,11 +6,16 @@
 #include "evo/evolution.h"
 #include "evo/sim_fitness.h"
 #include "evo/stages.h"
+#include "evolve_runs.h"
 #include "gait/gait_file.h"
 
 #include <chrono>
 #include <filesystem>
 #include <sstream>
+
+#ifdef GS_CLI_HAS_MPI
+#include "mpi/evo_backend.h"
+#endif
 
 namespace gs::cli {
 
@@ -28,6 +33,30 @@ struct EvolveArgs {
     std::string modelPath, seedFrom, out, history, checkpoint;
     int checkpointEvery = 200;
     bool json = false;
+    // several runs in one call, and MPI
+    std::string seeds, stages, summary;
+    int64_t summaryStep = 0;
+    bool summaryByIterations = false;
+    bool mpi = false;
+    double mpiTimeout_s = 60;
+};
+
+// What one run needs besides the arguments.
+struct RunContext {
+    const sim::SimModel& model;
+    const std::string& key;
+    const evo::FitnessFactory& factory;
+    std::shared_ptr<evo::BatchEvaluator> backend; // null: threads
+    bool several = false;                         // file names get -stageS-seedN
+};
+
+struct RunOutput {
+    int code = kExitOk;
+    Json json;
+    std::string human;
+    std::string stage;
+    uint64_t seed = 0;
+    evo::EvolutionResult result;
 };
 
 std::string historyCsv(const evo::EvolutionResult& r) {
@@ -40,12 +69,19 @@ std::string historyCsv(const evo::EvolutionResult& r) {
     return s.str();
 }
 
-int runEvolve(const EvolveArgs& a) {
-    installInterruptHandler();
-    const sim::SimModel model =
-        a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
-    const std::string key = evo::fitnessKey(model, a.time_s);
-    const auto factory = evo::simFitnessFactory(model, a.time_s);
+RunOutput runOne(const EvolveArgs& args, const RunContext& ctx, const std::string& stage,
+                 uint64_t seed) {
+    EvolveArgs a = args;
+    a.stage = stage;
+    a.seed = seed;
+    if (ctx.several) {
+        a.out = perRunPath(args.out, stage, seed);
+        a.history = perRunPath(args.history, stage, seed);
+        a.checkpoint = perRunPath(args.checkpoint, stage, seed);
+    }
+    const sim::SimModel& model = ctx.model;
+    const std::string& key = ctx.key;
+    const evo::FitnessFactory& factory = ctx.factory;
     const bool resuming = !a.checkpoint.empty() && std::filesystem::exists(a.checkpoint);
     std::unique_ptr<evo::Evolution> run;
     if (resuming) {
@@ -69,6 +105,7 @@ int runEvolve(const EvolveArgs& a) {
         run = std::make_unique<evo::Evolution>(config, factory, key);
     }
     run->setThreads(a.threads);
+    run->setBatchEvaluator(ctx.backend);
     const auto t0 = std::chrono::steady_clock::now();
     int64_t lastCheckpoint = 0;
     auto progress = [&](const evo::EvolutionProgress& p) {
@@ -85,7 +122,30 @@ int runEvolve(const EvolveArgs& a) {
         }
         return !interrupted();
     };
-    const evo::EvolutionResult r = run->run(progress);
+    evo::EvolutionResult r;
+#ifndef GS_CLI_HAS_MPI
+    r = run->run(progress);
+#else
+    try {
+        r = run->run(progress);
+    } catch (const mpi::FarmAborted& e) {
+        // The MPI job is being torn down (mpirun's SIGTERM after a rank died, or Ctrl-C): the
+        // state of the last complete batch is what a resumed run continues from.
+        endProgress();
+        if (!a.checkpoint.empty())
+            run->saveCheckpoint(a.checkpoint);
+        std::fprintf(stderr, "evolve: %s; %s\n", e.what(),
+                     a.checkpoint.empty()
+                         ? "no --checkpoint given: state not saved"
+                         : ("checkpoint of the last complete batch written to " + a.checkpoint +
+                            " (run the same command again to resume; start mpirun with "
+                            "--enable-recovery to survive a dead rank)")
+                               .c_str());
+        RunOutput failed;
+        failed.code = kExitFailure;
+        return failed;
+    }
+#endif
     endProgress();
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -129,8 +189,97 @@ int runEvolve(const EvolveArgs& a) {
       << " iterations, population " << r.finalPopulation.size() << "/"
       << run->config().maxPopulation << ", " << wall << " s\n"
       << gait::gaitToText(r.best);
-    emit(a.json, out, h.str());
+    RunOutput o;
+    o.json = std::move(out);
+    o.human = h.str();
+    o.stage = run->config().stage;
+    o.seed = run->config().seed;
+    o.result = r;
+    return o;
+}
+
+int runAll(const EvolveArgs& a, const RunContext& ctx) {
+    const bool several = !a.seeds.empty() || !a.stages.empty();
+    if (!several) {
+        if (!a.summary.empty())
+            throwInputError("", "--summary", "needs --seeds or --stages");
+        RunOutput o = runOne(a, ctx, a.stage, a.seed);
+        if (o.code == kExitOk)
+            emit(a.json, o.json, o.human);
+        return o.code;
+    }
+    const std::vector<uint64_t> seeds =
+        a.seeds.empty() ? std::vector<uint64_t>{a.seed} : parseSeedList(a.seeds, "--seeds");
+    std::vector<std::string> stages;
+    if (!a.stages.empty())
+        stages = parseStageList(a.stages, "--stages");
+    else if (!a.stage.empty())
+        stages = {a.stage};
+    else
+        throwInputError("", "--stages", "--stage or --stages is required with --seeds");
+    RunContext c = ctx;
+    c.several = true;
+    Json runs = Json::array();
+    std::string human;
+    std::vector<FinishedRun> finished;
+    for (const std::string& stage : stages) {
+        if (interrupted())
+            break;
+        for (uint64_t seed : seeds) {
+            RunOutput o = runOne(a, c, stage, seed);
+            if (o.code != kExitOk)
+                return o.code;
+            runs.push_back(std::move(o.json));
+            human += o.human + "\n";
+            finished.push_back({o.stage, o.seed, std::move(o.result)});
+            if (interrupted())
+                break;
+        }
+    }
+    Json out = {{"runs", runs}};
+    if (!a.summary.empty()) {
+        writeFileAtomically(a.summary, summaryCsv(finished, a.summaryStep, a.summaryByIterations));
+        out["summary"] = a.summary;
+        human += "summary over seeds written to " + a.summary + "\n";
+    }
+    emit(a.json, out, human);
     return kExitOk;
+}
+
+int runEvolve(const EvolveArgs& a) {
+    installInterruptHandler();
+    const sim::SimModel model =
+        a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
+    const std::string key = evo::fitnessKey(model, a.time_s);
+    const auto factory = evo::simFitnessFactory(model, a.time_s);
+    RunContext ctx{model, key, factory, nullptr, false};
+    if (!a.mpi)
+        return runAll(a, ctx);
+#ifdef GS_CLI_HAS_MPI
+    mpi::Session session;
+    mpi::Session::catchTermination();
+    const mpi::TaskHandler handler = mpi::evaluationHandler(key, factory, model.robot.range_deg);
+    if (!session.isRoot()) {
+        mpi::serveTasks(session, handler);
+        return kExitOk;
+    }
+    if (session.size() > 1 && !mpi::Session::launcherSurvivesRankFailure())
+        std::fprintf(stderr,
+                     "evolve: %d MPI ranks; a rank that dies aborts the whole job "
+                     "(mpirun --enable-recovery lets rank 0 re-issue its work)\n",
+                     session.size());
+    mpi::FarmOptions fo;
+    fo.timeout_s = a.mpiTimeout_s;
+    fo.abortRequested = [] { return mpi::Session::terminating() || interrupted(); };
+    mpi::TaskFarm farm(session, fo, handler);
+    ctx.backend = std::make_shared<mpi::MpiBatchEvaluator>(farm, key);
+    const int code = runAll(a, ctx);
+    ctx.backend.reset();
+    farm.stop();
+    return code;
+#else
+    throwInputError("", "--mpi", "this gaitstudio-cli was built without MPI");
+#endif
 }
 
 } // namespace
@@ -160,6 +309,23 @@ void addEvolveCommand(CLI::App& app, std::function<int()>& selected) {
     sub->add_option("--checkpoint-every", a->checkpointEvery,
                     "Evaluations between checkpoints (default 200)");
     sub->add_flag("--json", a->json, "One JSON object on stdout");
+    sub->add_option("--seeds", a->seeds,
+                    "Several runs: seeds like 1-10 or 1,3,5-7 (output: a JSON array \"runs\"; "
+                    "--out/--history/--checkpoint get -stageS-seedN)");
+    sub->add_option("--stages", a->stages, "Several runs: stages like 2-6 or 1,3,6c");
+    sub->add_option("--summary", a->summary,
+                    "With --seeds/--stages: CSV of the mean best fitness over seeds per stage "
+                    "and evaluation count (sd, min, max; the paper's Fig. 14)");
+    sub->add_option("--summary-step", a->summaryStep,
+                    "Evaluations (or iterations) between summary rows (0: a hundredth)");
+    sub->add_flag("--summary-by-iteration", a->summaryByIterations,
+                  "Summary rows per iteration instead of per evaluation count");
+    sub->add_flag("--mpi", a->mpi,
+                  "Distribute the evaluations over MPI ranks (mpirun -n N ... --mpi); rank 0 "
+                  "runs the EA, results as with threads");
+    sub->add_option("--mpi-timeout", a->mpiTimeout_s,
+                    "Seconds without an answer after which a rank counts as dead and its work "
+                    "is re-issued (default 60; at least 20x the slowest evaluation)");
     sub->callback([a, &selected] { selected = [a] { return runEvolve(*a); }; });
 }
 

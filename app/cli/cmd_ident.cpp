@@ -9,6 +9,10 @@
 #include <cstdio>
 #include <sstream>
 
+#ifdef GS_CLI_HAS_MPI
+#include "mpi/ident_backend.h"
+#endif
+
 namespace gs::cli {
 
 namespace {
@@ -120,6 +124,8 @@ int runIdentify(const IdentifyArgs& a) {
 
 struct DiagnoseArgs : CommonArgs {
     std::string candidates;
+    bool mpi = false;
+    double mpiTimeout_s = 3600;
 };
 
 int runDiagnose(const DiagnoseArgs& a) {
@@ -133,7 +139,31 @@ int runDiagnose(const DiagnoseArgs& a) {
         return !interrupted();
     };
     installInterruptHandler();
-    const ident::DiagnoseResult r = ident::diagnose(model, data, o);
+    ident::DiagnoseResult r;
+    if (!a.mpi) {
+        r = ident::diagnose(model, data, o);
+    } else {
+#ifdef GS_CLI_HAS_MPI
+        // Every rank loads the data set; rank 0 diagnoses, the others fit candidates.
+        mpi::Session session;
+        mpi::Session::catchTermination();
+        const mpi::TaskHandler handler = mpi::candidateHandler(data, a.threads);
+        if (!session.isRoot()) {
+            mpi::serveTasks(session, handler);
+            return kExitOk;
+        }
+        mpi::FarmOptions fo;
+        fo.timeout_s = a.mpiTimeout_s;
+        fo.unit = "candidate fit";
+        fo.abortRequested = [] { return mpi::Session::terminating() || interrupted(); };
+        mpi::TaskFarm farm(session, fo, handler);
+        o.candidateBackend = mpi::candidateBackend(farm);
+        r = ident::diagnose(model, data, o);
+        farm.stop();
+#else
+        throwInputError("", "--mpi", "this gaitstudio-cli was built without MPI");
+#endif
+    }
     endProgress();
     std::ostringstream h;
     h.precision(3);
@@ -209,6 +239,10 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
     addCommon(diag, *d);
     diag->add_option("--candidates", d->candidates,
                      "Effects to try (default: all not in the model)");
+    diag->add_flag("--mpi", d->mpi,
+                   "Fit the candidates on MPI ranks (mpirun -n N ... --mpi); same result");
+    diag->add_option("--mpi-timeout", d->mpiTimeout_s,
+                     "Seconds without an answer after which a rank counts as dead (default 3600)");
     diag->callback([d, &selected] { selected = [d] { return runDiagnose(*d); }; });
 
     auto s = std::make_shared<SynthesizeArgs>();

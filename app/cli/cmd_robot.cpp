@@ -1,6 +1,8 @@
 // gaitstudio-cli robot info|upload|play|stop|estop|clear-estop|record --robot URL [--json]
 //   URL: tcp://HOST:PORT or serial:/dev/PATH (Bluetooth SPP: serial:/dev/rfcomm0)
 //   robot upload GAIT.json [--slot S]          upload, verified by the robot (CRC-32)
+//   (upload and play with a gait run the safety check first: refused, exit 2, unless
+//   --override-safety; --model M is the model the check simulates)
 //   robot play [GAIT.json] [--slot S] [--cycles N] [--time S]
 //   robot record --experiments paper --out DATASET [--only ID,...] [--overwrite]
 // Qt's `emit` keyword would collide with gs::cli::emit (cli_output.h).
@@ -13,6 +15,7 @@
 #include "robot_experiments.h"
 #include "robot_recording.h"
 #include "robot_session.h"
+#include "safety_gate.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -32,6 +35,8 @@ struct RobotArgs {
     // upload / play
     std::string gaitPath;
     int slot = 0;
+    bool overrideSafety = false;
+    std::string modelPath; // the model the safety check simulates
     int cycles = 1;
     double time_s = 0;
     // record
@@ -198,6 +203,7 @@ std::string upload(RobotSession& session, const RobotArgs& a) {
 
 int runUpload(const RobotArgs& a) {
     gait::loadGait(a.gaitPath); // bad input before touching the robot
+    requireSafeGait(a.gaitPath, a.modelPath, a.overrideSafety);
     RobotSession session(sessionOptions(a, 10, false));
     session.connect();
     const std::string message = upload(session, a);
@@ -212,8 +218,10 @@ int runPlay(const RobotArgs& a) {
                         std::to_string(a.cycles));
     if (a.cycles == 0 && !(a.time_s > 0) && !a.json)
         std::fprintf(stderr, "playing until Ctrl-C\n");
-    if (!a.gaitPath.empty())
+    if (!a.gaitPath.empty()) {
         gait::loadGait(a.gaitPath);
+        requireSafeGait(a.gaitPath, a.modelPath, a.overrideSafety);
+    }
     RobotSession session(sessionOptions(a, 10, false));
     session.connect();
     link::RobotClient& c = session.client();
@@ -366,6 +374,13 @@ CLI::App* addRobotSub(CLI::App* robot, const std::string& name, const std::strin
     return sub;
 }
 
+void addSafetyOptions(CLI::App* sub, const std::shared_ptr<RobotArgs>& args) {
+    sub->add_flag("--override-safety", args->overrideSafety,
+                  "Send the gait even if it fails the safety check (check-gait)");
+    sub->add_option("--model", args->modelPath,
+                    "Model the safety check simulates (default: bundled Ragno)");
+}
+
 } // namespace
 
 void addRobotCommand(CLI::App& app, std::function<int()>& selected) {
@@ -386,6 +401,7 @@ void addRobotCommand(CLI::App& app, std::function<int()>& selected) {
         addRobotSub(robot, "upload", "Upload a gait into a slot (verified by the robot)", args);
     up->add_option("gait", args->gaitPath, "Gait file (JSON)")->required();
     up->add_option("--slot", args->slot, "Gait slot (default 0)");
+    addSafetyOptions(up, args);
     up->callback(select(runUpload));
 
     CLI::App* play = addRobotSub(
@@ -395,6 +411,7 @@ void addRobotCommand(CLI::App& app, std::function<int()>& selected) {
     play->add_option("--cycles", args->cycles,
                      "Gait cycles, 0 = until --time or Ctrl-C (default 1)");
     play->add_option("--time", args->time_s, "Stop after this many seconds");
+    addSafetyOptions(play, args);
     play->callback(select(runPlay));
 
     addRobotSub(robot, "stop", "STOP: end streaming or playing, walk back to neutral", args)

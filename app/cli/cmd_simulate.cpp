@@ -17,8 +17,26 @@ struct SimulateArgs {
     std::string gaitPath;
     std::string modelPath;
     double time_s = 1.6;
+    std::string solver;
     bool json = false;
 };
+
+/// --solver: re-simulate with a second integrator setting to see whether a result lives on a
+/// solver artefact.
+void applySolver(sim::SimModel& model, const std::string& solver) {
+    if (solver.empty() || solver == "model")
+        return;
+    if (solver == "exact") {
+        model.solver.stepper = sim::Stepper::Exact;
+    } else if (solver == "half-step") {
+        model.solver.stepper = sim::Stepper::Exact;
+        model.solver.step_s = 0.5 * model.robot.simStep_s;
+    } else if (solver == "quick") {
+        model.solver.stepper = sim::Stepper::Quick;
+    } else {
+        throwInputError("", "--solver", "must be model, exact, half-step or quick", solver);
+    }
+}
 
 int runSimulate(const SimulateArgs& a) {
     if (!(a.time_s > 0) || !std::isfinite(a.time_s))
@@ -26,8 +44,8 @@ int runSimulate(const SimulateArgs& a) {
                         std::to_string(a.time_s));
     if (a.time_s > 600)
         throwInputError("", "--time", "at most 600 s", std::to_string(a.time_s));
-    const sim::SimModel model =
-        a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
+    sim::SimModel model = a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
+    applySolver(model, a.solver);
     const gait::Gait gait = gait::loadGait(a.gaitPath, model.robot.range_deg);
     const auto t0 = std::chrono::steady_clock::now();
     evaluation::GaitEvaluator evaluator(model);
@@ -39,6 +57,7 @@ int runSimulate(const SimulateArgs& a) {
         {"gait", gait.name},
         {"model", model.name},
         {"time_s", a.time_s},
+        {"solver", a.solver.empty() ? "model" : a.solver},
         {"distance_m", r.distance_m},
         {"lateral_m", r.lateral_m},
         {"yaw_deg", r.yaw_deg},
@@ -74,6 +93,9 @@ void addSimulateCommand(CLI::App& app, std::function<int()>& selected) {
     sub->add_option("gait", args->gaitPath, "Gait file (JSON)")->required();
     sub->add_option("--time", args->time_s, "Simulated time in seconds (Ts, default 1.6)");
     sub->add_option("--model", args->modelPath, "Model file (default: bundled Ragno, no effects)");
+    sub->add_option("--solver", args->solver,
+                    "Integrator: model (default), exact, half-step (exact at half the step) or "
+                    "quick (quickstep)");
     sub->add_flag("--json", args->json, "One JSON object on stdout");
     sub->callback([args, &selected] { selected = [args] { return runSimulate(*args); }; });
 }

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
     std::function<int()> selected;
     gs::cli::addSimulateCommand(app, selected);
     gs::cli::addBenchCommand(app, selected);
+    gs::cli::addCheckGaitCommand(app, selected);
 #ifdef GS_CLI_HAS_EVOLVE
     gs::cli::addEvolveCommand(app, selected);
 #endif

@@ -5,6 +5,7 @@
 // and weights of shared/data/baseline-example and the same reference sequences (one row of 18
 // references per control step Tp = 0.1 s).
 #include "ident/dataset.h"
+#include "link/recording/recording_plan.h"
 #include "robot/robot.h"
 
 #include <string>
@@ -12,12 +13,7 @@
 
 namespace gs::cli {
 
-struct PlannedExperiment {
-    ident::Experiment entry;                  // id, title, file, setup, score, channels, weight
-    std::vector<std::string> measuredColumns; // what the recording writes besides t and refs
-    std::vector<robot::JointArray> steps_deg; // references per control step
-    double duration_s = 0;                    // rows from t = 0 to t = duration_s inclusive
-};
+using link::PlannedExperiment;
 
 /// The plan named `name` ("paper") for `robot`; `only` (ids, empty = all) selects a subset in
 /// plan order. Throws gs::InputError for an unknown name or id.

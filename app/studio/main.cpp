@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
     QApplication::setApplicationDisplayName("Gait Studio");
     QApplication::setOrganizationName("GaitStudio");
     QApplication::setApplicationVersion("0.1.0");
+    // Wayland and the desktop match the window to the installed entry by this name.
+    QGuiApplication::setDesktopFileName("org.ragno.gaitstudio");
 
     QCommandLineParser parser;
     parser.setApplicationDescription("Design, evolve, simulate and upload gaits for Ragno.");

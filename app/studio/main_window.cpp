@@ -13,6 +13,7 @@
 #include "widgets/playback_controller.h"
 #include "widgets/reality_gap_panel.h"
 #include "widgets/reality_gap_runner.h"
+#include "widgets/robot_connection_panel.h"
 #include "widgets/robot_view_panel.h"
 
 #include <QAction>
@@ -45,6 +46,8 @@ MainWindow::MainWindow(ProjectDocument* document, QSettings* settings, widgets::
     gaits_ = new widgets::GaitListPanel;
     evolution_ = new EvolutionDock(document_);
     realityGap_ = new widgets::RealityGapPanel;
+    robotConnection_ = new widgets::RobotConnectionPanel;
+    robotConnection_->installEmergencyStopKey(this);
     messages_ = new QPlainTextEdit;
     messages_->setReadOnly(true);
     messages_->setObjectName("messages");
@@ -61,11 +64,15 @@ MainWindow::MainWindow(ProjectDocument* document, QSettings* settings, widgets::
         addPanel(realityGap_, tr("Reality gap"), "dockRealityGap", Qt::LeftDockWidgetArea);
     QDockWidget* logDock =
         addPanel(messages_, tr("Messages"), "dockMessages", Qt::LeftDockWidgetArea);
+    QDockWidget* robotDock =
+        addPanel(robotConnection_, tr("Robot"), "dockRobot", Qt::LeftDockWidgetArea);
     splitDockWidget(list, view, Qt::Horizontal);
     splitDockWidget(view, editor, Qt::Vertical);
     splitDockWidget(view, chart, Qt::Horizontal);
     tabifyDockWidget(editor, gap);
     tabifyDockWidget(editor, logDock);
+    tabifyDockWidget(chart, robotDock);
+    chart->raise();
     editor->raise();
     resizeDocks({list, view, chart}, {220, 820, 560}, Qt::Horizontal);
     resizeDocks({view, editor}, {470, 420}, Qt::Vertical);
@@ -109,6 +116,7 @@ MainWindow::MainWindow(ProjectDocument* document, QSettings* settings, widgets::
             });
     connect(gait_->simulator(), &widgets::LiveSimulator::failed, this, &MainWindow::log);
     connectRealityGap();
+    connectRobotConnection();
     defaultState_ = saveState();
     projectReplaced();
 }
@@ -250,6 +258,31 @@ void MainWindow::connectRealityGap() {
         gait_->setModel(document_->project().model);
         realityGap_->setModel(document_->project().model);
     });
+}
+
+void MainWindow::connectRobotConnection() {
+    robotConnection_->setGaitProvider([this] { return gait_->gait(); });
+    const auto followModel = [this] { robotConnection_->setModel(document_->project().model); };
+    connect(document_, &ProjectDocument::modelChanged, robotConnection_, followModel);
+    connect(document_, &ProjectDocument::projectReplaced, robotConnection_, followModel);
+    followModel();
+    connect(robotConnection_, &widgets::RobotConnectionPanel::message, this, &MainWindow::log);
+    connect(robotConnection_, &widgets::RobotConnectionPanel::connectionChanged, this,
+            [this](bool connected, const QString& text) {
+                robotLabel_->setText(tr("\u25cf Robot: %1").arg(text));
+                const bool estopped = text.contains(tr("e-stopped"));
+                robotLabel_->setStyleSheet(estopped    ? "color: #c62828; font-weight: bold;"
+                                           : connected ? "color: #2e7d32;"
+                                                       : "color: #888;");
+            });
+    connect(robotConnection_, &widgets::RobotConnectionPanel::openDatasetRequested, this,
+            [this](const QString& folder) {
+                QString error;
+                if (!realityGap_->openDataset(folder, &error))
+                    QMessageBox::warning(this, tr("Cannot open data set"), error);
+                else
+                    raiseDock("dockRealityGap");
+            });
 }
 
 void MainWindow::updateTitle() {

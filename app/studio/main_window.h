@@ -13,6 +13,7 @@ class FitnessChart;
 class GaitEditorPanel;
 class GaitListPanel;
 class RealityGapPanel;
+class RobotConnectionPanel;
 class RobotViewPanel;
 enum class ViewBackend;
 } // namespace gs::widgets
@@ -33,6 +34,7 @@ public:
     widgets::GaitEditorPanel* gaitPanel() const { return gait_; }
     EvolutionDock* evolutionDock() const { return evolution_; }
     widgets::RealityGapPanel* realityGapPanel() const { return realityGap_; }
+    widgets::RobotConnectionPanel* robotConnectionPanel() const { return robotConnection_; }
     ProjectActions* projectActions() const { return actions_; }
     void restoreLayout();
     void resetLayout();
@@ -53,6 +55,7 @@ private:
     void updateTitle();
     void log(const QString& message);
     void connectRealityGap();
+    void connectRobotConnection();
 
     ProjectDocument* document_;
     QSettings* settings_;
@@ -62,6 +65,7 @@ private:
     widgets::GaitListPanel* gaits_;
     EvolutionDock* evolution_;
     widgets::RealityGapPanel* realityGap_;
+    widgets::RobotConnectionPanel* robotConnection_;
     QPlainTextEdit* messages_;
     QMenu* viewMenu_ = nullptr;
     QLabel* modelLabel_;

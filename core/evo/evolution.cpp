@@ -76,7 +76,7 @@ gait::Gait Evolution::phenotypeOf(const Individual& individual, const std::strin
     return gait::toGait(individual.genotype, name);
 }
 
-void Evolution::evaluate(std::vector<Individual>& individuals, WorkerPool& pool) {
+void Evolution::evaluate(std::vector<Individual>& individuals, BatchEvaluator& pool) {
     // Cache first; equal phenotypes within the list are simulated once.
     std::vector<gait::Gait> missing;
     std::vector<std::string> missingKeys;
@@ -128,7 +128,7 @@ void Evolution::recordHistory() {
     state_.history.push_back(h);
 }
 
-void Evolution::initialise(WorkerPool& pool) {
+void Evolution::initialise(BatchEvaluator& pool) {
     Rng rng;
     rng.setState(state_.rng);
     const int mp = config_.maxPopulation;
@@ -171,7 +171,7 @@ void Evolution::initialise(WorkerPool& pool) {
     recordHistory();
 }
 
-void Evolution::runBatch(WorkerPool& pool) {
+void Evolution::runBatch(BatchEvaluator& pool) {
     Rng rng;
     rng.setState(state_.rng);
     EventCounts events = state_.events;
@@ -300,7 +300,10 @@ EvolutionProgress Evolution::progress() const {
 }
 
 EvolutionResult Evolution::run(const ProgressCallback& callback) {
-    WorkerPool pool(resolveThreads(config_.threads), factory_);
+    std::unique_ptr<WorkerPool> threads;
+    if (!backend_)
+        threads = std::make_unique<WorkerPool>(resolveThreads(config_.threads), factory_);
+    BatchEvaluator& pool = backend_ ? *backend_ : *threads;
     if (!state_.initialised)
         initialise(pool);
     StopReason stop = StopReason::NotStarted;

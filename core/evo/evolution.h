@@ -19,12 +19,14 @@
 // evaluated in parallel (cache first), and the batch is committed in order. A batch ends early
 // when fewer than two such individuals remain. Stop conditions and the progress callback are
 // checked between batches only; a batch is never shortened by a limit.
+#include "evo/batch_evaluator.h"
 #include "evo/cache.h"
 #include "evo/config.h"
 #include "evo/fitness.h"
 #include "evo/result.h"
 #include "evo/state.h"
 
+#include <memory>
 #include <string>
 
 namespace gs::evo {
@@ -53,6 +55,11 @@ public:
     void setLimits(int64_t maxIterations, int64_t maxEvaluations, int64_t patience);
     /// Results do not depend on the thread count, so it may change between runs.
     void setThreads(int threads);
+    /// Evaluates the batches with `backend` instead of a WorkerPool of config().threads (null:
+    /// back to the pool). Results do not depend on it. Not saved in checkpoints.
+    void setBatchEvaluator(std::shared_ptr<BatchEvaluator> backend) {
+        backend_ = std::move(backend);
+    }
 
     const EvolutionConfig& config() const { return config_; }
     const std::string& modelKey() const { return cache_.modelKey(); }
@@ -65,9 +72,9 @@ private:
     Evolution(EvolutionConfig config, FitnessFactory factory, EvaluationCache cache,
               EvolutionState state);
 
-    void initialise(WorkerPool& pool);
-    void runBatch(WorkerPool& pool);
-    void evaluate(std::vector<Individual>& individuals, WorkerPool& pool);
+    void initialise(BatchEvaluator& pool);
+    void runBatch(BatchEvaluator& pool);
+    void evaluate(std::vector<Individual>& individuals, BatchEvaluator& pool);
     void recordHistory();
     StopReason limitReached() const;
     EvolutionProgress progress() const;
@@ -77,6 +84,7 @@ private:
     FitnessFactory factory_;
     EvaluationCache cache_;
     EvolutionState state_;
+    std::shared_ptr<BatchEvaluator> backend_;
 };
 
 } // namespace gs::evo

@@ -1,6 +1,7 @@
 #pragma once
 // A fixed pool of worker threads, each with its own FitnessFunction. evaluate() hands out a list
 // of gaits and returns their results in the same order, whatever the number of threads.
+#include "evo/batch_evaluator.h"
 #include "evo/fitness.h"
 
 #include <condition_variable>
@@ -14,12 +15,12 @@
 
 namespace gs::evo {
 
-class WorkerPool {
+class WorkerPool : public BatchEvaluator {
 public:
     /// `threads` >= 1; the factory is called `threads` times on the calling thread. With one
     /// thread the work runs on the calling thread.
     WorkerPool(int threads, const FitnessFactory& factory);
-    ~WorkerPool();
+    ~WorkerPool() override;
     WorkerPool(const WorkerPool&) = delete;
     WorkerPool& operator=(const WorkerPool&) = delete;
 
@@ -28,8 +29,9 @@ public:
     /// results[i] = evaluate(gaits[i]). An exception thrown by a FitnessFunction becomes an
     /// unfit result (fitness −inf, infeasible, reason "evaluation failed: ...") and is listed in
     /// `failures` (index, message).
-    std::vector<FitnessResult> evaluate(const std::vector<gait::Gait>& gaits,
-                                        std::vector<std::pair<size_t, std::string>>* failures);
+    std::vector<FitnessResult>
+    evaluate(const std::vector<gait::Gait>& gaits,
+             std::vector<std::pair<size_t, std::string>>* failures) override;
 
 private:
     void workerLoop(size_t worker);

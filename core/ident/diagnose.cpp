@@ -5,8 +5,12 @@
 #include "sim/parameters.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <numeric>
 #include <sstream>
 
 namespace gs::ident {
@@ -71,7 +75,8 @@ struct Fit {
 };
 
 /// Fits `names` on `list` from `start`: an optional coarse grid over the first parameter,
-/// then Levenberg-Marquardt (Ceres).
+/// then Levenberg-Marquardt (Ceres) with Broyden's Jacobian updates: a diagnosis screens nine
+/// candidates and needs each one's fit quickly, not its covariance.
 Fit fitParameters(const sim::SimModel& start, const Dataset& data,
                   const std::vector<std::string>& names, const ExperimentList& list, int threads,
                   int iterations, const std::vector<double>& grid) {
@@ -88,7 +93,7 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
         }
     }
     if (iterations > 0) {
-        const RefineResult r = refineLM(f, u, iterations, {}, false);
+        const RefineResult r = refineLM(f, u, iterations, {}, false, JacobianUpdate::Broyden);
         const double e = f.error(r.best);
         if (e < best) {
             best = e;
@@ -172,32 +177,211 @@ std::string describeFit(const CandidateResult& c) {
     return s.str();
 }
 
+// The experiment lists of a data set the diagnosis works with.
+struct Lists {
+    ExperimentList fit, held, stand, floor, foldA, foldB;
+};
+
+Lists listsOf(const Dataset& data) {
+    Lists l;
+    l.fit = fitExperiments(data);
+    l.held = heldOutExperiments(data);
+    l.stand = select(l.fit, [](const Experiment& e) { return e.setup == Setup::Stand; });
+    l.floor = select(l.fit, [](const Experiment& e) { return e.setup == Setup::Floor; });
+    l.foldA = select(l.stand, [](const Experiment& e) {
+        int leg = legOf(e);
+        return leg >= 0 && leg < 3;
+    });
+    l.foldB = select(l.stand, [](const Experiment& e) { return legOf(e) >= 3; });
+    return l;
+}
+
+// cross-validation of a servo fit between the two sides' stand experiments
+double crossValidate(const sim::SimModel& m, const std::vector<std::string>& names,
+                     const Dataset& data, const Lists& l, int threads, int refineIterations) {
+    if (l.foldA.empty() || l.foldB.empty())
+        return 0.0;
+    const Fit a = fitParameters(m, data, names, l.foldA, threads, refineIterations, {});
+    const Fit b = fitParameters(m, data, names, l.foldB, threads, refineIterations, {});
+    return sumError(a.model, data, l.foldB, threads, true) +
+           sumError(b.model, data, l.foldA, threads, true);
+}
+
+/// A candidate must remove at least this share of the error on its fit experiments.
+constexpr double kMinFitGain = 0.1;
+
+const ExperimentList& listFor(const Lists& l, Visibility v) {
+    return v == Visibility::Stand ? l.stand : v == Visibility::Floor ? l.floor : l.fit;
+}
+
+/// Floor fits cost the most: they start first so that the workers finish together.
+int costRank(const std::string& effect) {
+    switch (visibilityOf(effect)) {
+    case Visibility::Both:
+        return 0;
+    case Visibility::Floor:
+        return 1;
+    case Visibility::Stand:
+        break;
+    }
+    return 2;
+}
+
+std::string verdictExplanation(const DiagnoseResult& out, const ComparisonResult& baseCompare) {
+    std::ostringstream ex;
+    ex.precision(3);
+    if (out.verdict == "none") {
+        ex << "No candidate effect improves the held-out error significantly";
+        if (!out.ranking.empty())
+            ex << " (best: " << out.ranking[0].effect << ", score " << out.ranking[0].score << ")";
+        int adequate = 0;
+        for (const auto& t : baseCompare.residualTests)
+            adequate += t.adequate();
+        ex << "; " << adequate << " of " << baseCompare.residualTests.size()
+           << " residual channels pass the whiteness and cross-correlation tests.";
+        return ex.str();
+    }
+    const CandidateResult& best = out.ranking[0];
+    int reversing = 0, saturated = 0;
+    for (const auto& w : out.evidence) {
+        reversing += !w.reversing.empty();
+        saturated += !w.saturated.empty();
+    }
+    const double shareHeld =
+        best.heldoutBefore > 0 ? 1 - best.heldoutAfter / best.heldoutBefore : 0;
+    const double shareFit = best.errorBefore > 0 ? 1 - best.errorAfter / best.errorBefore : 0;
+    if (best.effect == "backlash" && reversing > 0)
+        ex << reversing << " of the " << out.evidence.size()
+           << " worst windows fall where a joint reverses its velocity; ";
+    else if (saturated > 0 && (best.effect == "weak_servo" || best.effect == "joint_friction"))
+        ex << saturated << " of the worst windows have a joint at its torque limit; ";
+    else if (!out.evidence.empty())
+        ex << "the error concentrates in " << out.evidence[0].activity << "; ";
+    ex << sim::findEffect(best.effect)->meaning << " (" << describeFit(best) << ") removes "
+       << percent(shareFit) << " of the fit error and " << percent(shareHeld)
+       << " of the held-out error";
+    if (!best.note.empty())
+        ex << "; " << best.note;
+    ex << ".";
+    return ex.str();
+}
+
 } // namespace
+
+CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int threads) {
+    const auto started = std::chrono::steady_clock::now();
+    const Lists lists = listsOf(data);
+    const std::string& effect = task.effect;
+    const sim::EffectInfo* info = sim::findEffect(effect);
+    if (!info)
+        throwInputError("", "candidates", "unknown effect", effect);
+    CandidateResult r;
+    r.effect = effect;
+    auto finish = [&]() -> CandidateResult& {
+        r.wall_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        return r;
+    };
+    sim::SimModel start = task.base;
+    sim::setEffectEnabled(start, effect, true);
+    for (const auto& p : info->parameters)
+        sim::setParameter(start, p, sim::parameterInfo(p).defaultValue);
+    if (effect == "weak_servo" || effect == "sensor_offset") {
+        (effect == "weak_servo" ? start.effects.weakServo.joint
+                                : start.effects.sensorOffset.joint) = task.joint;
+        r.joint = sim::jointName(task.joint);
+    }
+    const Visibility vis = visibilityOf(effect);
+    const ExperimentList& on = listFor(lists, vis);
+    if (on.empty()) {
+        r.note = "no experiment in this data set can see it";
+        return finish();
+    }
+    r.fitExperiments = ids(on);
+    std::vector<std::string> names = info->parameters;
+    if (vis == Visibility::Stand)
+        names.insert(names.end(), task.servo.begin(), task.servo.end());
+    // floor experiments cost ~10x the stand ones: fewer refinement steps there
+    const int iterations =
+        vis == Visibility::Stand ? task.refineIterations : std::min(task.refineIterations, 3);
+    const Fit fitted = fitParameters(start, data, names, on, threads, iterations, gridFor(effect));
+    r.model = fitted.model;
+    r.parameters = names;
+    for (const auto& p : names)
+        r.values[p] = sim::getParameter(r.model, p);
+    double baseError = task.baseErrorOn;
+    std::vector<double> baseResiduals = task.baseResidualsOn;
+    if (baseResiduals.empty()) {
+        const Objective base(task.base, data, {}, on, threads);
+        baseError = base.error({});
+        baseResiduals = base.residuals({});
+    }
+    r.errorBefore = baseError;
+    r.errorAfter = fitted.error;
+    r.heldoutBefore = task.baseHeldout;
+    const double rFit = r.errorBefore > 0 ? 1.0 - r.errorAfter / r.errorBefore : 0.0;
+    if (rFit < kMinFitGain) {
+        // It cannot be significant: spare the held-out replays and the cross-validation.
+        r.heldoutAfter = r.heldoutBefore;
+        r.score = rFit;
+        r.note = "cuts the fit error by " + percent(rFit) + " only: not tried on held-out data";
+        return finish();
+    }
+    r.heldoutAfter = sumError(r.model, data, lists.held, threads, false);
+    // BIC on the least-squares residuals of the fit experiments
+    const std::vector<double> r1 = Objective(r.model, data, {}, on, threads).residuals({});
+    const double n = static_cast<double>(baseResiduals.size());
+    const double k = static_cast<double>(info->parameters.size());
+    r.deltaBic =
+        n * std::log(std::max(sumSquares(r1), 1e-30) / std::max(sumSquares(baseResiduals), 1e-30)) +
+        k * std::log(n);
+    // held-out improvement: verification gaits, and the stand cross-validation
+    const double rHeld = r.heldoutBefore > 0 ? 1.0 - r.heldoutAfter / r.heldoutBefore : 0.0;
+    double rCv = 0;
+    if (vis == Visibility::Stand && task.baseCv > 0) {
+        const double cv = crossValidate(start, names, data, lists, threads, task.refineIterations);
+        rCv = 1.0 - cv / task.baseCv;
+        std::ostringstream s;
+        s.precision(3);
+        s << "stand cross-validation error " << task.baseCv << " -> " << cv;
+        r.note = s.str();
+    }
+    r.score = vis == Visibility::Stand && !lists.held.empty() ? 0.5 * (rHeld + rCv)
+              : vis == Visibility::Stand                      ? rCv
+              : lists.held.empty()                            ? rFit
+                                                              : rHeld;
+    r.significant = r.score >= 0.2 && rFit >= kMinFitGain && r.deltaBic < -10;
+    return finish();
+}
 
 DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
                         const DiagnoseOptions& opt) {
     const auto t0 = std::chrono::steady_clock::now();
     const int threads = opt.threads > 0 ? opt.threads : defaultThreadCount();
     DiagnoseResult out;
+    std::mutex reportMutex;
+    std::atomic<bool> cancelled{false};
     auto report = [&](const std::string& stage, double fraction) {
-        if (opt.progress && !opt.progress(stage, fraction))
-            out.cancelled = true;
-        return !out.cancelled;
+        std::lock_guard<std::mutex> lock(reportMutex);
+        if (opt.progress && !cancelled && !opt.progress(stage, fraction))
+            cancelled = true;
+        return !cancelled.load();
+    };
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
 
-    const ExperimentList fit = fitExperiments(data);
-    const ExperimentList held = heldOutExperiments(data);
-    const ExperimentList stand =
-        select(fit, [](const Experiment& e) { return e.setup == Setup::Stand; });
-    const ExperimentList floor =
-        select(fit, [](const Experiment& e) { return e.setup == Setup::Floor; });
-    const ExperimentList foldA = select(stand, [](const Experiment& e) {
-        int l = legOf(e);
-        return l >= 0 && l < 3;
-    });
-    const ExperimentList foldB = select(stand, [](const Experiment& e) { return legOf(e) >= 3; });
-    if (fit.empty())
+    const Lists lists = listsOf(data);
+    if (lists.fit.empty())
         throwInputError(data.folder, "experiments", "no experiment with weight > 0 to fit");
+    std::vector<std::string> candidates = opt.candidates;
+    if (candidates.empty())
+        for (const auto& e : sim::allEffects())
+            if (!sim::effectEnabled(current, e.name))
+                candidates.push_back(e.name);
+    for (const std::string& effect : candidates)
+        if (!sim::findEffect(effect))
+            throwInputError("", "candidates", "unknown effect", effect);
 
     // 1. Re-identify the current model: servo (and enabled effects) on the stand, trunk mass
     //    on the floor.
@@ -207,23 +391,24 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
         for (const auto& p : sim::findEffect(e)->parameters)
             servo.push_back(p);
     sim::SimModel base = current;
-    if (!stand.empty())
-        base = fitParameters(base, data, servo, stand, threads, opt.refineIterations, {}).model;
-    if (!floor.empty() && !out.cancelled)
-        base = fitParameters(base, data, {"trunk_mass"}, floor, threads, 2, {}).model;
+    if (!lists.stand.empty())
+        base =
+            fitParameters(base, data, servo, lists.stand, threads, opt.refineIterations, {}).model;
+    if (!lists.floor.empty() && !cancelled)
+        base = fitParameters(base, data, {"trunk_mass"}, lists.floor, threads, 2, {}).model;
     out.baseModel = base;
-    out.baseError = sumError(base, data, fit, threads, true);
-    out.baseHeldout = sumError(base, data, held, threads, false);
-    // cross-validation of the base servo fit between the two sides' stand experiments
-    auto crossValidate = [&](const sim::SimModel& m, const std::vector<std::string>& names) {
-        if (foldA.empty() || foldB.empty())
-            return 0.0;
-        const Fit a = fitParameters(m, data, names, foldA, threads, opt.refineIterations, {});
-        const Fit b = fitParameters(m, data, names, foldB, threads, opt.refineIterations, {});
-        return sumError(a.model, data, foldB, threads, true) +
-               sumError(b.model, data, foldA, threads, true);
-    };
-    const double baseCv = crossValidate(base, servo);
+    // The base model's error and residuals on each candidate's fit experiments (stand, floor,
+    // both), computed once rather than once per candidate.
+    std::map<Visibility, std::pair<double, std::vector<double>>> baseOn;
+    for (Visibility v : {Visibility::Stand, Visibility::Floor, Visibility::Both}) {
+        if (listFor(lists, v).empty())
+            continue;
+        const Objective f(base, data, {}, listFor(lists, v), threads);
+        baseOn[v] = {f.error({}), f.residuals({})};
+    }
+    out.baseError = baseOn[Visibility::Both].first;
+    out.baseHeldout = sumError(base, data, lists.held, threads, false);
+    const double baseCv = crossValidate(base, servo, data, lists, threads, opt.refineIterations);
 
     report("comparing the base model with the data", 0.1);
     CompareOptions co;
@@ -232,83 +417,54 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     out.evidence = baseCompare.worstWindows;
 
     // 2. Each candidate: add it, fit it on the experiments that can see it.
-    std::vector<std::string> candidates = opt.candidates;
-    if (candidates.empty())
-        for (const auto& e : sim::allEffects())
-            if (!sim::effectEnabled(current, e.name))
-                candidates.push_back(e.name);
-    for (size_t c = 0; c < candidates.size() && !out.cancelled; ++c) {
-        const std::string& effect = candidates[c];
-        const sim::EffectInfo* info = sim::findEffect(effect);
-        if (!info)
-            throwInputError("", "candidates", "unknown effect", effect);
-        if (!report("fitting candidate " + effect,
-                    0.15 + 0.8 * static_cast<double>(c) / candidates.size()))
-            break;
-        CandidateResult r;
-        r.effect = effect;
-        sim::SimModel start = base;
-        sim::setEffectEnabled(start, effect, true);
-        for (const auto& p : info->parameters)
-            sim::setParameter(start, p, sim::parameterInfo(p).defaultValue);
-        if (effect == "weak_servo" || effect == "sensor_offset") {
-            const int joint = pickJoint(effect, baseCompare, data);
-            (effect == "weak_servo" ? start.effects.weakServo.joint
-                                    : start.effects.sensorOffset.joint) = joint;
-            r.joint = sim::jointName(joint);
-        }
-        const Visibility vis = visibilityOf(effect);
-        ExperimentList on = vis == Visibility::Stand   ? stand
-                            : vis == Visibility::Floor ? floor
-                                                       : fit;
-        if (on.empty()) {
-            r.note = "no experiment in this data set can see it";
-            out.ranking.push_back(r);
-            continue;
-        }
-        r.fitExperiments = ids(on);
-        std::vector<std::string> names = info->parameters;
-        if (vis == Visibility::Stand)
-            names.insert(names.end(), servo.begin(), servo.end());
-        // floor experiments cost ~10x the stand ones: fewer refinement steps there
-        const int iterations =
-            vis == Visibility::Stand ? opt.refineIterations : std::min(opt.refineIterations, 3);
-        const Fit fitted =
-            fitParameters(start, data, names, on, threads, iterations, gridFor(effect));
-        r.model = fitted.model;
-        r.parameters = names;
-        for (const auto& p : names)
-            r.values[p] = sim::getParameter(r.model, p);
-        r.errorBefore = sumError(base, data, on, threads, true);
-        r.errorAfter = fitted.error;
-        r.heldoutBefore = out.baseHeldout;
-        r.heldoutAfter = sumError(r.model, data, held, threads, false);
-        // BIC on the least-squares residuals of the fit experiments
-        const Objective before(base, data, {}, on, threads), after(r.model, data, {}, on, threads);
-        const std::vector<double> r0 = before.residuals({}), r1 = after.residuals({});
-        const double n = static_cast<double>(r0.size());
-        const double k = static_cast<double>(info->parameters.size());
-        r.deltaBic =
-            n * std::log(std::max(sumSquares(r1), 1e-30) / std::max(sumSquares(r0), 1e-30)) +
-            k * std::log(n);
-        // held-out improvement: verification gaits, and the stand cross-validation
-        const double rHeld = r.heldoutBefore > 0 ? 1.0 - r.heldoutAfter / r.heldoutBefore : 0.0;
-        double rCv = 0;
-        if (vis == Visibility::Stand && baseCv > 0) {
-            const double cv = crossValidate(start, names);
-            rCv = 1.0 - cv / baseCv;
-            std::ostringstream s;
-            s.precision(3);
-            s << "stand cross-validation error " << baseCv << " -> " << cv;
-            r.note = s.str();
-        }
-        const double rFit = r.errorBefore > 0 ? 1.0 - r.errorAfter / r.errorBefore : 0.0;
-        r.score = vis == Visibility::Stand && !held.empty() ? 0.5 * (rHeld + rCv)
-                  : vis == Visibility::Stand                ? rCv
-                  : held.empty()                            ? rFit
-                                                            : rHeld;
-        r.significant = r.score >= 0.2 && rFit >= 0.1 && r.deltaBic < -10;
-        out.ranking.push_back(r);
+    std::vector<CandidateTask> tasks;
+    for (const std::string& effect : candidates) {
+        CandidateTask t;
+        t.effect = effect;
+        t.base = base;
+        if (effect == "weak_servo" || effect == "sensor_offset")
+            t.joint = pickJoint(effect, baseCompare, data);
+        t.servo = servo;
+        t.baseHeldout = out.baseHeldout;
+        t.baseCv = baseCv;
+        t.refineIterations = opt.refineIterations;
+        const auto& [error, residuals] = baseOn[visibilityOf(effect)];
+        t.baseErrorOn = error;
+        t.baseResidualsOn = residuals;
+        tasks.push_back(std::move(t));
+    }
+    if (opt.candidateBackend && !cancelled) {
+        if (report("fitting " + std::to_string(tasks.size()) + " candidates", 0.15))
+            out.ranking = opt.candidateBackend(tasks);
+    } else if (!cancelled) {
+        // In parallel, each fit on one thread when there are enough of them; results by index,
+        // so the outcome does not depend on the number of threads.
+        std::vector<size_t> order(tasks.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+            return costRank(tasks[a].effect) < costRank(tasks[b].effect);
+        });
+        const int outer = std::max(1, std::min<int>(threads, static_cast<int>(tasks.size())));
+        const int inner = std::max(1, threads / outer);
+        std::vector<CandidateResult> results(tasks.size());
+        std::atomic<int> done{0};
+        parallelFor(order.size(), outer, [&](size_t k, int) {
+            if (cancelled)
+                return;
+            results[order[k]] = fitCandidate(tasks[order[k]], data, inner);
+            report("fitted candidate " + tasks[order[k]].effect + " (" +
+                       std::to_string(static_cast<int>(elapsed())) + " s)",
+                   0.15 + 0.8 * (++done) / static_cast<double>(tasks.size()));
+        });
+        out.ranking = std::move(results);
+    }
+    if (cancelled) {
+        out.cancelled = true;
+        out.verdict = "none";
+        out.explanation = "cancelled before every candidate was fitted";
+        out.ranking.clear();
+        out.wall_s = elapsed();
+        return out;
     }
     std::stable_sort(out.ranking.begin(), out.ranking.end(),
                      [](const CandidateResult& a, const CandidateResult& b) {
@@ -318,57 +474,25 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
                      });
 
     // The winner of a stand fit is re-identified once more on the floor (trunk mass), as the
-    // base model was, before its held-out error is taken.
-    if (!out.ranking.empty() && out.ranking[0].significant && !floor.empty() && !out.cancelled &&
+    // base model was, before its held-out error is taken. The base's trunk mass may have
+    // absorbed part of the missing effect, so the search starts afresh over a grid.
+    if (!out.ranking.empty() && out.ranking[0].significant && !lists.floor.empty() &&
         visibilityOf(out.ranking[0].effect) == Visibility::Stand) {
         report("re-identifying " + out.ranking[0].effect + " on the floor", 0.95);
         CandidateResult& best = out.ranking[0];
-        best.model = fitParameters(best.model, data, {"trunk_mass"}, floor, threads, 2, {}).model;
+        best.model = fitParameters(best.model, data, {"trunk_mass"}, lists.floor, threads, 2,
+                                   {0.8, 1.0, 1.2, 1.4})
+                         .model;
         best.values["trunk_mass"] = sim::getParameter(best.model, "trunk_mass");
-        best.heldoutAfter = sumError(best.model, data, held, threads, false);
+        best.heldoutAfter = sumError(best.model, data, lists.held, threads, false);
     }
 
     // 3. Verdict and explanation.
-    std::ostringstream ex;
-    ex.precision(3);
-    if (!out.ranking.empty() && out.ranking[0].significant) {
-        const CandidateResult& best = out.ranking[0];
-        out.verdict = best.effect;
-        int reversing = 0, saturated = 0;
-        for (const auto& w : out.evidence) {
-            reversing += !w.reversing.empty();
-            saturated += !w.saturated.empty();
-        }
-        const double shareHeld =
-            best.heldoutBefore > 0 ? 1 - best.heldoutAfter / best.heldoutBefore : 0;
-        const double shareFit = best.errorBefore > 0 ? 1 - best.errorAfter / best.errorBefore : 0;
-        if (best.effect == "backlash" && reversing > 0)
-            ex << reversing << " of the " << out.evidence.size()
-               << " worst windows fall where a joint reverses its velocity; ";
-        else if (saturated > 0 && (best.effect == "weak_servo" || best.effect == "joint_friction"))
-            ex << saturated << " of the worst windows have a joint at its torque limit; ";
-        else if (!out.evidence.empty())
-            ex << "the error concentrates in " << out.evidence[0].activity << "; ";
-        ex << sim::findEffect(best.effect)->meaning << " (" << describeFit(best) << ") removes "
-           << percent(shareFit) << " of the fit error and " << percent(shareHeld)
-           << " of the held-out error";
-        if (!best.note.empty())
-            ex << "; " << best.note;
-        ex << ".";
-    } else {
-        out.verdict = "none";
-        ex << "No candidate effect improves the held-out error significantly";
-        if (!out.ranking.empty())
-            ex << " (best: " << out.ranking[0].effect << ", score " << out.ranking[0].score << ")";
-        int adequate = 0;
-        for (const auto& t : baseCompare.residualTests)
-            adequate += t.adequate();
-        ex << "; " << adequate << " of " << baseCompare.residualTests.size()
-           << " residual channels pass the whiteness and cross-correlation tests.";
-    }
-    out.explanation = ex.str();
+    out.verdict =
+        !out.ranking.empty() && out.ranking[0].significant ? out.ranking[0].effect : "none";
+    out.explanation = verdictExplanation(out, baseCompare);
     report("done", 1.0);
-    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.wall_s = elapsed();
     return out;
 }
 
@@ -389,7 +513,8 @@ Json diagnoseToJson(const DiagnoseResult& r) {
                            {"delta_bic", c.deltaBic},
                            {"score", c.score},
                            {"significant", c.significant},
-                           {"note", c.note}});
+                           {"note", c.note},
+                           {"wall_s", c.wall_s}});
     }
     Json evidence = Json::array();
     for (const auto& w : r.evidence)

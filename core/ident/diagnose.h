@@ -13,12 +13,33 @@
 
 namespace gs::ident {
 
+struct CandidateResult;
+
+/// Everything fitting one candidate needs besides the data set: what diagnose() hands to a
+/// candidate backend (e.g. MPI ranks, core/mpi), which runs fitCandidate() wherever it likes.
+struct CandidateTask {
+    std::string effect;
+    sim::SimModel base;             // the re-identified base model
+    int joint = -1;                 // weak_servo, sensor_offset: the joint picked from residuals
+    std::vector<std::string> servo; // the servo parameters refitted with a stand effect
+    double baseHeldout = 0;         // the base model's held-out error
+    double baseCv = 0;              // the base servo fit's stand cross-validation error
+    int refineIterations = 6;
+    /// The base model's weighted error and least-squares residuals on the experiments this
+    /// candidate is fitted on; fitCandidate() computes them when the residuals are empty.
+    double baseErrorOn = 0;
+    std::vector<double> baseResidualsOn;
+};
+
 struct DiagnoseOptions {
     int threads = 0;
     int refineIterations = 6;
     std::vector<std::string> candidates; // empty: every effect not already in the model
     /// Progress: a stage text and the fraction of the diagnosis done; false cancels.
     std::function<bool(const std::string& stage, double fraction)> progress;
+    /// Fits the candidates elsewhere: one result per task, in order, each equal to
+    /// fitCandidate(task, data, threads). Empty: fitted here, one after another.
+    std::function<std::vector<CandidateResult>(const std::vector<CandidateTask>&)> candidateBackend;
 };
 
 struct CandidateResult {
@@ -33,6 +54,7 @@ struct CandidateResult {
     double score = 0;                           // ranking score (higher: more likely)
     bool significant = false;
     std::string note;
+    double wall_s = 0;   // time its fit took
     sim::SimModel model; // the base model with this effect, fitted
 };
 
@@ -50,6 +72,9 @@ struct DiagnoseResult {
 
 DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
                         const DiagnoseOptions& options = {});
+
+/// One candidate of a diagnosis (what diagnose() runs for each; `threads` does not change it).
+CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int threads);
 
 Json diagnoseToJson(const DiagnoseResult& result);
 

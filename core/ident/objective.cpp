@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace gs::ident {
 
@@ -42,9 +43,43 @@ sim::SimModel Objective::modelAt(const std::vector<double>& u) const {
     return m;
 }
 
-std::vector<ExperimentScore> Objective::scores(const std::vector<double>& u) const {
+std::shared_ptr<const Objective::Replays> Objective::replays(const std::vector<double>& u) const {
+    {
+        std::lock_guard<std::mutex> lock(memoMutex_);
+        for (const auto& [at, replays] : memo_)
+            if (at == u)
+                return replays;
+    }
     ++evaluations_;
-    return scoreModel(modelAt(u), data_, experiments_, threads_);
+    const sim::SimModel model = modelAt(u);
+    auto out = std::make_shared<Replays>(experiments_.size());
+    // Floor experiments cost far more than stand ones: they go first so that they spread
+    // over the workers.
+    std::vector<size_t> order(experiments_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        return experiments_[a]->setup == Setup::Floor && experiments_[b]->setup != Setup::Floor;
+    });
+    std::vector<std::unique_ptr<ReplaySession>> sessions(static_cast<size_t>(threads_));
+    parallelFor(order.size(), threads_, [&](size_t k, int worker) {
+        if (!sessions[worker])
+            sessions[worker] = std::make_unique<ReplaySession>(model);
+        (*out)[order[k]] = sessions[worker]->replay(*experiments_[order[k]]);
+    });
+    constexpr size_t kRemembered = 4;
+    std::lock_guard<std::mutex> lock(memoMutex_);
+    memo_.emplace_front(u, out);
+    if (memo_.size() > kRemembered)
+        memo_.pop_back();
+    return out;
+}
+
+std::vector<ExperimentScore> Objective::scores(const std::vector<double>& u) const {
+    const auto r = replays(u);
+    std::vector<ExperimentScore> out;
+    for (size_t k = 0; k < experiments_.size(); ++k)
+        out.push_back(scoreExperiment(*experiments_[k], (*r)[k]));
+    return out;
 }
 
 double Objective::error(const std::vector<double>& u) const {
@@ -57,17 +92,12 @@ double Objective::error(const std::vector<double>& u) const {
 }
 
 std::vector<double> Objective::residuals(const std::vector<double>& u) const {
-    ++evaluations_;
-    const sim::SimModel model = modelAt(u);
-    std::vector<std::vector<double>> parts(experiments_.size());
-    std::vector<std::unique_ptr<ReplaySession>> sessions(static_cast<size_t>(threads_));
-    parallelFor(experiments_.size(), threads_, [&](size_t k, int worker) {
-        if (!sessions[worker])
-            sessions[worker] = std::make_unique<ReplaySession>(model);
+    const auto replayed = replays(u);
+    std::vector<double> all;
+    for (size_t k = 0; k < experiments_.size(); ++k) {
         const Experiment& e = *experiments_[k];
-        const ExperimentReplay r = sessions[worker]->replay(e);
+        const ExperimentReplay& r = (*replayed)[k];
         const double w = std::sqrt(e.weight);
-        std::vector<double>& out = parts[k];
         const size_t n = e.table.rows();
         for (const auto& ch : e.channels) {
             const std::vector<double> res = residualSeries(e, r, ch);
@@ -78,16 +108,13 @@ std::vector<double> Objective::residuals(const std::vector<double>& u) const {
                         last = res[i];
                         break;
                     }
-                out.push_back(w * last);
+                all.push_back(w * last);
             } else {
                 for (size_t i = 0; i < n; ++i)
-                    out.push_back(w * (std::isfinite(res[i]) ? res[i] : (r.blewUp ? 1.0 : 0.0)));
+                    all.push_back(w * (std::isfinite(res[i]) ? res[i] : (r.blewUp ? 1.0 : 0.0)));
             }
         }
-    });
-    std::vector<double> all;
-    for (const auto& p : parts)
-        all.insert(all.end(), p.begin(), p.end());
+    }
     return all;
 }
 

@@ -3,10 +3,13 @@
 // [0, 1]^p (each mapped onto its physical bounds), replayed over a set of experiments.
 // error() is paper eq. 8; residuals() is the least-squares form used by the local refinement.
 #include "ident/dataset.h"
+#include "ident/replay.h"
 #include "ident/score.h"
 #include "sim/model.h"
 
 #include <atomic>
+#include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -41,6 +44,7 @@ public:
     /// (trajectory) or the end-position x, y differences (end_position).
     std::vector<double> residuals(const std::vector<double>& u) const;
 
+    /// Simulations run so far (a point asked for again is served from memory).
     int evaluations() const { return evaluations_.load(); }
     struct LogEntry {
         std::vector<double> u;
@@ -49,6 +53,11 @@ public:
     std::vector<LogEntry> log() const;
 
 private:
+    using Replays = std::vector<ExperimentReplay>;
+    /// The experiments replayed at u. Local refinement asks for the same point more than once
+    /// (its cost, then its Jacobian; error and residuals of a start): the last few are kept.
+    std::shared_ptr<const Replays> replays(const std::vector<double>& u) const;
+
     sim::SimModel start_;
     const Dataset& data_;
     std::vector<std::string> names_;
@@ -58,6 +67,8 @@ private:
     mutable std::atomic<int> evaluations_{0};
     mutable std::mutex logMutex_;
     mutable std::vector<LogEntry> log_;
+    mutable std::mutex memoMutex_;
+    mutable std::deque<std::pair<std::vector<double>, std::shared_ptr<const Replays>>> memo_;
 };
 
 /// Experiments used for fitting: weight > 0, or the named ones.

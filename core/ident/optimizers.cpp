@@ -139,10 +139,12 @@ SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, i
 namespace {
 
 /// Residuals of the Objective as a Ceres cost with a forward-difference Jacobian (the
-/// simulation has no derivatives; the step is large enough to see through integration noise).
+/// simulation has no derivatives; the step is large enough to see through integration noise),
+/// or with Broyden's updates of the first one.
 class SimulationCost : public ceres::CostFunction {
 public:
-    SimulationCost(const Objective& f, int residuals) : f_(f) {
+    SimulationCost(const Objective& f, int residuals, JacobianUpdate update)
+        : f_(f), update_(update) {
         set_num_residuals(residuals);
         mutable_parameter_block_sizes()->push_back(static_cast<int>(f.dimension()));
     }
@@ -154,7 +156,17 @@ public:
         if (static_cast<int>(r0.size()) != num_residuals())
             return false;
         std::copy(r0.begin(), r0.end(), residuals);
-        if (jacobians && jacobians[0]) {
+        if (!jacobians || !jacobians[0])
+            return true;
+        const Eigen::Map<const Eigen::VectorXd> r(r0.data(), num_residuals());
+        const Eigen::Map<const Eigen::VectorXd> x(u.data(), static_cast<long>(p));
+        if (update_ == JacobianUpdate::Broyden && jacobian_.size() > 0) {
+            const Eigen::VectorXd dx = x - lastX_;
+            const double dx2 = dx.squaredNorm();
+            if (dx2 > 0)
+                jacobian_ += (r - lastR_ - jacobian_ * dx) * dx.transpose() / dx2;
+        } else {
+            jacobian_.resize(num_residuals(), static_cast<long>(p));
             for (size_t i = 0; i < p; ++i) {
                 std::vector<double> v = u;
                 double h = 0.01;
@@ -163,14 +175,21 @@ public:
                 v[i] += h;
                 const std::vector<double> r1 = f_.residuals(v);
                 for (int k = 0; k < num_residuals(); ++k)
-                    jacobians[0][k * p + i] = (r1[k] - r0[k]) / h;
+                    jacobian_(k, static_cast<long>(i)) = (r1[k] - r0[k]) / h;
             }
         }
+        lastX_ = x;
+        lastR_ = r;
+        Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            jacobians[0], num_residuals(), static_cast<long>(p)) = jacobian_;
         return true;
     }
 
 private:
     const Objective& f_;
+    JacobianUpdate update_;
+    mutable Eigen::MatrixXd jacobian_;
+    mutable Eigen::VectorXd lastX_, lastR_;
 };
 
 class ProgressCallback : public ceres::IterationCallback {
@@ -193,14 +212,15 @@ private:
 } // namespace
 
 RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
-                      const SearchCallback& progress, bool computeCovariance) {
+                      const SearchCallback& progress, bool computeCovariance,
+                      JacobianUpdate jacobian) {
     RefineResult out;
     const size_t p = f.dimension();
     out.best = start;
     const int m = static_cast<int>(f.residuals(start).size());
     out.residuals = m;
     ceres::Problem problem;
-    auto* cost = new SimulationCost(f, m);
+    auto* cost = new SimulationCost(f, m, jacobian);
     problem.AddResidualBlock(cost, nullptr, out.best.data());
     for (size_t i = 0; i < p; ++i) {
         problem.SetParameterLowerBound(out.best.data(), static_cast<int>(i), 0.0);

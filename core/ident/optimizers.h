@@ -42,9 +42,16 @@ struct RefineResult {
     std::string report;
 };
 
+enum class JacobianUpdate {
+    FiniteDifferences, // every Jacobian by forward differences: p simulations each
+    Broyden,           // forward differences once, then Broyden's rank-one updates: a quick
+                       // screening fit (no covariance from it)
+};
+
 /// Levenberg-Marquardt (Ceres) from `start`, finite-difference Jacobian, then the covariance
 /// of the estimate (pseudo-inverse of JᵀJ times the residual variance).
 RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
-                      const SearchCallback& progress, bool computeCovariance = true);
+                      const SearchCallback& progress, bool computeCovariance = true,
+                      JacobianUpdate jacobian = JacobianUpdate::FiniteDifferences);
 
 } // namespace gs::ident

@@ -21,3 +21,6 @@ set_property(GLOBAL PROPERTY GS_LINK_PROTOCOL_SOURCES "${GS_LINK_PROTOCOL_SOURCE
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/transport/CMakeLists.txt")
     add_subdirectory(transport)
 endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/recording/CMakeLists.txt")
+    add_subdirectory(recording)
+endif()

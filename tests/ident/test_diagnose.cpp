@@ -1,6 +1,6 @@
 // The reality-gap loop on data with a hidden effect: diagnose names it, the fit recovers it,
-// and once it is in the model the diagnosis says "none". CI runs these with a reduced set of
-// candidates; the full confusion table over every effect is `ctest -L long`.
+// and once it is in the model the diagnosis says "none". Every diagnosis here weighs all
+// candidates of the effect library; the confusion table over every effect is `ctest -L long`.
 #include "ident/diagnose.h"
 #include "ident/identify.h"
 #include "ident/synthesize.h"
@@ -29,9 +29,7 @@ private slots:
     void initTestCase() { backlash = ident::loadDataset(GS_SHARED_DIR "/data/backlash-example"); }
 
     void backlashExampleNamesBacklash() {
-        ident::DiagnoseOptions o;
-        o.candidates = {"backlash", "latency"};
-        backlashResult = ident::diagnose(sim::defaultModel(), backlash, o);
+        backlashResult = ident::diagnose(sim::defaultModel(), backlash); // every candidate
         qInfo("%s", backlashResult.explanation.c_str());
         QCOMPARE(QString::fromStdString(backlashResult.verdict), QString("backlash"));
         const ident::CandidateResult* c = find(backlashResult, "backlash");
@@ -40,28 +38,20 @@ private slots:
         qInfo("backlash width %.3f deg (true 4.0), held-out %.4f -> %.4f m", width,
               c->heldoutBefore, c->heldoutAfter);
         QVERIFY2(std::abs(width - 4.0) <= 1.0, qPrintable(QString::number(width)));
-        QVERIFY(c->heldoutAfter <= 0.7 * c->heldoutBefore); // measured: 42 % less
-        // Issue 3 asks for 50 %: our backlash model and the separate generator's still differ
-        // on the floor gaits (with the generator's own parameters our held-out error is 0.104 m).
-        QEXPECT_FAIL("", "held-out error falls 42 %, target 50 % (open in issue 3)", Continue);
-        QVERIFY(c->heldoutAfter <= 0.5 * c->heldoutBefore);
+        QVERIFY(c->heldoutAfter <= 0.5 * c->heldoutBefore); // measured: 56 % less
     }
 
     void loopClosesOnTheBacklashExample() {
         const ident::CandidateResult* c = find(backlashResult, "backlash");
         QVERIFY(c);
-        ident::DiagnoseOptions o;
-        o.candidates = {"latency"};
-        const ident::DiagnoseResult again = ident::diagnose(c->model, backlash, o);
+        const ident::DiagnoseResult again = ident::diagnose(c->model, backlash);
         qInfo("%s", again.explanation.c_str());
         QCOMPARE(QString::fromStdString(again.verdict), QString("none"));
     }
 
     void baselineExampleGetsNone() {
         const ident::Dataset baseline = ident::loadDataset(GS_SHARED_DIR "/data/baseline-example");
-        ident::DiagnoseOptions o;
-        o.candidates = {"backlash", "latency"};
-        const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), baseline, o);
+        const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), baseline);
         qInfo("%s", r.explanation.c_str());
         QCOMPARE(QString::fromStdString(r.verdict), QString("none"));
     }
@@ -73,9 +63,7 @@ private slots:
         ident::SynthesizeOptions so;
         so.seed = 11;
         const ident::Dataset d = ident::synthesizeDataset(truth, so);
-        ident::DiagnoseOptions o;
-        o.candidates = {"latency", "backlash"};
-        const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), d, o);
+        const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), d);
         qInfo("%s", r.explanation.c_str());
         QCOMPARE(QString::fromStdString(r.verdict), QString("latency"));
         const double delay = find(r, "latency")->values.at("latency.delay_ms");

@@ -49,8 +49,7 @@ gs_add_test(test_link_transport
             SOURCES test_link_transport.cpp
                     ${PROJECT_SOURCE_DIR}/app/robotd/gait_store.cpp
                     ${PROJECT_SOURCE_DIR}/app/cli/robot_experiments.cpp
-                    ${PROJECT_SOURCE_DIR}/app/cli/robot_rows.cpp
-            LIBS gs_link_transport gs_gait gs_dataset gs_robot)
+            LIBS gs_link_recording gs_link_transport gs_ident gs_gait gs_dataset gs_robot)
 target_include_directories(test_link_transport PRIVATE ${PROJECT_SOURCE_DIR}/app/robotd
                            ${PROJECT_SOURCE_DIR}/app/cli)
 gs_add_test(test_robot_record SOURCES test_robot_record.cpp robotd_process.cpp
@@ -61,3 +60,9 @@ gs_add_test(test_link_streaming_long SOURCES test_link_streaming_long.cpp robotd
             LIBS gs_link_transport Qt6::Network LABELS long TIMEOUT 200)
 target_compile_definitions(test_link_streaming_long PRIVATE ${GS_LINK_TOOL_DEFS})
 add_dependencies(test_link_streaming_long gaitstudio-robotd)
+# Issue 5 end to end: a robot with a hidden effect, recorded through the link, diagnosed.
+# Minutes of real-time recording and a full diagnosis: not under the sanitizers.
+gs_add_test(test_robot_diagnose SOURCES test_robot_diagnose.cpp robotd_process.cpp
+            LIBS gs_link_transport gs_sim Qt6::Network LABELS nosan TIMEOUT 2400)
+target_compile_definitions(test_robot_diagnose PRIVATE ${GS_LINK_TOOL_DEFS})
+add_dependencies(test_robot_diagnose gaitstudio-robotd gaitstudio-cli)

@@ -8,6 +8,7 @@
 #include "ident/dataset.h"
 #include "link/crc32.h"
 #include "link/frame.h"
+#include "link/recording/row_assembler.h"
 #include "link/transport/command_tracker.h"
 #include "link/transport/link_stats.h"
 #include "link/transport/resyncing_decoder.h"
@@ -15,7 +16,6 @@
 #include "link/transport/upload_machine.h"
 #include "robot/robot.h"
 #include "robot_experiments.h"
-#include "robot_rows.h"
 
 #include <QFile>
 #include <QTest>
@@ -295,8 +295,8 @@ private slots:
     }
 
     void rowsFromFeedbackAndMocap() {
-        gs::cli::RowAssembler rows(
-            {"q1_1", "foot1_z", "trunk_x", "trunk_y", "trunk_yaw", "acc_x", "gyro_z"}, true);
+        RowAssembler rows({"q1_1", "foot1_z", "trunk_x", "trunk_y", "trunk_yaw", "acc_x", "gyro_z"},
+                          true);
         Feedback fb;
         fb.robotTime_ms = 100;
         fb.angles_cdeg[0] = -4500;

@@ -11,6 +11,17 @@ gs_add_test(test_project SOURCES test_project.cpp LIBS gaitstudio_app)
 gs_add_test(test_widget_golden SOURCES test_widget_golden.cpp LIBS gs_widgets TIMEOUT 120)
 gs_add_test(test_event_loop SOURCES test_event_loop.cpp LIBS gs_widgets TIMEOUT 300)
 gs_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS gs_widgets TIMEOUT 900)
+gs_add_test(test_experiment_replay SOURCES test_experiment_replay.cpp LIBS gs_widgets TIMEOUT 120)
+# The Robot panel against gaitstudio-robotd (started by the test on a free loopback port).
+if(TARGET gaitstudio-robotd)
+    gs_add_test(test_robot_panel SOURCES test_robot_panel.cpp ../link/robotd_process.cpp
+                LIBS gs_widgets Qt6::Network TIMEOUT 180)
+    target_include_directories(test_robot_panel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../link)
+    target_compile_definitions(test_robot_panel PRIVATE
+        GS_ROBOTD_PATH="$<TARGET_FILE:gaitstudio-robotd>" GS_CLI_PATH=""
+        GS_WIDGETS_OUTPUT_DIR="${GS_WIDGETS_OUTPUT_DIR}")
+    add_dependencies(test_robot_panel gaitstudio-robotd)
+endif()
 foreach(t test_gait_editor test_wizard test_project test_widget_golden test_event_loop
         test_reality_gap)
     target_compile_definitions(${t} PRIVATE GS_WIDGETS_OUTPUT_DIR="${GS_WIDGETS_OUTPUT_DIR}")

@@ -1,6 +1,6 @@
-#include "recording.h"
+#include "render/robot_recording.h"
 
-namespace gs::widgets {
+namespace gs::render {
 
 namespace {
 
@@ -67,4 +67,4 @@ Recording recordGait(evaluation::GaitEvaluator& evaluator, const gait::Gait& gai
     return rec;
 }
 
-} // namespace gs::widgets
+} // namespace gs::render

@@ -1,25 +1,25 @@
-#include "scene_builder.h"
+#include "render/robot_scene.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace gs::widgets {
+namespace gs::render {
 
 namespace {
 
-render::Rgba shade(render::Rgba c, float factor) {
+Rgba shade(Rgba c, float factor) {
     return {c.r * factor, c.g * factor, c.b * factor, c.a};
 }
 
-render::Box toBox(const sim::BodyBox& b) {
-    render::Box box;
+Box toBox(const sim::BodyBox& b) {
+    Box box;
     box.size_m = b.size_m;
     box.pose = Eigen::Isometry3d::Identity();
     box.pose.linear() = b.orientation.normalized().toRotationMatrix();
     box.pose.translation() = b.position_m;
     if (b.leg < 0)
-        box.colour = b.part == 3 ? render::Rgba{0.25f, 0.25f, 0.28f, 1.0f}
-                                 : render::Rgba{0.42f, 0.45f, 0.50f, 1.0f};
+        box.colour =
+            b.part == 3 ? Rgba{0.25f, 0.25f, 0.28f, 1.0f} : Rgba{0.42f, 0.45f, 0.50f, 1.0f};
     else
         box.colour = shade(legColour(b.leg), b.part == 0 ? 0.75f : b.part == 1 ? 0.9f : 1.0f);
     return box;
@@ -29,11 +29,11 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
     return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
 }
 
-void addTrails(const Recording& rec, int index, double trail_s, render::Scene& scene) {
+void addTrails(const Recording& rec, int index, double trail_s, Scene& scene) {
     const int back = std::max(1, static_cast<int>(std::lround(trail_s / rec.period_s)));
     const int first = std::max(0, index - back);
     for (int leg = 0; leg < robot::kLegs; ++leg) {
-        render::LineStrip trail;
+        LineStrip trail;
         trail.colour = shade(legColour(leg), 0.8f);
         trail.width_px = 1.6f;
         for (int i = first; i <= index; ++i)
@@ -45,8 +45,8 @@ void addTrails(const Recording& rec, int index, double trail_s, render::Scene& s
 
 } // namespace
 
-render::Rgba legColour(int leg) {
-    static const render::Rgba colours[robot::kLegs] = {
+Rgba legColour(int leg) {
+    static const Rgba colours[robot::kLegs] = {
         {0.84f, 0.19f, 0.19f, 1.0f}, {0.95f, 0.52f, 0.10f, 1.0f}, {0.86f, 0.74f, 0.10f, 1.0f},
         {0.17f, 0.63f, 0.30f, 1.0f}, {0.18f, 0.43f, 0.82f, 1.0f}, {0.56f, 0.29f, 0.76f, 1.0f}};
     return colours[std::clamp(leg, 0, robot::kLegs - 1)];
@@ -74,9 +74,9 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
     return hull;
 }
 
-render::Scene buildScene(const Recording& rec, int index, const SceneOptions& options,
-                         const render::Camera& camera, const Recording* ghost) {
-    render::Scene scene;
+Scene buildScene(const Recording& rec, int index, const SceneOptions& options, const Camera& camera,
+                 const Recording* ghost) {
+    Scene scene;
     scene.camera = camera;
     scene.background = {0.80f, 0.84f, 0.89f, 1.0f};
     scene.light.shadows = options.shadows;
@@ -96,7 +96,7 @@ render::Scene buildScene(const Recording& rec, int index, const SceneOptions& op
     if (ghost && !ghost->frames.empty()) {
         const int gi = std::clamp(index, 0, static_cast<int>(ghost->frames.size()) - 1);
         for (const sim::BodyBox& b : ghost->frames[gi].boxes) {
-            render::Box box = toBox(b);
+            Box box = toBox(b);
             box.ghost = true;
             box.castsShadow = false;
             box.colour = {0.30f, 0.55f, 0.95f, 1.0f};
@@ -111,7 +111,7 @@ render::Scene buildScene(const Recording& rec, int index, const SceneOptions& op
             continue;
         supportFeet.push_back(f.foot_m[leg].head<2>());
         if (options.contacts) {
-            render::Marker m;
+            Marker m;
             m.position_m = {f.foot_m[leg].x(), f.foot_m[leg].y(), 0.0005};
             m.colour = legColour(leg);
             m.diameter_px = 9.0f;
@@ -119,7 +119,7 @@ render::Scene buildScene(const Recording& rec, int index, const SceneOptions& op
         }
     }
     if (options.supportPolygon && supportFeet.size() >= 3) {
-        render::LineStrip polygon;
+        LineStrip polygon;
         polygon.closed = true;
         polygon.width_px = 2.5f;
         polygon.colour = {0.08f, 0.42f, 0.20f, 1.0f};
@@ -128,7 +128,7 @@ render::Scene buildScene(const Recording& rec, int index, const SceneOptions& op
         scene.lines.push_back(std::move(polygon));
     }
     if (options.centreOfMass) {
-        render::Marker com;
+        Marker com;
         com.position_m = {f.centreOfMass_m.x(), f.centreOfMass_m.y(), 0.0};
         com.colour = {1.0f, 0.84f, 0.0f, 1.0f};
         com.diameter_px = 12.0f;
@@ -138,4 +138,4 @@ render::Scene buildScene(const Recording& rec, int index, const SceneOptions& op
     return scene;
 }
 
-} // namespace gs::widgets
+} // namespace gs::render

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace gs::cli {
+namespace gs::link {
 
 struct RecordedRow {
     double t_s = 0;
@@ -26,9 +26,9 @@ public:
 
     /// A FEEDBACK at `t_s` (from the start of the experiment) with the references it applied.
     /// Returns the rows complete now (the previous one, if its MOCAP did not come).
-    std::vector<RecordedRow> feedback(double t_s, const link::Feedback& fb,
+    std::vector<RecordedRow> feedback(double t_s, const Feedback& fb,
                                       const robot::JointArray& refs_deg);
-    std::vector<RecordedRow> mocap(const link::Mocap& m);
+    std::vector<RecordedRow> mocap(const Mocap& m);
     /// The row still waiting for its MOCAP, if any.
     std::vector<RecordedRow> flush();
 
@@ -38,13 +38,13 @@ private:
         Source source;
         int index; // joint, axis, foot*3+axis
     };
-    RecordedRow build(const link::Mocap* m);
+    RecordedRow build(const Mocap* m);
 
     std::vector<Column> columns_;
     bool expectMocap_;
     struct Pending {
         double t_s;
-        link::Feedback fb;
+        Feedback fb;
         robot::JointArray refs;
     };
     std::optional<Pending> pending_;
@@ -52,4 +52,4 @@ private:
     double x0_ = 0, y0_ = 0, yaw0_deg_ = 0;
 };
 
-} // namespace gs::cli
+} // namespace gs::link

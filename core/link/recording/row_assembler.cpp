@@ -1,10 +1,10 @@
-#include "robot_rows.h"
+#include "link/recording/row_assembler.h"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace gs::cli {
+namespace gs::link {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -54,7 +54,7 @@ RowAssembler::RowAssembler(std::vector<std::string> names, bool expectMocap)
     }
 }
 
-RecordedRow RowAssembler::build(const link::Mocap* m) {
+RecordedRow RowAssembler::build(const Mocap* m) {
     const Pending& p = *pending_;
     RecordedRow row;
     row.t_s = p.t_s;
@@ -70,7 +70,7 @@ RecordedRow RowAssembler::build(const link::Mocap* m) {
         double v = kNaN;
         switch (c.source) {
         case Source::Joint:
-            v = link::degFromCentideg(p.fb.angles_cdeg[c.index]);
+            v = degFromCentideg(p.fb.angles_cdeg[c.index]);
             break;
         case Source::Acc:
             v = p.fb.acc_cm_s2[c.index] / 100.0;
@@ -102,7 +102,7 @@ RecordedRow RowAssembler::build(const link::Mocap* m) {
     return row;
 }
 
-std::vector<RecordedRow> RowAssembler::feedback(double t_s, const link::Feedback& fb,
+std::vector<RecordedRow> RowAssembler::feedback(double t_s, const Feedback& fb,
                                                 const robot::JointArray& refs_deg) {
     std::vector<RecordedRow> out = flush();
     pending_ = Pending{t_s, fb, refs_deg};
@@ -111,7 +111,7 @@ std::vector<RecordedRow> RowAssembler::feedback(double t_s, const link::Feedback
     return out;
 }
 
-std::vector<RecordedRow> RowAssembler::mocap(const link::Mocap& m) {
+std::vector<RecordedRow> RowAssembler::mocap(const Mocap& m) {
     if (!pending_ || pending_->fb.robotTime_ms != m.robotTime_ms)
         return {};
     return {build(&m)};
@@ -123,4 +123,4 @@ std::vector<RecordedRow> RowAssembler::flush() {
     return {build(nullptr)};
 }
 
-} // namespace gs::cli
+} // namespace gs::link
