@@ -238,13 +238,7 @@ std::vector<ExperimentScore> scoreModel(const sim::SimModel& model, const Datase
                                         int threads) {
     std::vector<ExperimentScore> scores(experiments.size());
     const int t = threads > 0 ? threads : defaultThreadCount();
-    // Floor experiments share a settled simulator per worker; order floor ones first so the
-    // expensive ones spread over the workers.
-    std::vector<size_t> order(experiments.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-        return experiments[a]->setup == Setup::Floor && experiments[b]->setup != Setup::Floor;
-    });
+    const std::vector<size_t> order = floorFirstOrder(experiments);
     std::vector<std::unique_ptr<ReplaySession>> sessions(static_cast<size_t>(t));
     parallelFor(order.size(), t, [&](size_t k, int worker) {
         if (!sessions[worker])

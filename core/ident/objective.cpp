@@ -53,13 +53,7 @@ std::shared_ptr<const Objective::Replays> Objective::replays(const std::vector<d
     ++evaluations_;
     const sim::SimModel model = modelAt(u);
     auto out = std::make_shared<Replays>(experiments_.size());
-    // Floor experiments cost far more than stand ones: they go first so that they spread
-    // over the workers.
-    std::vector<size_t> order(experiments_.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-        return experiments_[a]->setup == Setup::Floor && experiments_[b]->setup != Setup::Floor;
-    });
+    const std::vector<size_t> order = floorFirstOrder(experiments_);
     std::vector<std::unique_ptr<ReplaySession>> sessions(static_cast<size_t>(threads_));
     parallelFor(order.size(), threads_, [&](size_t k, int worker) {
         if (!sessions[worker])

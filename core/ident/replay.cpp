@@ -1,7 +1,9 @@
 #include "ident/replay.h"
 #include "sim/recorder.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace gs::ident {
 
@@ -147,6 +149,15 @@ ExperimentReplay ReplaySession::replay(const Experiment& e) {
         first = false;
     }
     return out;
+}
+
+std::vector<size_t> floorFirstOrder(const std::vector<const Experiment*>& experiments) {
+    std::vector<size_t> order(experiments.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        return experiments[a]->setup == Setup::Floor && experiments[b]->setup != Setup::Floor;
+    });
+    return order;
 }
 
 } // namespace gs::ident

@@ -58,4 +58,8 @@ sim::LegMask legsNeeded(const Experiment& experiment);
 void appendChannels(const sim::TraceSample& sample, sim::Setup setup, const sim::LegMask& legs,
                     std::map<std::string, std::vector<double>>& out);
 
+/// Indices of `experiments`, floor ones first: they cost far more than stand ones, so in a
+/// parallel replay they go first and spread over the workers.
+std::vector<size_t> floorFirstOrder(const std::vector<const Experiment*>& experiments);
+
 } // namespace gs::ident

@@ -1,5 +1,7 @@
 #include "render/robot_scene.h"
 
+#include "robot/convex_hull.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -25,10 +27,6 @@ Box toBox(const sim::BodyBox& b) {
     return box;
 }
 
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
-
 void addTrails(const Recording& rec, int index, double trail_s, Scene& scene) {
     const int back = std::max(1, static_cast<int>(std::lround(trail_s / rec.period_s)));
     const int first = std::max(0, index - back);
@@ -50,28 +48,6 @@ Rgba legColour(int leg) {
         {0.84f, 0.19f, 0.19f, 1.0f}, {0.95f, 0.52f, 0.10f, 1.0f}, {0.86f, 0.74f, 0.10f, 1.0f},
         {0.17f, 0.63f, 0.30f, 1.0f}, {0.18f, 0.43f, 0.82f, 1.0f}, {0.56f, 0.29f, 0.76f, 1.0f}};
     return colours[std::clamp(leg, 0, robot::kLegs - 1)];
-}
-
-std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
-    if (p.size() < 3)
-        return p;
-    std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-        return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-    });
-    std::vector<Eigen::Vector2d> hull(2 * p.size());
-    size_t k = 0;
-    for (size_t i = 0; i < p.size(); ++i) {
-        while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0)
-            --k;
-        hull[k++] = p[i];
-    }
-    for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-        while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0)
-            --k;
-        hull[k++] = p[i - 1];
-    }
-    hull.resize(k - 1);
-    return hull;
 }
 
 Scene buildScene(const Recording& rec, int index, const SceneOptions& options, const Camera& camera,

@@ -4,6 +4,7 @@
 // optional translucent ghost (e.g. the measured robot beside the simulated one).
 #include "render/robot_recording.h"
 #include "render/scene.h"
+#include "robot/convex_hull.h"
 
 namespace gs::render {
 
@@ -19,8 +20,7 @@ struct SceneOptions {
 /// The colour of a leg (0..5) used everywhere in the studio: 3D view, gait diagram, charts.
 Rgba legColour(int leg);
 
-/// Convex hull (counter-clockwise) of points projected on the floor.
-std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
+using robot::convexHull;
 
 /// The scene of frame `index` of `rec` seen through `camera`. `ghost` (optional) is drawn
 /// translucent at the same time.

@@ -2,6 +2,7 @@
 // Static stability: the centre of mass projected on the floor against the support polygon of
 // the feet on the ground. The margin is the distance from the projection to the nearest edge
 // of the polygon, positive inside and negative outside (or with fewer than three feet down).
+#include "robot/convex_hull.h"
 #include "sim/simulator.h"
 
 #include <Eigen/Core>
@@ -9,8 +10,7 @@
 
 namespace gs::safety {
 
-/// Convex hull (counter-clockwise, no collinear points) of points in the plane.
-std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
+using robot::convexHull;
 
 /// Signed distance of `point` to the polygon spanned by `feet` (any order): inside positive.
 /// One or two feet: minus the distance to that point or segment. No feet: -infinity.

@@ -1,5 +1,6 @@
 // gaitstudio-cli as a user runs it: JSON output, and bad input answered with a one-line
 // message naming the file, key and value, exit code 2, never a crash.
+#include "../common/cli_run.h"
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -8,18 +9,9 @@
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QByteArray out, err;
-};
+using clitest::Run;
 
-Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(GS_CLI_PATH, args);
-    p.waitForFinished(300000);
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
-}
+using clitest::cli;
 
 QString write(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
     const QString path = dir.filePath(name);

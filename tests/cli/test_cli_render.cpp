@@ -1,5 +1,6 @@
 // gaitstudio-cli render: a PNG of the requested size with the robot in it, every camera
 // preset, bad input answered with one line and exit code 2, and the benchmark's JSON keys.
+#include "../common/cli_run.h"
 #include "render/png.h"
 
 #include <QJsonDocument>
@@ -12,18 +13,9 @@
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QByteArray out, err;
-};
+using clitest::Run;
 
-Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(GS_CLI_PATH, args);
-    p.waitForFinished(300000);
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
-}
+using clitest::cli;
 
 QString tripod() {
     return QString(GS_SOURCE_DIR) + "/resources/gaits/hand-tripod.json";

@@ -1,5 +1,6 @@
 // The safety check on the command line: check-gait reports, and robot upload/play refuse a
 // failing gait with the reasons (exit 2) before touching the robot unless --override-safety.
+#include "../common/cli_run.h"
 #include "common/resources.h"
 #include "gait/gait_file.h"
 #include "robotd_process.h"
@@ -13,17 +14,10 @@
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QByteArray out, err;
-};
+using clitest::Run;
 
 Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(GS_CLI_PATH, args);
-    p.waitForFinished(120000);
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+    return clitest::cli(args, 120000);
 }
 
 /// Leg 2 femur jumps 55 deg in one control step and back four steps later.
