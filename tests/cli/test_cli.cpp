@@ -32,12 +32,7 @@ class TestCli : public QObject {
     QTemporaryDir dir;
 
     void expectBadInput(const QStringList& args, const QStringList& mustName) {
-        const Run r = cli(args);
-        QVERIFY2(r.code == 2, qPrintable("exit " + QString::number(r.code) + ": " + r.err));
-        const QString err = QString::fromUtf8(r.err).trimmed();
-        QVERIFY2(!err.contains('\n'), qPrintable(err)); // one line
-        for (const auto& s : mustName)
-            QVERIFY2(err.contains(s), qPrintable(err + "  (expected to name " + s + ")"));
+        clitest::expectBadInput(args, mustName);
     }
 
 private slots:

@@ -55,12 +55,7 @@ class TestCliRender : public QObject {
     QTemporaryDir dir;
 
     void expectBadInput(const QStringList& args, const QStringList& mustName) {
-        const Run r = cli(args);
-        QVERIFY2(r.code == 2, qPrintable("exit " + QString::number(r.code) + ": " + r.err));
-        const QString err = QString::fromUtf8(r.err).trimmed();
-        QVERIFY2(!err.isEmpty() && !err.contains('\n'), qPrintable(err));
-        for (const auto& s : mustName)
-            QVERIFY2(err.contains(s), qPrintable(err + "  (expected to name " + s + ")"));
+        clitest::expectBadInput(args, mustName);
     }
 
 private slots:
