@@ -38,7 +38,7 @@ struct DiagnoseOptions {
     /// Progress: a stage text and the fraction of the diagnosis done; false cancels.
     std::function<bool(const std::string& stage, double fraction)> progress;
     /// Fits the candidates elsewhere: one result per task, in order, each equal to
-    /// fitCandidate(task, data, threads). Empty: fitted here, one after another.
+    /// fitCandidate(task, data, threads). Empty: fitted here, in parallel on `threads`.
     std::function<std::vector<CandidateResult>(const std::vector<CandidateTask>&)> candidateBackend;
 };
 
