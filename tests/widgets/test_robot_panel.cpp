@@ -164,13 +164,22 @@ private slots:
                                   qPrintable(controls->message()), 10000);
         QVERIFY(progress.count() > 0);
 
-        // A safe gait is sent without asking.
+        // A safe gait is sent without asking. The gate's "passed" message is followed at once
+        // by the upload's own messages, so it is read from the gate's signal, not the label.
         gait = test::handTripod();
+        QSignalSpy gateMessages(panel.safetyGate(), &widgets::SafetyGate::message);
+        QSignalSpy panelMessages(&panel, &RobotConnectionPanel::message);
+        const qsizetype chunksBefore = progress.count();
         QTest::mouseClick(controls->uploadButton(), Qt::LeftButton);
-        QTRY_VERIFY2_WITH_TIMEOUT(controls->message().contains("passed"),
-                                  qPrintable(controls->message()), 20000);
-        QTRY_VERIFY2_WITH_TIMEOUT(controls->message().contains("Verified"),
-                                  qPrintable(controls->message()), 10000);
+        const auto said = [](const QSignalSpy& spy, const char* word) {
+            for (const QList<QVariant>& m : spy)
+                if (m.at(0).toString().contains(word))
+                    return true;
+            return false;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(said(gateMessages, "passed"), 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(said(panelMessages, "Verified"), 10000);
+        QVERIFY(progress.count() > chunksBefore);
         QCOMPARE(asked, 2);
         panel.disconnectFromRobot();
     }
