@@ -3,6 +3,10 @@ add_library(gs_sim STATIC
     parameters.cpp
     ode_thread.cpp
     simulator.cpp
+    simulator_build.cpp
+    simulator_contacts.cpp
+    simulator_servos.cpp
+    simulator_state.cpp
     recorder.cpp
     run.cpp
 )

@@ -1,0 +1,159 @@
+#pragma once
+// The simulator's private state (Simulator::Impl), shared by the files that implement it:
+// simulator_build.cpp (world and robot), simulator_servos.cpp (servos, latency, dead band,
+// backlash, friction), simulator_contacts.cpp (floor contacts, self-collision),
+// simulator_state.cpp (sensors, stepping, settling, snapshots) and simulator.cpp (the API).
+#include "sim/simulator.h"
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <ode/ode.h>
+#include <vector>
+
+namespace gs::sim::detail {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr int kSelfCollisionEvery = 10;
+// The tibia's collision box stops this far short of the tip, so that the foot touches the
+// floor only at its tip point (the spec's point foot); see docs/simulator.md.
+constexpr double kTibiaTipClearance_m = 0.02;
+// Backlash: the link engages the motor's gear face when it reaches the edge of the band; the
+// engaged face is pulled back onto the edge with this Baumgarte factor per step.
+constexpr double kBacklashEdgeGain = 0.2;
+
+inline Eigen::Vector3d toEigen(const dReal* v) {
+    return {v[0], v[1], v[2]};
+}
+
+inline Eigen::Matrix3d rotationOf(dBodyID b) {
+    const dReal* r = dBodyGetRotation(b); // row-major 3x4
+    Eigen::Matrix3d m;
+    m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+    return m;
+}
+
+struct BodySnapshot {
+    dVector3 pos;
+    dQuaternion quat;
+    dVector3 linVel;
+    dVector3 angVel;
+};
+
+struct Link {
+    dBodyID body = nullptr;
+    dGeomID floorGeom = nullptr; // null for bodies that never touch the floor
+    Eigen::Vector3d size_m;
+    int leg = -1;
+    int part = 0;
+};
+
+struct JointDrive {
+    dJointID motorHinge = nullptr; // parent→link; its angular motor is the servo
+    dJointFeedback feedback{};
+    Eigen::Vector3d axisLocalParent; // axis in the parent body's frame, for torque readout
+    dBodyID parent = nullptr;
+    double torqueLimit_nm = 0.9;
+    bool hasBacklash = false;
+    // With backlash the servo's own (motor-side) angle is a state of its own, and the gear
+    // either drives the link at one face of the band (contact ±1) or lets it move freely (0).
+    double motor_rad = 0;
+    int contact = 0;
+    double halfBand_rad = 0;
+    double omega = 0; // last commanded motor speed
+};
+
+struct BacklashState {
+    double motor_rad;
+    int contact;
+};
+
+} // namespace gs::sim::detail
+
+namespace gs::sim {
+
+struct Simulator::Impl {
+    using BodySnapshot = detail::BodySnapshot;
+    using Link = detail::Link;
+    using JointDrive = detail::JointDrive;
+
+    SimModel model;
+    Setup setup;
+    double settle_s;
+    double h;
+
+    dWorldID world = nullptr;
+    dThreadingImplementationID threading = nullptr;
+    dJointGroupID contacts = nullptr;
+    dGeomID floor = nullptr;
+    dBodyID trunk = nullptr;
+    dBodyID payload = nullptr;
+    std::vector<Link> links; // trunk first, then coxa/femur/tibia per leg
+    std::array<std::array<int, 3>, robot::kLegs> linkIndex{};
+    std::array<JointDrive, robot::kJoints> drives;
+    std::array<dGeomID, robot::kLegs * 2> selfGeoms{}; // femur and tibia per leg
+    bool hasAnyBacklash = false;
+
+    robot::JointArray refs_deg{};
+    std::deque<robot::JointArray> latencyQueue;
+    int latencySteps = 0;
+
+    SensorFrame sensors;
+    double time = 0;
+    long stepCount = 0;
+    bool blewUp = false;
+    bool selfCollision = false;
+    bool stepped = false; // sensors read inside rawStep (backlash gear update)
+    double startHeading = 0;
+    Eigen::Vector3d startPos = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d headingInv = Eigen::Matrix3d::Identity();
+
+    std::vector<BodySnapshot> settled;
+    std::array<detail::BacklashState, robot::kJoints> settledBacklash{};
+    std::vector<dBodyID> allBodies;
+
+    LegMask legMask = kAllLegs;
+
+    Impl(const SimModel& m, Setup s, double settle, const LegMask& legs)
+        : model(m), setup(s), settle_s(settle) {
+        h = model.step_s();
+        if (setup == Setup::Stand)
+            legMask = legs;
+    }
+    ~Impl();
+
+    bool active(int joint) const { return legMask[joint / robot::kJointsPerLeg]; }
+
+    // simulator_build.cpp
+    void build();
+    dBodyID makeBox(const Eigen::Vector3d& size, double mass, const Eigen::Vector3d& pos,
+                    const Eigen::Matrix3d& rot);
+    void connect(int joint, dBodyID parent, dBodyID child, const Eigen::Vector3d& anchor,
+                 const Eigen::Vector3d& axis);
+    bool backlashOn(int joint) const;
+
+    // simulator_servos.cpp
+    void applyServos();
+    /// After a step: a face that would have to pull the link lets go, and the motor side
+    /// moves with the link while engaged, at its commanded speed while free.
+    void updateBacklash(int j);
+    double motorAngle(int joint) const;
+    double linkAngle(int joint) const;
+    double linkRate(int joint) const;
+
+    // simulator_contacts.cpp
+    void collideWithFloor();
+    void addContact(dBodyID body, const dContactGeom& geom, bool foot);
+    void checkSelfCollision();
+
+    // simulator_state.cpp
+    void rawStep();
+    void readSensors();
+    void settle();
+    void snapshot();
+    void restore();
+    void startClock();
+};
+
+} // namespace gs::sim
