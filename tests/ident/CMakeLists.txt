@@ -1,5 +1,7 @@
 # --- measurement data sets (gs_dataset) ---
-gs_add_test(test_dataset SOURCES test_dataset.cpp LIBS gs_dataset)
+foreach(t test_dataset test_dataset_manifest test_dataset_csv test_dataset_recorder)
+    gs_add_test(${t} SOURCES ${t}.cpp dataset_test_support.h LIBS gs_dataset)
+endforeach()
 # --- end gs_dataset ---
 gs_add_test(test_replay SOURCES test_replay.cpp LIBS gs_ident)
 gs_add_test(test_diagnose SOURCES test_diagnose.cpp LIBS gs_ident TIMEOUT 1500 LABELS nosan)
