@@ -1,4 +1,6 @@
-gs_add_test(test_link_protocol SOURCES test_link_protocol.cpp LIBS gs_link_protocol)
+foreach(t test_link_protocol test_link_malformed)
+    gs_add_test(${t} SOURCES ${t}.cpp link_test_support.h LIBS gs_link_protocol)
+endforeach()
 
 # Fuzzing the decoder (libFuzzer + ASan + UBSan). With clang as the project compiler the
 # target is built here; otherwise (the usual g++ build) run_fuzz.sh compiles it with
