@@ -61,10 +61,15 @@ void DiagnosisView::setResult(std::shared_ptr<const ident::DiagnoseResult> resul
     table_->setRowCount(int(result_->ranking.size()));
     for (int i = 0; i < int(result_->ranking.size()); ++i) {
         const ident::CandidateResult& c = result_->ranking[i];
-        const QStringList cells = {
-            QString::fromStdString(c.effect),         QString::fromStdString(c.joint),
-            QString::number(c.heldoutBefore, 'g', 4), QString::number(c.heldoutAfter, 'g', 4),
-            QString::number(c.deltaBic, 'f', 1),      QString::fromStdString(c.note)};
+        // eq. 7 distances in metres, or the all-channel measure in (residual / noise)^2
+        const QString unit =
+            c.measure == ident::ErrorMeasure::AllChannels ? tr(" \u03c7\u00b2") : tr(" m");
+        const QStringList cells = {QString::fromStdString(c.effect),
+                                   QString::fromStdString(c.joint),
+                                   QString::number(c.heldoutBefore, 'g', 4) + unit,
+                                   QString::number(c.heldoutAfter, 'g', 4) + unit,
+                                   QString::number(c.deltaBic, 'f', 1),
+                                   QString::fromStdString(c.note)};
         for (int col = 0; col < cells.size(); ++col) {
             auto* item = new QTableWidgetItem(cells[col]);
             if (c.significant) {

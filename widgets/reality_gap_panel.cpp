@@ -8,6 +8,7 @@
 #include "identification_view.h"
 #include "sim/parameters.h"
 
+#include <QCheckBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -117,6 +118,11 @@ QWidget* RealityGapPanel::makeToolbar() {
         button(tr("Open data set\u2026"), tr("A measurement folder (dataset.json)"));
     compare_ = button(tr("Compare"), tr("Replay every experiment in the model and score it"));
     diagnose_ = button(tr("Diagnose"), tr("Rank the effects the model may be missing"));
+    allChannels_ = new QCheckBox(tr("Every channel"), bar);
+    allChannels_->setToolTip(
+        tr("Diagnose: fit and judge the floor effects (payload, floor, friction, weak servo) on "
+           "every measured channel in units of the sensor noise, not only on the scored ones"));
+    row->addWidget(allChannels_);
     identify_ = button(tr("Identify"), tr("Fit the model's free parameters to the data set"));
     cancel_ = button(tr("Cancel"), tr("Stop the running job"));
     title_ = new QLabel(tr("No data set"), bar);
@@ -182,7 +188,7 @@ void RealityGapPanel::compare() {
 }
 
 void RealityGapPanel::diagnose() {
-    if (data_ && runner_->diagnose(model_, data_))
+    if (data_ && runner_->diagnose(model_, data_, allChannels_->isChecked()))
         status_->setText(tr("Diagnosing\u2026"));
 }
 

@@ -9,6 +9,7 @@
 
 #include <QWidget>
 
+class QCheckBox;
 class QLabel;
 class QProgressBar;
 class QTabWidget;
@@ -77,6 +78,7 @@ private:
     QLabel* status_;
     QProgressBar* progress_;
     QToolButton *compare_, *diagnose_, *identify_, *cancel_;
+    QCheckBox* allChannels_;
 };
 
 } // namespace gs::widgets

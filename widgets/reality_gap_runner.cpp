@@ -57,10 +57,11 @@ bool RealityGapRunner::compare(const sim::SimModel& model, DatasetPtr data) {
     });
 }
 
-bool RealityGapRunner::diagnose(const sim::SimModel& model, DatasetPtr data) {
-    return launch([this, model, data] {
+bool RealityGapRunner::diagnose(const sim::SimModel& model, DatasetPtr data, bool allChannels) {
+    return launch([this, model, data, allChannels] {
         ident::DiagnoseOptions options;
         options.threads = threads_;
+        options.allChannels = allChannels;
         options.progress = [this](const std::string& stage, double f) {
             return postProgress(QString::fromStdString(stage), f);
         };

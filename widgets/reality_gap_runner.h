@@ -28,7 +28,8 @@ public:
     void setThreads(int threads) { threads_ = threads; }
 
     bool compare(const sim::SimModel& model, DatasetPtr data);
-    bool diagnose(const sim::SimModel& model, DatasetPtr data);
+    /// allChannels: DiagnoseOptions::allChannels (floor candidates judged on every channel).
+    bool diagnose(const sim::SimModel& model, DatasetPtr data, bool allChannels = false);
     /// Identification with `options` (its progress callback is replaced).
     bool identify(const sim::SimModel& model, DatasetPtr data, ident::IdentifyOptions options);
     void cancel() { cancel_ = true; }

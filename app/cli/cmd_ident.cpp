@@ -124,6 +124,7 @@ int runIdentify(const IdentifyArgs& a) {
 
 struct DiagnoseArgs : CommonArgs {
     std::string candidates;
+    std::string channels = "scored";
     bool mpi = false;
     double mpiTimeout_s = 3600;
 };
@@ -134,6 +135,7 @@ int runDiagnose(const DiagnoseArgs& a) {
     ident::DiagnoseOptions o;
     o.threads = a.threads;
     o.candidates = splitList(a.candidates);
+    o.allChannels = a.channels == "all";
     o.progress = [](const std::string& stage, double f) {
         progressLine("diagnose: " + std::to_string(static_cast<int>(100 * f)) + " % " + stage);
         return !interrupted();
@@ -239,6 +241,10 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
     addCommon(diag, *d);
     diag->add_option("--candidates", d->candidates,
                      "Effects to try (default: all not in the model)");
+    diag->add_option("--channels", d->channels,
+                     "What floor candidates are fitted and judged on: 'scored' (paper eq. 8, "
+                     "default) or 'all' (every measured channel in units of the sensor noise)")
+        ->check(CLI::IsMember({"scored", "all"}));
     diag->add_flag("--mpi", d->mpi,
                    "Fit the candidates on MPI ranks (mpirun -n N ... --mpi); same result");
     diag->add_option("--mpi-timeout", d->mpiTimeout_s,

@@ -19,6 +19,7 @@ add_library(gs_ident STATIC
     compare.cpp
     standard_experiments.cpp
     synthesize.cpp
+    noise_levels.cpp
     objective.cpp
     optimizers.cpp
     identify.cpp

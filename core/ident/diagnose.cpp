@@ -74,18 +74,55 @@ struct Fit {
     double error = 0;
 };
 
-/// Fits `names` on `list` from `start`: an optional coarse grid over the first parameter,
+/// How a candidate's (or the base model's) error is measured.
+struct Measure {
+    ErrorMeasure kind = ErrorMeasure::Scored;
+    NoiseLevels noise;
+};
+
+std::unique_ptr<Objective> objectiveFor(const sim::SimModel& m, const Dataset& data,
+                                        const std::vector<std::string>& names,
+                                        const ExperimentList& list, int threads,
+                                        const Measure& measure) {
+    return std::make_unique<Objective>(m, data, names, list, threads, measure.kind, measure.noise);
+}
+
+/// The held-out error in a measure: eq. 7 unweighted (the verification gaits have weight 0)
+/// or the all-channel one.
+double heldoutError(const sim::SimModel& m, const Dataset& data, const ExperimentList& held,
+                    int threads, const Measure& measure) {
+    if (measure.kind == ErrorMeasure::Scored)
+        return sumError(m, data, held, threads, false);
+    if (held.empty())
+        return 0;
+    return objectiveFor(m, data, {}, held, threads, measure)->error({});
+}
+
+/// Start points of a fit: values of its first parameters (the rest stay where they are).
+using Grid = std::vector<std::vector<double>>;
+
+Grid grid1(const std::vector<double>& values) {
+    Grid g;
+    for (double v : values)
+        g.push_back({v});
+    return g;
+}
+
+/// Fits `names` on `list` from `start`: an optional coarse grid over the first parameters,
 /// then Levenberg-Marquardt (Ceres) with Broyden's Jacobian updates: a diagnosis screens nine
 /// candidates and needs each one's fit quickly, not its covariance.
 Fit fitParameters(const sim::SimModel& start, const Dataset& data,
                   const std::vector<std::string>& names, const ExperimentList& list, int threads,
-                  int iterations, const std::vector<double>& grid) {
-    Objective f(start, data, names, list, threads);
+                  int iterations, const Grid& grid, const Measure& measure = {}) {
+    const std::unique_ptr<Objective> objective =
+        objectiveFor(start, data, names, list, threads, measure);
+    const Objective& f = *objective;
     std::vector<double> u = f.normalisedStart();
     double best = f.error(u);
-    for (double g : grid) {
+    for (const auto& point : grid) {
         std::vector<double> v = u;
-        v[0] = f.normalised(0, g);
+        for (size_t i = 0; i < point.size() && i < v.size(); ++i)
+            v[i] = f.normalised(i, point[i]);
         const double e = f.error(v);
         if (e < best) {
             best = e;
@@ -103,26 +140,40 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
     return {f.modelAt(u), best};
 }
 
-std::vector<double> gridFor(const std::string& effect) {
+Grid gridFor(const std::string& effect, ErrorMeasure measure) {
     if (effect == "backlash")
-        return {1.0, 3.0, 6.0};
+        return grid1({1.0, 3.0, 6.0});
     if (effect == "latency")
-        return {10.0, 40.0, 90.0};
+        return grid1({10.0, 40.0, 90.0});
     if (effect == "deadband")
-        return {0.5, 2.0, 5.0};
+        return grid1({0.5, 2.0, 5.0});
     if (effect == "joint_friction")
-        return {0.2};
+        return grid1({0.2});
     if (effect == "foot_friction")
-        return {0.3, 0.8, 1.5};
+        return grid1({0.3, 0.8, 1.5});
     if (effect == "soft_floor")
-        return {1500.0};
+        return grid1({1500.0});
+    if (effect == "payload" && measure == ErrorMeasure::AllChannels) {
+        // mass, x, y: the attitude and IMU channels see the offset, from either side
+        Grid g;
+        for (double mass : {0.3, 0.6})
+            for (double y : {-0.05, 0.0, 0.05})
+                g.push_back({mass, 0.0, y});
+        return g;
+    }
     if (effect == "payload")
-        return {0.4};
+        return grid1({0.4});
     if (effect == "weak_servo")
-        return {0.25};
+        return grid1({0.25});
     if (effect == "sensor_offset")
-        return {-3.0, 3.0};
+        return grid1({-3.0, 3.0});
     return {};
+}
+
+/// The base model's trunk mass on the floor: a start grid in the all-channel measure, whose
+/// error surface over the mass is too rough for a local fit from one start.
+Grid trunkMassGrid(ErrorMeasure measure) {
+    return measure == ErrorMeasure::AllChannels ? grid1({0.8, 1.0, 1.2, 1.4, 1.6}) : Grid{};
 }
 
 /// The joint a per-joint effect most plausibly sits on, from the base model's residuals.
@@ -304,7 +355,19 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
     // floor experiments cost ~10x the stand ones: fewer refinement steps there
     const int iterations =
         vis == Visibility::Stand ? task.refineIterations : std::min(task.refineIterations, 3);
-    const Fit fitted = fitParameters(start, data, names, on, threads, iterations, gridFor(effect));
+    const Measure measure{task.measure, task.noise};
+    r.measure = task.measure;
+    Grid grid = gridFor(effect, measure.kind);
+    if (effect == "payload" && measure.kind == ErrorMeasure::AllChannels) {
+        // The base's trunk mass has absorbed the payload's mass: the two are fitted together,
+        // each start point keeping the total mass of the base.
+        names.push_back("trunk_mass");
+        const double trunk = task.base.base.trunkMass_kg;
+        const double lowest = sim::parameterInfo("trunk_mass").min;
+        for (auto& point : grid)
+            point.push_back(std::max(lowest, trunk - point[0]));
+    }
+    const Fit fitted = fitParameters(start, data, names, on, threads, iterations, grid, measure);
     r.model = fitted.model;
     r.parameters = names;
     for (const auto& p : names)
@@ -312,9 +375,9 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
     double baseError = task.baseErrorOn;
     std::vector<double> baseResiduals = task.baseResidualsOn;
     if (baseResiduals.empty()) {
-        const Objective base(task.base, data, {}, on, threads);
-        baseError = base.error({});
-        baseResiduals = base.residuals({});
+        const auto base = objectiveFor(task.base, data, {}, on, threads, measure);
+        baseError = base->error({});
+        baseResiduals = base->residuals({});
     }
     r.errorBefore = baseError;
     r.errorAfter = fitted.error;
@@ -327,9 +390,10 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
         r.note = "cuts the fit error by " + percent(rFit) + " only: not tried on held-out data";
         return finish();
     }
-    r.heldoutAfter = sumError(r.model, data, lists.held, threads, false);
+    r.heldoutAfter = heldoutError(r.model, data, lists.held, threads, measure);
     // BIC on the least-squares residuals of the fit experiments
-    const std::vector<double> r1 = Objective(r.model, data, {}, on, threads).residuals({});
+    const std::vector<double> r1 =
+        objectiveFor(r.model, data, {}, on, threads, measure)->residuals({});
     const double n = static_cast<double>(baseResiduals.size());
     const double k = static_cast<double>(info->parameters.size());
     r.deltaBic =
@@ -394,20 +458,34 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     if (!lists.stand.empty())
         base =
             fitParameters(base, data, servo, lists.stand, threads, opt.refineIterations, {}).model;
+    // The measure of the candidates that act on the floor (and of the base's trunk mass fit,
+    // so that the base has absorbed what it can in the same measure).
+    const Measure floorMeasure{opt.allChannels ? ErrorMeasure::AllChannels : ErrorMeasure::Scored,
+                               opt.sensorNoise};
+    auto measureOf = [&](Visibility v) {
+        return v == Visibility::Stand ? Measure{} : floorMeasure;
+    };
     if (!lists.floor.empty() && !cancelled)
-        base = fitParameters(base, data, {"trunk_mass"}, lists.floor, threads, 2, {}).model;
+        base = fitParameters(base, data, {"trunk_mass"}, lists.floor, threads, 2,
+                             trunkMassGrid(floorMeasure.kind), floorMeasure)
+                   .model;
     out.baseModel = base;
     // The base model's error and residuals on each candidate's fit experiments (stand, floor,
-    // both), computed once rather than once per candidate.
+    // both) in its measure, computed once rather than once per candidate.
     std::map<Visibility, std::pair<double, std::vector<double>>> baseOn;
     for (Visibility v : {Visibility::Stand, Visibility::Floor, Visibility::Both}) {
         if (listFor(lists, v).empty())
             continue;
-        const Objective f(base, data, {}, listFor(lists, v), threads);
-        baseOn[v] = {f.error({}), f.residuals({})};
+        const auto f = objectiveFor(base, data, {}, listFor(lists, v), threads, measureOf(v));
+        baseOn[v] = {f->error({}), f->residuals({})};
     }
-    out.baseError = baseOn[Visibility::Both].first;
+    out.baseError = opt.allChannels
+                        ? objectiveFor(base, data, {}, lists.fit, threads, {})->error({})
+                        : baseOn[Visibility::Both].first;
     out.baseHeldout = sumError(base, data, lists.held, threads, false);
+    const double baseHeldoutFloor =
+        opt.allChannels ? heldoutError(base, data, lists.held, threads, floorMeasure)
+                        : out.baseHeldout;
     const double baseCv = crossValidate(base, servo, data, lists, threads, opt.refineIterations);
 
     report("comparing the base model with the data", 0.1);
@@ -425,7 +503,10 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
         if (effect == "weak_servo" || effect == "sensor_offset")
             t.joint = pickJoint(effect, baseCompare, data);
         t.servo = servo;
-        t.baseHeldout = out.baseHeldout;
+        const Measure m = measureOf(visibilityOf(effect));
+        t.measure = m.kind;
+        t.noise = m.noise;
+        t.baseHeldout = m.kind == ErrorMeasure::Scored ? out.baseHeldout : baseHeldoutFloor;
         t.baseCv = baseCv;
         t.refineIterations = opt.refineIterations;
         const auto& [error, residuals] = baseOn[visibilityOf(effect)];
@@ -481,7 +562,7 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
         report("re-identifying " + out.ranking[0].effect + " on the floor", 0.95);
         CandidateResult& best = out.ranking[0];
         best.model = fitParameters(best.model, data, {"trunk_mass"}, lists.floor, threads, 2,
-                                   {0.8, 1.0, 1.2, 1.4})
+                                   grid1({0.8, 1.0, 1.2, 1.4}))
                          .model;
         best.values["trunk_mass"] = sim::getParameter(best.model, "trunk_mass");
         best.heldoutAfter = sumError(best.model, data, lists.held, threads, false);
@@ -510,6 +591,7 @@ Json diagnoseToJson(const DiagnoseResult& r) {
                            {"error_after", c.errorAfter},
                            {"heldout_before", c.heldoutBefore},
                            {"heldout_after", c.heldoutAfter},
+                           {"measure", errorMeasureName(c.measure)},
                            {"delta_bic", c.deltaBic},
                            {"score", c.score},
                            {"significant", c.significant},

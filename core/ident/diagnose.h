@@ -7,6 +7,7 @@
 // explains the residual, or "none" when no candidate improves held-out error significantly.
 #include "common/json_util.h"
 #include "ident/compare.h"
+#include "ident/objective.h"
 #include "ident/optimizers.h"
 
 #include <map>
@@ -29,12 +30,24 @@ struct CandidateTask {
     /// candidate is fitted on; fitCandidate() computes them when the residuals are empty.
     double baseErrorOn = 0;
     std::vector<double> baseResidualsOn;
+    /// What the fit and the held-out figures of this candidate measure (baseHeldout,
+    /// baseErrorOn and baseResidualsOn are in the same measure), and the sensor noise for
+    /// ErrorMeasure::AllChannels.
+    ErrorMeasure measure = ErrorMeasure::Scored;
+    NoiseLevels noise;
 };
 
 struct DiagnoseOptions {
     int threads = 0;
     int refineIterations = 6;
     std::vector<std::string> candidates; // empty: every effect not already in the model
+    /// Candidates that act on the floor (payload, soft_floor, foot_friction, and weak_servo,
+    /// joint_friction, which act on both setups) are fitted and judged on every measured
+    /// channel in units of the sensor noise (ErrorMeasure::AllChannels): joint angles during
+    /// gaits, trunk attitude and IMU show what the scored end positions only hint at (a
+    /// payload's offset). Off: paper eq. 8 on the scored channels for every candidate.
+    bool allChannels = false;
+    NoiseLevels sensorNoise;
     /// Progress: a stage text and the fraction of the diagnosis done; false cancels.
     std::function<bool(const std::string& stage, double fraction)> progress;
     /// Fits the candidates elsewhere: one result per task, in order, each equal to
@@ -44,14 +57,15 @@ struct DiagnoseOptions {
 
 struct CandidateResult {
     std::string effect;
-    std::vector<std::string> parameters;        // fitted: the effect's and the servo's
-    std::map<std::string, double> values;       // fitted values
-    std::string joint;                          // for per-joint effects
-    std::vector<std::string> fitExperiments;    // ids the candidate was fitted on
-    double errorBefore = 0, errorAfter = 0;     // eq. 8 on its fit experiments
-    double heldoutBefore = 0, heldoutAfter = 0; // verification gaits (+ stand CV folds)
-    double deltaBic = 0;                        // < 0: the added parameters pay for themselves
-    double score = 0;                           // ranking score (higher: more likely)
+    std::vector<std::string> parameters;         // fitted: the effect's and the servo's
+    std::map<std::string, double> values;        // fitted values
+    std::string joint;                           // for per-joint effects
+    std::vector<std::string> fitExperiments;     // ids the candidate was fitted on
+    double errorBefore = 0, errorAfter = 0;      // eq. 8 on its fit experiments
+    double heldoutBefore = 0, heldoutAfter = 0;  // verification gaits (+ stand CV folds)
+    ErrorMeasure measure = ErrorMeasure::Scored; // of errorBefore/After, heldoutBefore/After
+    double deltaBic = 0;                         // < 0: the added parameters pay for themselves
+    double score = 0;                            // ranking score (higher: more likely)
     bool significant = false;
     std::string note;
     double wall_s = 0;   // time its fit took

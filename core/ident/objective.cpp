@@ -1,4 +1,5 @@
 #include "ident/objective.h"
+#include "common/error.h"
 #include "common/parallel.h"
 #include "ident/compare.h"
 #include "sim/parameters.h"
@@ -10,13 +11,27 @@
 namespace gs::ident {
 
 Objective::Objective(sim::SimModel start, const Dataset& data, std::vector<std::string> parameters,
-                     std::vector<const Experiment*> experiments, int threads)
+                     std::vector<const Experiment*> experiments, int threads, ErrorMeasure measure,
+                     NoiseLevels noise)
     : start_(std::move(start)), data_(data), names_(std::move(parameters)),
-      experiments_(std::move(experiments)), threads_(threads > 0 ? threads : defaultThreadCount()) {
+      experiments_(std::move(experiments)), threads_(threads > 0 ? threads : defaultThreadCount()),
+      measure_(measure), noise_(noise) {
     for (const auto& n : names_) {
         const sim::ParameterInfo& info = sim::parameterInfo(n);
         bounds_.push_back({info.min, info.max});
     }
+}
+
+const char* errorMeasureName(ErrorMeasure measure) {
+    return measure == ErrorMeasure::AllChannels ? "all_channels" : "scored";
+}
+
+ErrorMeasure errorMeasureFromName(const std::string& name) {
+    if (name == "scored")
+        return ErrorMeasure::Scored;
+    if (name == "all_channels")
+        return ErrorMeasure::AllChannels;
+    throwInputError("", "measure", "unknown error measure (scored, all_channels)", name);
 }
 
 double Objective::physical(size_t i, double u) const {
@@ -78,8 +93,13 @@ std::vector<ExperimentScore> Objective::scores(const std::vector<double>& u) con
 
 double Objective::error(const std::vector<double>& u) const {
     double total = 0;
-    for (const auto& s : scores(u))
-        total += s.weighted;
+    if (measure_ == ErrorMeasure::AllChannels) {
+        for (double r : allChannelResiduals(*replays(u)))
+            total += r * r;
+    } else {
+        for (const auto& s : scores(u))
+            total += s.weighted;
+    }
     std::lock_guard<std::mutex> lock(logMutex_);
     log_.push_back({u, total});
     return total;
@@ -87,10 +107,15 @@ double Objective::error(const std::vector<double>& u) const {
 
 std::vector<double> Objective::residuals(const std::vector<double>& u) const {
     const auto replayed = replays(u);
+    return measure_ == ErrorMeasure::AllChannels ? allChannelResiduals(*replayed)
+                                                 : scoredResiduals(*replayed);
+}
+
+std::vector<double> Objective::scoredResiduals(const Replays& replayed) const {
     std::vector<double> all;
     for (size_t k = 0; k < experiments_.size(); ++k) {
         const Experiment& e = *experiments_[k];
-        const ExperimentReplay& r = (*replayed)[k];
+        const ExperimentReplay& r = replayed[k];
         const double w = std::sqrt(e.weight);
         const size_t n = e.table.rows();
         for (const auto& ch : e.channels) {
@@ -106,6 +131,37 @@ std::vector<double> Objective::residuals(const std::vector<double>& u) const {
             } else {
                 for (size_t i = 0; i < n; ++i)
                     all.push_back(w * (std::isfinite(res[i]) ? res[i] : (r.blewUp ? 1.0 : 0.0)));
+            }
+        }
+    }
+    return all;
+}
+
+std::vector<double> Objective::allChannelResiduals(const Replays& replayed) const {
+    std::vector<double> all;
+    for (size_t k = 0; k < experiments_.size(); ++k) {
+        const Experiment& e = *experiments_[k];
+        const ExperimentReplay& r = replayed[k];
+        const size_t n = e.table.rows();
+        // The channels are those measured with a noise level on the legs the replay builds: a
+        // fixed set per experiment, so the vector keeps its length from one parameter point
+        // to the next (a channel a blown-up replay did not produce counts as the blow-up).
+        const sim::LegMask legs = e.setup == Setup::Floor ? sim::kAllLegs : legsNeeded(e);
+        std::vector<std::pair<const std::string*, double>> channels;
+        for (const auto& [name, values] : e.table.measured) {
+            const double sigma = noiseSigma(name, noise_);
+            const int leg = legOfChannel(name);
+            if (sigma > 0 && (leg < 0 || legs[static_cast<size_t>(leg)]))
+                channels.emplace_back(&name, sigma);
+        }
+        if (channels.empty() || n == 0)
+            continue;
+        const double perSample = 1.0 / std::sqrt(static_cast<double>(n * channels.size()));
+        for (const auto& [name, sigma] : channels) {
+            const std::vector<double> res = residualSeries(e, r, *name);
+            for (size_t i = 0; i < n; ++i) {
+                const double v = std::isfinite(res[i]) ? res[i] / sigma : 0.0;
+                all.push_back(r.blewUp ? std::sqrt(kBlowUpError) * perSample : perSample * v);
             }
         }
     }

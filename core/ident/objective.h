@@ -3,6 +3,7 @@
 // [0, 1]^p (each mapped onto its physical bounds), replayed over a set of experiments.
 // error() is paper eq. 8; residuals() is the least-squares form used by the local refinement.
 #include "ident/dataset.h"
+#include "ident/noise_levels.h"
 #include "ident/replay.h"
 #include "ident/score.h"
 #include "sim/model.h"
@@ -20,10 +21,28 @@ struct Bounds {
     double lo = 0, hi = 1;
 };
 
+/// What error() and residuals() measure.
+enum class ErrorMeasure {
+    /// Paper eq. 8 on the manifest's scored channels, weighted by the manifest.
+    Scored,
+    /// Every measured channel the model simulates, in units of its sensor noise: per
+    /// experiment the mean over channels of (RMS residual / sigma)^2, summed over experiments
+    /// without weights (a perfect model scores about 1 per experiment). Channels without a
+    /// noise level are left out.
+    AllChannels,
+};
+
+/// "scored" or "all_channels" (JSON, MPI messages).
+const char* errorMeasureName(ErrorMeasure measure);
+ErrorMeasure errorMeasureFromName(const std::string& name); // throws InputError
+
 class Objective {
 public:
     Objective(sim::SimModel start, const Dataset& data, std::vector<std::string> parameters,
-              std::vector<const Experiment*> experiments, int threads);
+              std::vector<const Experiment*> experiments, int threads,
+              ErrorMeasure measure = ErrorMeasure::Scored, NoiseLevels noise = {});
+
+    ErrorMeasure measure() const { return measure_; }
 
     size_t dimension() const { return names_.size(); }
     const std::vector<std::string>& names() const { return names_; }
@@ -37,11 +56,13 @@ public:
     std::vector<double> normalisedStart() const;
 
     sim::SimModel modelAt(const std::vector<double>& u) const;
-    /// Paper eq. 8 over the experiments; also logged for the staged bound reduction.
+    /// The measure over the experiments (paper eq. 8 unless AllChannels); also logged for
+    /// the staged bound reduction.
     double error(const std::vector<double>& u) const;
     std::vector<ExperimentScore> scores(const std::vector<double>& u) const;
-    /// Residual vector: sqrt(c_j) times each scored channel's residual per sample
-    /// (trajectory) or the end-position x, y differences (end_position).
+    /// Residual vector whose sum of squares is the measure's error for AllChannels; for
+    /// Scored: sqrt(c_j) times each scored channel's residual per sample (trajectory) or the
+    /// end-position x, y differences (end_position).
     std::vector<double> residuals(const std::vector<double>& u) const;
 
     /// Simulations run so far (a point asked for again is served from memory).
@@ -57,6 +78,8 @@ private:
     /// The experiments replayed at u. Local refinement asks for the same point more than once
     /// (its cost, then its Jacobian; error and residuals of a start): the last few are kept.
     std::shared_ptr<const Replays> replays(const std::vector<double>& u) const;
+    std::vector<double> scoredResiduals(const Replays& replayed) const;
+    std::vector<double> allChannelResiduals(const Replays& replayed) const;
 
     sim::SimModel start_;
     const Dataset& data_;
@@ -64,6 +87,8 @@ private:
     std::vector<Bounds> bounds_;
     std::vector<const Experiment*> experiments_;
     int threads_;
+    ErrorMeasure measure_ = ErrorMeasure::Scored;
+    NoiseLevels noise_;
     mutable std::atomic<int> evaluations_{0};
     mutable std::mutex logMutex_;
     mutable std::vector<LogEntry> log_;

@@ -9,6 +9,7 @@ namespace gs::ident {
 
 namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
+} // namespace
 
 int legOfChannel(const std::string& name) {
     // q<L>_<J> and foot<L>_<axis>
@@ -18,7 +19,6 @@ int legOfChannel(const std::string& name) {
         return name[4] - '1';
     return -1;
 }
-} // namespace
 
 sim::LegMask legsNeeded(const Experiment& e) {
     sim::LegMask mask{};

@@ -51,6 +51,9 @@ private:
     std::unique_ptr<sim::Simulator> floor_;
 };
 
+/// The leg (0-5) of a measured column q<L>_<J> or foot<L>_<axis>; -1 for the others.
+int legOfChannel(const std::string& name);
+
 /// Legs an experiment moves (non-constant references) or scores.
 sim::LegMask legsNeeded(const Experiment& experiment);
 

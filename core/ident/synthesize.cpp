@@ -8,23 +8,6 @@
 
 namespace gs::ident {
 
-namespace {
-double sigmaFor(const std::string& column, const NoiseLevels& n) {
-    if (column[0] == 'q')
-        return n.q_deg;
-    if (column.rfind("foot", 0) == 0 || column == "trunk_x" || column == "trunk_y" ||
-        column == "trunk_z")
-        return n.position_m;
-    if (column.rfind("trunk_", 0) == 0)
-        return n.trunkAngle_deg;
-    if (column.rfind("acc", 0) == 0)
-        return n.acc_m_s2;
-    if (column.rfind("gyro", 0) == 0)
-        return n.gyro_deg_s;
-    return 0;
-}
-} // namespace
-
 void addMeasurementNoise(Dataset& data, const NoiseLevels& levels, uint64_t seed) {
     for (size_t e = 0; e < data.experiments.size(); ++e) {
         // one stream per experiment and column: adding an experiment changes no other's noise
@@ -33,7 +16,7 @@ void addMeasurementNoise(Dataset& data, const NoiseLevels& levels, uint64_t seed
             for (char c : name)
                 s = s * 131 + static_cast<unsigned char>(c);
             Rng rng(s);
-            const double sigma = sigmaFor(name, levels);
+            const double sigma = noiseSigma(name, levels);
             if (sigma <= 0)
                 continue;
             for (double& v : values)

@@ -3,21 +3,13 @@
 // the model, measured with realistic noise. The studio's tests make hidden-effect data with
 // it; the CLI's `synthesize` writes it.
 #include "ident/dataset.h"
+#include "ident/noise_levels.h"
 #include "sim/model.h"
 
 #include <cstdint>
 #include <functional>
 
 namespace gs::ident {
-
-struct NoiseLevels {
-    double q_deg = 0.2;
-    double position_m = 0.0005;
-    double trunkAngle_deg = 0.1;
-    double acc_m_s2 = 0.05;
-    double gyro_deg_s = 0.3;
-    static NoiseLevels none() { return {0, 0, 0, 0, 0}; }
-};
 
 struct SynthesizeOptions {
     uint64_t seed = 1;

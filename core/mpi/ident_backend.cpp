@@ -31,7 +31,12 @@ Json candidateTaskToJson(const ident::CandidateTask& t) {
             {"base_cv", evo::numberToJson(t.baseCv)},
             {"refine_iterations", t.refineIterations},
             {"base_error_on", evo::numberToJson(t.baseErrorOn)},
-            {"base_residuals_on", residuals}};
+            {"base_residuals_on", residuals},
+            {"measure", ident::errorMeasureName(t.measure)},
+            {"noise",
+             {evo::numberToJson(t.noise.q_deg), evo::numberToJson(t.noise.position_m),
+              evo::numberToJson(t.noise.trunkAngle_deg), evo::numberToJson(t.noise.acc_m_s2),
+              evo::numberToJson(t.noise.gyro_deg_s)}}};
 }
 
 ident::CandidateTask candidateTaskFromJson(const Json& doc) {
@@ -46,6 +51,13 @@ ident::CandidateTask candidateTaskFromJson(const Json& doc) {
     t.baseErrorOn = number(doc, "base_error_on");
     for (const Json& v : doc.at("base_residuals_on"))
         t.baseResidualsOn.push_back(evo::numberFromJson(JsonReader(v, "MPI message")));
+    t.measure = ident::errorMeasureFromName(doc.at("measure").get<std::string>());
+    std::vector<double> noise;
+    for (const Json& v : doc.at("noise"))
+        noise.push_back(evo::numberFromJson(JsonReader(v, "MPI message")));
+    if (noise.size() != 5)
+        throw std::runtime_error("MPI message: a candidate task's noise needs 5 levels");
+    t.noise = {noise[0], noise[1], noise[2], noise[3], noise[4]};
     return t;
 }
 
@@ -62,6 +74,7 @@ Json candidateResultToJson(const ident::CandidateResult& r) {
             {"error_after", evo::numberToJson(r.errorAfter)},
             {"heldout_before", evo::numberToJson(r.heldoutBefore)},
             {"heldout_after", evo::numberToJson(r.heldoutAfter)},
+            {"measure", ident::errorMeasureName(r.measure)},
             {"delta_bic", evo::numberToJson(r.deltaBic)},
             {"score", evo::numberToJson(r.score)},
             {"significant", r.significant},
@@ -83,6 +96,7 @@ ident::CandidateResult candidateResultFromJson(const Json& doc) {
     r.errorAfter = number(doc, "error_after");
     r.heldoutBefore = number(doc, "heldout_before");
     r.heldoutAfter = number(doc, "heldout_after");
+    r.measure = ident::errorMeasureFromName(doc.at("measure").get<std::string>());
     r.deltaBic = number(doc, "delta_bic");
     r.score = number(doc, "score");
     r.significant = doc.at("significant").get<bool>();

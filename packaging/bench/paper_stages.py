@@ -14,6 +14,7 @@ Runs `gaitstudio-cli evolve` for each stage and seed, then prints (and writes as
 Exit code 1 when --check is given and a criterion fails.
 """
 import argparse
+import concurrent.futures
 import csv
 import json
 import os
@@ -63,6 +64,26 @@ def is_strict_tripod(gait):
     return legs[2] == a and legs[4] == a and legs[3] == b and legs[5] == b and a != b
 
 
+def evolve(args, stage, seed):
+    tag = f"stage{stage}-seed{seed}"
+    history = os.path.join(args.out, tag + "-history.csv")
+    best = os.path.join(args.out, tag + "-best.json")
+    r = run_json([args.cli, "evolve", "--stage", stage, "--seed", seed,
+                  "--max-population", args.max_population,
+                  "--max-evaluations", args.max_evaluations, "--threads", args.threads,
+                  "--history", history, "--out", best, "--json"])
+    r["evaluations_to_90"] = evaluations_to_90(history)
+    if stage == "6":
+        half = run_json([args.cli, "simulate", best, "--solver", "half-step", "--json"])
+        r["half_step_speed_mps"] = half["speed_mps"]
+        r["strict_tripod"] = is_strict_tripod(r["gait"])
+    json.dump(r, open(os.path.join(args.out, tag + ".json"), "w"), indent=1)
+    print(f"{tag}: {r['best_speed_mps']:.4f} m/s, feasible {r['feasible']}, "
+          f"{r['evaluations']} evaluations ({r['simulations']} simulated), "
+          f"{r['wall_s']:.0f} s", flush=True)
+    return r
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--cli", required=True)
@@ -71,6 +92,8 @@ def main():
     ap.add_argument("--max-population", default="500")
     ap.add_argument("--max-evaluations", default="3000")
     ap.add_argument("--threads", default="0")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="evolutions run at once (use --threads 1 with --jobs = cores)")
     ap.add_argument("--out", default="paper-stages")
     ap.add_argument("--check", action="store_true", help="exit 1 if a criterion fails")
     args = ap.parse_args()
@@ -79,29 +102,17 @@ def main():
 
     hand = run_json([args.cli, "simulate", HAND_TRIPOD, "--json"])["speed_mps"]
     runs = {}
+    todo = []
     for stage in stages:
         for seed in seeds:
-            tag = f"stage{stage}-seed{seed}"
-            result_path = os.path.join(args.out, tag + ".json")
+            result_path = os.path.join(args.out, f"stage{stage}-seed{seed}.json")
             if os.path.exists(result_path):  # resume an interrupted campaign
                 runs[(stage, seed)] = json.load(open(result_path))
-                continue
-            history = os.path.join(args.out, tag + "-history.csv")
-            best = os.path.join(args.out, tag + "-best.json")
-            r = run_json([args.cli, "evolve", "--stage", stage, "--seed", seed,
-                          "--max-population", args.max_population,
-                          "--max-evaluations", args.max_evaluations, "--threads", args.threads,
-                          "--history", history, "--out", best, "--json"])
-            r["evaluations_to_90"] = evaluations_to_90(history)
-            if stage == "6":
-                half = run_json([args.cli, "simulate", best, "--solver", "half-step", "--json"])
-                r["half_step_speed_mps"] = half["speed_mps"]
-                r["strict_tripod"] = is_strict_tripod(r["gait"])
-            json.dump(r, open(result_path, "w"), indent=1)
+            else:
+                todo.append((stage, seed))
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        for (stage, seed), r in zip(todo, pool.map(lambda job: evolve(args, *job), todo)):
             runs[(stage, seed)] = r
-            print(f"{tag}: {r['best_speed_mps']:.4f} m/s, feasible {r['feasible']}, "
-                  f"{r['evaluations']} evaluations ({r['simulations']} simulated), "
-                  f"{r['wall_s']:.0f} s", flush=True)
 
     print(f"\nhand tripod in the same model: {hand:.4f} m/s")
     print("stage  mean speed  paper   feasible  population/Mp  evals to 90 %  simulated/evals")

@@ -4,6 +4,7 @@ foreach(t test_dataset test_dataset_manifest test_dataset_csv test_dataset_recor
 endforeach()
 # --- end gs_dataset ---
 gs_add_test(test_replay SOURCES test_replay.cpp LIBS gs_ident)
+gs_add_test(test_objective SOURCES test_objective.cpp LIBS gs_ident)
 gs_add_test(test_diagnose SOURCES test_diagnose.cpp LIBS gs_ident TIMEOUT 1500 LABELS nosan)
 # The confusion table of issue 3: every effect x 3 seeds (+ none), all candidates. Hours of CPU:
 # `ctest -L long -R confusion`. CI runs the quick version below on the same code.

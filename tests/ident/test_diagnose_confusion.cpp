@@ -5,7 +5,8 @@
 //
 // Environment: GS_CONFUSION_SEEDS (default 3), GS_CONFUSION_EFFECTS (comma list, default
 // all effects and "none"), GS_CONFUSION_CANDIDATES (comma list: restrict the candidates;
-// default all), GS_CONFUSION_MIN_CORRECT (share that must be right, default 1.0).
+// default all), GS_CONFUSION_MIN_CORRECT (share that must be right, default 1.0),
+// GS_CONFUSION_CHANNELS ("scored", the default, or "all": DiagnoseOptions::allChannels).
 #include "common/rng.h"
 #include "ident/diagnose.h"
 #include "ident/synthesize.h"
@@ -103,6 +104,8 @@ private slots:
         const int seeds = envInt("GS_CONFUSION_SEEDS", 3);
         const std::vector<std::string> candidates =
             splitList(std::getenv("GS_CONFUSION_CANDIDATES"));
+        const char* channels = std::getenv("GS_CONFUSION_CHANNELS");
+        const bool allChannels = channels && std::string(channels) == "all";
         std::map<std::string, std::map<std::string, int>> table;
         int correct = 0, total = 0;
         double slowest = 0;
@@ -114,6 +117,7 @@ private slots:
                 const ident::Dataset data = ident::synthesizeDataset(truth, so);
                 ident::DiagnoseOptions o;
                 o.candidates = candidates;
+                o.allChannels = allChannels;
                 const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), data, o);
                 ++table[effect][r.verdict];
                 correct += r.verdict == effect;

@@ -142,6 +142,57 @@ private slots:
         }
     }
 
+    void diagnoseOverRanksMatchesThreads() {
+        // A small data set: the synthesized standard set cut to one stand experiment, one
+        // gait and one verification gait; a stand candidate and a floor candidate judged on
+        // every channel, so that both measures travel to the ranks and back.
+        const QString data = dir.filePath("small-set");
+        const QString truth = dir.filePath("truth.json");
+        QFile t(truth);
+        QVERIFY(t.open(QIODevice::WriteOnly));
+        t.write(R"({"format":"gaitstudio-model","version":1,)"
+                R"("effects":{"payload":{"mass_kg":0.4,"y_m":0.05}}})");
+        t.close();
+        const Run synth = cli({"synthesize", "--model", truth, "--out", data, "--seed", "3"});
+        QVERIFY2(synth.code == 0, synth.err.constData());
+        QFile manifest(data + "/dataset.json");
+        QVERIFY(manifest.open(QIODevice::ReadOnly));
+        QJsonObject doc = QJsonDocument::fromJson(manifest.readAll()).object();
+        manifest.close();
+        QJsonArray kept;
+        for (const auto& e : doc.value("experiments").toArray())
+            if (QStringList{"exp1", "exp5", "ver1"}.contains(e.toObject().value("id").toString()))
+                kept.append(e);
+        doc.insert("experiments", kept);
+        QVERIFY(manifest.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        manifest.write(QJsonDocument(doc).toJson());
+        manifest.close();
+
+        const QStringList args = {"diagnose",   data,  "--candidates", "latency,payload",
+                                  "--channels", "all", "--json"};
+        const Run threads = cli(args + QStringList{"--threads", "2"});
+        QVERIFY2(threads.code == 0, threads.err.constData());
+        const Run ranks = mpirun(3, args + QStringList{"--mpi"});
+        QVERIFY2(ranks.code == 0, ranks.err.constData());
+        QJsonObject a = threads.json(), b = ranks.json();
+        QCOMPARE(a.value("verdict").toString(), b.value("verdict").toString());
+        const QJsonArray ra = a.value("ranking").toArray(), rb = b.value("ranking").toArray();
+        QCOMPARE(ra.size(), 2);
+        QCOMPARE(rb.size(), 2);
+        for (int i = 0; i < 2; ++i) {
+            QJsonObject x = ra[i].toObject(), y = rb[i].toObject();
+            x.remove("wall_s");
+            y.remove("wall_s");
+            QCOMPARE(x, y);
+        }
+        QStringList measures;
+        for (const auto& c : ra)
+            measures << c.toObject().value("effect").toString() + ":" +
+                            c.toObject().value("measure").toString();
+        measures.sort();
+        QCOMPARE(measures, (QStringList{"latency:scored", "payload:all_channels"}));
+    }
+
     void silentRankIsReplaced() {
         // rank 2 answers 3 evaluations, then none: rank 0 notices, re-issues, finishes
         const Run m = mpirun(
