@@ -154,11 +154,14 @@ Grid gridFor(const std::string& effect, ErrorMeasure measure) {
     if (effect == "soft_floor")
         return grid1({1500.0});
     if (effect == "payload" && measure == ErrorMeasure::AllChannels) {
-        // mass, x, y: the attitude and IMU channels see the offset, from either side
+        // mass, x, y and the trunk's own mass: the attitude and IMU channels see the offset
+        // from either side; the base's trunk mass has absorbed the payload and more (it also
+        // stands in for the offset), so the trunk mass starts afresh too
         Grid g;
-        for (double mass : {0.3, 0.6})
-            for (double y : {-0.05, 0.0, 0.05})
-                g.push_back({mass, 0.0, y});
+        for (double trunk : {1.0, 1.2})
+            for (double mass : {0.2, 0.4})
+                for (double y : {-0.04, 0.0, 0.04})
+                    g.push_back({mass, 0.0, y, trunk});
         return g;
     }
     if (effect == "payload")
@@ -358,15 +361,8 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
     const Measure measure{task.measure, task.noise};
     r.measure = task.measure;
     Grid grid = gridFor(effect, measure.kind);
-    if (effect == "payload" && measure.kind == ErrorMeasure::AllChannels) {
-        // The base's trunk mass has absorbed the payload's mass: the two are fitted together,
-        // each start point keeping the total mass of the base.
-        names.push_back("trunk_mass");
-        const double trunk = task.base.base.trunkMass_kg;
-        const double lowest = sim::parameterInfo("trunk_mass").min;
-        for (auto& point : grid)
-            point.push_back(std::max(lowest, trunk - point[0]));
-    }
+    if (effect == "payload" && measure.kind == ErrorMeasure::AllChannels)
+        names.push_back("trunk_mass"); // fitted together: the base's has absorbed the payload
     const Fit fitted = fitParameters(start, data, names, on, threads, iterations, grid, measure);
     r.model = fitted.model;
     r.parameters = names;

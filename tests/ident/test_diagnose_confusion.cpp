@@ -123,8 +123,11 @@ private slots:
                 correct += r.verdict == effect;
                 ++total;
                 slowest = std::max(slowest, r.wall_s);
-                qInfo("%s seed %d -> %s (%.0f s): %s", effect.c_str(), seed, r.verdict.c_str(),
-                      r.wall_s, r.explanation.c_str());
+                std::ostringstream hidden;
+                for (const auto& name : sim::freeParameterNames(truth))
+                    hidden << " " << name << "=" << sim::getParameter(truth, name);
+                qInfo("%s seed %d (truth:%s) -> %s (%.0f s): %s", effect.c_str(), seed,
+                      hidden.str().c_str(), r.verdict.c_str(), r.wall_s, r.explanation.c_str());
             }
         }
         std::ostringstream s;
