@@ -6,6 +6,8 @@ endforeach()
 gs_add_test(test_replay SOURCES test_replay.cpp LIBS gs_ident)
 gs_add_test(test_objective SOURCES test_objective.cpp LIBS gs_ident)
 gs_add_test(test_diagnose SOURCES test_diagnose.cpp LIBS gs_ident TIMEOUT 1500 LABELS nosan)
+gs_add_test(test_diagnose_channels SOURCES test_diagnose_channels.cpp LIBS gs_ident TIMEOUT 900
+            LABELS nosan)
 # The confusion table of issue 3: every effect x 3 seeds (+ none), all candidates. Hours of CPU:
 # `ctest -L long -R confusion`. CI runs the quick version below on the same code.
 # It passes when 85 % of the cases are named right (payload is a known weak spot: README).

@@ -1,0 +1,49 @@
+// Diagnosis on every measured channel (DiagnoseOptions::allChannels): a payload carried at an
+// offset, which the scored end positions barely show, is named from the joint angles, trunk
+// attitude and IMU of the floor experiments, with its offset.
+#include "ident/diagnose.h"
+#include "ident/synthesize.h"
+#include "sim/parameters.h"
+
+#include <QTest>
+#include <cmath>
+
+using namespace gs;
+
+class TestDiagnoseChannels : public QObject {
+    Q_OBJECT
+private slots:
+    void payloadOffsetIsNamedOnEveryChannel() {
+        sim::SimModel truth = sim::defaultModel();
+        sim::setEffectEnabled(truth, "payload", true);
+        truth.effects.payload.mass_kg = 0.4;
+        truth.effects.payload.offsetY_m = 0.05;
+        ident::SynthesizeOptions so;
+        so.seed = 1;
+        const ident::Dataset data = ident::synthesizeDataset(truth, so);
+        ident::DiagnoseOptions o;
+        o.allChannels = true;
+        // the floor candidates, which compete for the same channels, and a stand one
+        o.candidates = {"payload", "soft_floor", "foot_friction", "latency"};
+        const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), data, o);
+        qInfo("%s (%.0f s)", r.explanation.c_str(), r.wall_s);
+        QCOMPARE(QString::fromStdString(r.verdict), QString("payload"));
+        const ident::CandidateResult& c = r.ranking.front();
+        QCOMPARE(c.measure, ident::ErrorMeasure::AllChannels);
+        const double y = c.values.at("payload.y_m");
+        const double mass = c.values.at("payload.mass_kg");
+        const double total = mass + c.values.at("trunk_mass");
+        qInfo("payload %.3f kg at y = %.3f m, trunk + payload %.3f kg (truth 0.4 kg at 0.05 m, "
+              "1.41 kg); held-out %.1f -> %.1f",
+              mass, y, total, c.heldoutBefore, c.heldoutAfter);
+        QVERIFY2(std::abs(y - 0.05) < 0.015, qPrintable(QString::number(y)));
+        QVERIFY2(std::abs(total - 1.41) < 0.1, qPrintable(QString::number(total)));
+        QVERIFY(c.heldoutAfter < 0.6 * c.heldoutBefore);
+        for (const auto& other : r.ranking)
+            if (other.effect == "latency")
+                QCOMPARE(other.measure, ident::ErrorMeasure::Scored);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestDiagnoseChannels)
+#include "test_diagnose_channels.moc"
