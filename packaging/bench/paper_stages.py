@@ -96,6 +96,8 @@ def main():
                     help="evolutions run at once (use --threads 1 with --jobs = cores)")
     ap.add_argument("--out", default="paper-stages")
     ap.add_argument("--check", action="store_true", help="exit 1 if a criterion fails")
+    ap.add_argument("--summary-only", action="store_true",
+                    help="run nothing: summarise the runs already in --out (n per stage shown)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     stages, seeds = parse_list(args.stages), parse_list(args.seeds)
@@ -110,6 +112,8 @@ def main():
                 runs[(stage, seed)] = json.load(open(result_path))
             else:
                 todo.append((stage, seed))
+    if args.summary_only:
+        todo = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         for (stage, seed), r in zip(todo, pool.map(lambda job: evolve(args, *job), todo)):
             runs[(stage, seed)] = r
@@ -117,14 +121,16 @@ def main():
     print(f"\nhand tripod in the same model: {hand:.4f} m/s")
     print("stage  mean speed  paper   feasible  population/Mp  evals to 90 %  simulated/evals")
     summary = {"hand_tripod_mps": hand, "stages": {}}
+    stages = [st for st in stages if any((st, s) in runs for s in seeds)]
     for stage in stages:
-        rs = [runs[(stage, s)] for s in seeds]
+        rs = [runs[(stage, s)] for s in seeds if (stage, s) in runs]
         mean = statistics.mean(r["best_speed_mps"] for r in rs)
         share = statistics.mean(r["population_share"] for r in rs)
         to90 = statistics.mean(r["evaluations_to_90"] for r in rs)
         cache = statistics.mean(r["simulations"] / r["evaluations"] for r in rs)
         feasible = sum(r["feasible"] for r in rs)
-        summary["stages"][stage] = {"mean_speed_mps": mean, "paper_mps": PAPER_SPEED.get(stage),
+        summary["stages"][stage] = {"runs": len(rs), "mean_speed_mps": mean,
+                                    "paper_mps": PAPER_SPEED.get(stage),
                                     "feasible": feasible, "population_share": share,
                                     "evaluations_to_90": to90, "simulated_share": cache,
                                     "speeds": [r["best_speed_mps"] for r in rs]}
@@ -134,7 +140,7 @@ def main():
     ok = True
     if "6" in stages:
         passing = 0
-        for s in seeds:
+        for s in [s for s in seeds if ("6", s) in runs]:
             r = runs[("6", s)]
             faster = r["best_speed_mps"] >= 1.05 * hand
             stable = abs(r["half_step_speed_mps"] / r["best_speed_mps"] - 1) < 0.15
