@@ -360,7 +360,7 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
         vis == Visibility::Stand ? task.refineIterations : std::min(task.refineIterations, 3);
     const Measure measure{task.measure, task.noise};
     r.measure = task.measure;
-    Grid grid = gridFor(effect, measure.kind);
+    const Grid grid = gridFor(effect, measure.kind);
     if (effect == "payload" && measure.kind == ErrorMeasure::AllChannels)
         names.push_back("trunk_mass"); // fitted together: the base's has absorbed the payload
     const Fit fitted = fitParameters(start, data, names, on, threads, iterations, grid, measure);
