@@ -24,6 +24,7 @@ add_library(gs_ident STATIC
     optimizers.cpp
     identify.cpp
     diagnose.cpp
+    diagnose_fit.cpp
 )
 find_package(Ceres REQUIRED)
 find_package(Pagmo REQUIRED)

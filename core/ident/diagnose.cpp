@@ -1,6 +1,7 @@
 #include "ident/diagnose.h"
 #include "common/error.h"
 #include "common/parallel.h"
+#include "ident/diagnose_fit.h"
 #include "ident/objective.h"
 #include "sim/parameters.h"
 
@@ -17,7 +18,7 @@ namespace gs::ident {
 
 namespace {
 
-using ExperimentList = std::vector<const Experiment*>;
+using namespace diagnosis;
 
 enum class Visibility { Stand, Floor, Both };
 
@@ -45,21 +46,12 @@ std::vector<std::string> ids(const ExperimentList& list) {
     return out;
 }
 
+/// The leg a stand experiment scores (its foot channels), -1 if none.
 int legOf(const Experiment& e) {
     for (const auto& ch : e.channels)
-        if (ch.rfind("foot", 0) == 0 && ch.size() > 4)
-            return ch[4] - '1';
+        if (ch.rfind("foot", 0) == 0)
+            return legOfChannel(ch);
     return -1;
-}
-
-double sumError(const sim::SimModel& m, const Dataset& data, const ExperimentList& list,
-                int threads, bool weighted) {
-    if (list.empty())
-        return 0;
-    double s = 0;
-    for (const auto& sc : scoreModel(m, data, list, threads))
-        s += weighted ? sc.weighted : sc.error;
-    return s;
 }
 
 double sumSquares(const std::vector<double>& r) {
@@ -67,116 +59,6 @@ double sumSquares(const std::vector<double>& r) {
     for (double v : r)
         s += v * v;
     return s;
-}
-
-struct Fit {
-    sim::SimModel model;
-    double error = 0;
-};
-
-/// How a candidate's (or the base model's) error is measured.
-struct Measure {
-    ErrorMeasure kind = ErrorMeasure::Scored;
-    NoiseLevels noise;
-};
-
-std::unique_ptr<Objective> objectiveFor(const sim::SimModel& m, const Dataset& data,
-                                        const std::vector<std::string>& names,
-                                        const ExperimentList& list, int threads,
-                                        const Measure& measure) {
-    return std::make_unique<Objective>(m, data, names, list, threads, measure.kind, measure.noise);
-}
-
-/// The held-out error in a measure: eq. 7 unweighted (the verification gaits have weight 0)
-/// or the all-channel one.
-double heldoutError(const sim::SimModel& m, const Dataset& data, const ExperimentList& held,
-                    int threads, const Measure& measure) {
-    if (measure.kind == ErrorMeasure::Scored)
-        return sumError(m, data, held, threads, false);
-    if (held.empty())
-        return 0;
-    return objectiveFor(m, data, {}, held, threads, measure)->error({});
-}
-
-/// Start points of a fit: values of its first parameters (the rest stay where they are).
-using Grid = std::vector<std::vector<double>>;
-
-Grid grid1(const std::vector<double>& values) {
-    Grid g;
-    for (double v : values)
-        g.push_back({v});
-    return g;
-}
-
-/// Fits `names` on `list` from `start`: an optional coarse grid over the first parameters,
-/// then Levenberg-Marquardt (Ceres) with Broyden's Jacobian updates: a diagnosis screens nine
-/// candidates and needs each one's fit quickly, not its covariance.
-Fit fitParameters(const sim::SimModel& start, const Dataset& data,
-                  const std::vector<std::string>& names, const ExperimentList& list, int threads,
-                  int iterations, const Grid& grid, const Measure& measure = {}) {
-    const std::unique_ptr<Objective> objective =
-        objectiveFor(start, data, names, list, threads, measure);
-    const Objective& f = *objective;
-    std::vector<double> u = f.normalisedStart();
-    double best = f.error(u);
-    for (const auto& point : grid) {
-        std::vector<double> v = u;
-        for (size_t i = 0; i < point.size() && i < v.size(); ++i)
-            v[i] = f.normalised(i, point[i]);
-        const double e = f.error(v);
-        if (e < best) {
-            best = e;
-            u = v;
-        }
-    }
-    if (iterations > 0) {
-        const RefineResult r = refineLM(f, u, iterations, {}, false, JacobianUpdate::Broyden);
-        const double e = f.error(r.best);
-        if (e < best) {
-            best = e;
-            u = r.best;
-        }
-    }
-    return {f.modelAt(u), best};
-}
-
-Grid gridFor(const std::string& effect, ErrorMeasure measure) {
-    if (effect == "backlash")
-        return grid1({1.0, 3.0, 6.0});
-    if (effect == "latency")
-        return grid1({10.0, 40.0, 90.0});
-    if (effect == "deadband")
-        return grid1({0.5, 2.0, 5.0});
-    if (effect == "joint_friction")
-        return grid1({0.2});
-    if (effect == "foot_friction")
-        return grid1({0.3, 0.8, 1.5});
-    if (effect == "soft_floor")
-        return grid1({1500.0});
-    if (effect == "payload" && measure == ErrorMeasure::AllChannels) {
-        // mass, x, y and the trunk's own mass: the attitude and IMU channels see the offset
-        // from either side; the base's trunk mass has absorbed the payload and more (it also
-        // stands in for the offset), so the trunk mass starts afresh too
-        Grid g;
-        for (double trunk : {1.0, 1.2})
-            for (double mass : {0.2, 0.4})
-                for (double y : {-0.04, 0.0, 0.04})
-                    g.push_back({mass, 0.0, y, trunk});
-        return g;
-    }
-    if (effect == "payload")
-        return grid1({0.4});
-    if (effect == "weak_servo")
-        return grid1({0.25});
-    if (effect == "sensor_offset")
-        return grid1({-3.0, 3.0});
-    return {};
-}
-
-/// The base model's trunk mass on the floor: a start grid in the all-channel measure, whose
-/// error surface over the mass is too rough for a local fit from one start.
-Grid trunkMassGrid(ErrorMeasure measure) {
-    return measure == ErrorMeasure::AllChannels ? grid1({0.8, 1.0, 1.2, 1.4, 1.6}) : Grid{};
 }
 
 /// The joint a per-joint effect most plausibly sits on, from the base model's residuals.
@@ -474,10 +356,10 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
             continue;
         const auto f = objectiveFor(base, data, {}, listFor(lists, v), threads, measureOf(v));
         baseOn[v] = {f->error({}), f->residuals({})};
+        if (v == Visibility::Both) // eq. 8 from the same replays, whatever the measure
+            for (const ExperimentScore& sc : f->scores({}))
+                out.baseError += sc.weighted;
     }
-    out.baseError = opt.allChannels
-                        ? objectiveFor(base, data, {}, lists.fit, threads, {})->error({})
-                        : baseOn[Visibility::Both].first;
     out.baseHeldout = sumError(base, data, lists.held, threads, false);
     const double baseHeldoutFloor =
         opt.allChannels ? heldoutError(base, data, lists.held, threads, floorMeasure)
