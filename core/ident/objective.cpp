@@ -157,12 +157,14 @@ std::vector<double> Objective::allChannelResiduals(const Replays& replayed) cons
         if (channels.empty() || n == 0)
             continue;
         const double perSample = 1.0 / std::sqrt(static_cast<double>(n * channels.size()));
+        if (r.blewUp) {
+            all.insert(all.end(), n * channels.size(), std::sqrt(kBlowUpError) * perSample);
+            continue;
+        }
         for (const auto& [name, sigma] : channels) {
             const std::vector<double> res = residualSeries(e, r, *name);
-            for (size_t i = 0; i < n; ++i) {
-                const double v = std::isfinite(res[i]) ? res[i] / sigma : 0.0;
-                all.push_back(r.blewUp ? std::sqrt(kBlowUpError) * perSample : perSample * v);
-            }
+            for (size_t i = 0; i < n; ++i)
+                all.push_back(std::isfinite(res[i]) ? perSample * (res[i] / sigma) : 0.0);
         }
     }
     return all;
