@@ -39,7 +39,7 @@ install_packages() {
 }
 
 build() {
-    cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGS_WERROR=ON
+    cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DGS_WERROR=ON
     cmake --build "$BUILD_DIR" -j"$JOBS"
 }
 

@@ -1,15 +1,20 @@
 set(CMAKE_AUTOMOC ON)
 
-# gs_add_test(NAME SOURCES a.cpp ... LIBS lib ... [LABELS l ...] [TIMEOUT s] [ENV K=V ...])
+# gs_add_test(NAME SOURCES a.cpp ... LIBS lib ... [LABELS l ...] [TIMEOUT s] [ENV K=V ...]
+#             [ARGS a ...])   ARGS: the test functions to run (QtTest), default all
 function(gs_add_test name)
-    cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
+    cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;ENV;ARGS" ${ARGN})
     add_executable(${name} ${T_SOURCES})
+    # The sanitizer run leaves these labels out (too slow, or MPI's own leaks): not built there.
+    if(GS_SANITIZE AND T_LABELS MATCHES "nosan|long|mpi")
+        set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+    endif()
     target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
     target_compile_definitions(${name} PRIVATE
         GS_SHARED_DIR="${GS_SHARED_DIR}"
         GS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_test(NAME ${name} COMMAND ${name})
+    add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
     # QTEST_FUNCTION_TIMEOUT: the identification tests run whole fits in one test function.
     set(env "QT_QPA_PLATFORM=offscreen" "GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources"
         "QTEST_FUNCTION_TIMEOUT=1800000" ${T_ENV})

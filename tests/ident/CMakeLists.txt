@@ -5,7 +5,14 @@ endforeach()
 # --- end gs_dataset ---
 gs_add_test(test_replay SOURCES test_replay.cpp LIBS gs_ident)
 gs_add_test(test_objective SOURCES test_objective.cpp LIBS gs_ident)
-gs_add_test(test_diagnose SOURCES test_diagnose.cpp LIBS gs_ident TIMEOUT 1500 LABELS nosan)
+# The synthesized 40 ms latency is a long test: CI names a hidden 40 ms latency end to end
+# through the robot link instead (test_robot_diagnose), the same check by a longer road.
+gs_add_test(test_diagnose SOURCES test_diagnose.cpp LIBS gs_ident TIMEOUT 1500 LABELS nosan
+            ARGS backlashExampleNamesBacklash loopClosesOnTheBacklashExample
+                 baselineExampleGetsNone identifyRecoversServoParameters)
+add_test(NAME test_diagnose_latency COMMAND test_diagnose hiddenLatencyIsNamed)
+set_tests_properties(test_diagnose_latency PROPERTIES LABELS long TIMEOUT 900 ENVIRONMENT
+    "GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources;QTEST_FUNCTION_TIMEOUT=1800000")
 gs_add_test(test_diagnose_channels SOURCES test_diagnose_channels.cpp LIBS gs_ident TIMEOUT 900
             LABELS nosan)
 # The confusion table of issue 3: every effect x 3 seeds (+ none), all candidates. Hours of CPU:
@@ -14,7 +21,7 @@ gs_add_test(test_diagnose_channels SOURCES test_diagnose_channels.cpp LIBS gs_id
 gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp LIBS gs_ident
             TIMEOUT 14400 LABELS long ENV GS_CONFUSION_MIN_CORRECT=0.85)
 # The quick version for CI: one seed of an effect seen on the stand and on the floor, diagnosed
-# against every candidate (test_diagnose covers stand-only effects and none; test_robot_diagnose
+# against every candidate (test_diagnose covers the backlash example and none; test_robot_diagnose
 # a hidden effect recorded through the robot link).
 add_test(NAME test_diagnose_effects COMMAND test_diagnose_confusion)
 set_tests_properties(test_diagnose_effects PROPERTIES LABELS nosan TIMEOUT 1500 ENVIRONMENT

@@ -4,9 +4,11 @@ endforeach()
 
 # Fuzzing the decoder (libFuzzer + ASan + UBSan). With clang as the project compiler the
 # target is built here; otherwise (the usual g++ build) run_fuzz.sh compiles it with
-# clang++ directly from the sources. Either way CTest runs it for 60 s as
-# `fuzz_link_decoder` (label "fuzz"; exclude with `ctest -LE fuzz`).
-set(GS_FUZZ_SECONDS 60 CACHE STRING "Seconds the fuzz_link_decoder test fuzzes")
+# clang++ directly from the sources. CTest runs it for GS_FUZZ_SECONDS as `fuzz_link_decoder`
+# (label "fuzz", in CI) and for GS_FUZZ_LONG_SECONDS as `fuzz_link_decoder_long` (labels
+# "fuzz;long"); exclude both with `ctest -LE fuzz`.
+set(GS_FUZZ_SECONDS 20 CACHE STRING "Seconds the fuzz_link_decoder test fuzzes")
+set(GS_FUZZ_LONG_SECONDS 300 CACHE STRING "Seconds the fuzz_link_decoder_long test fuzzes")
 set(fuzz_dir "${CMAKE_CURRENT_BINARY_DIR}/fuzz")
 if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
     get_property(link_sources GLOBAL PROPERTY GS_LINK_PROTOCOL_SOURCES)
@@ -16,17 +18,27 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
     target_compile_options(fuzz_link_decoder PRIVATE -fsanitize=fuzzer,address,undefined
                            -fno-sanitize-recover=undefined)
     target_link_options(fuzz_link_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
-    file(MAKE_DIRECTORY "${fuzz_dir}/corpus")
+    foreach(kind "" _long)
+        file(MAKE_DIRECTORY "${fuzz_dir}${kind}/corpus")
+    endforeach()
     add_test(NAME fuzz_link_decoder
              COMMAND fuzz_link_decoder -max_total_time=${GS_FUZZ_SECONDS} -print_final_stats=1
                      "${fuzz_dir}/corpus")
-    set_tests_properties(fuzz_link_decoder PROPERTIES TIMEOUT 300)
+    add_test(NAME fuzz_link_decoder_long
+             COMMAND fuzz_link_decoder -max_total_time=${GS_FUZZ_LONG_SECONDS}
+                     -print_final_stats=1 "${fuzz_dir}_long/corpus")
 else()
     add_test(NAME fuzz_link_decoder
              COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh" ${GS_FUZZ_SECONDS} "${fuzz_dir}")
-    set_tests_properties(fuzz_link_decoder PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+    add_test(NAME fuzz_link_decoder_long
+             COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh" ${GS_FUZZ_LONG_SECONDS}
+                     "${fuzz_dir}_long")
+    set_tests_properties(fuzz_link_decoder fuzz_link_decoder_long PROPERTIES SKIP_RETURN_CODE 77)
 endif()
-set_tests_properties(fuzz_link_decoder PROPERTIES LABELS "fuzz")
+set_tests_properties(fuzz_link_decoder PROPERTIES LABELS "fuzz" TIMEOUT 300)
+math(EXPR fuzz_long_timeout "${GS_FUZZ_LONG_SECONDS} + 300")
+set_tests_properties(fuzz_link_decoder_long PROPERTIES LABELS "fuzz;long"
+                     TIMEOUT ${fuzz_long_timeout})
 
 # `cmake --build . --target fuzz_link` fuzzes for GS_FUZZ_SECONDS in the terminal.
 add_custom_target(fuzz_link

@@ -207,7 +207,8 @@ private slots:
                 if (crc == t->crc)
                     break; // committed, unconfirmed
             }
-            QVERIFY(runCommand(*direct, [&] { return direct->play(uint8_t(slot), 1); }).ok);
+            const auto slotNumber = uint8_t(slot); // clang 14 cannot capture a structured binding
+            QVERIFY(runCommand(*direct, [&] { return direct->play(slotNumber, 1); }).ok);
             QVERIFY(runCommand(*direct, [&] { return direct->stop(); }).ok);
         }
 
