@@ -79,4 +79,8 @@ add_dependencies(test_link_streaming_long gaitstudio-robotd)
 gs_add_test(test_robot_diagnose SOURCES test_robot_diagnose.cpp robotd_process.cpp
             LIBS gs_link_transport gs_sim Qt6::Network LABELS nosan TIMEOUT 2400)
 target_compile_definitions(test_robot_diagnose PRIVATE ${GS_LINK_TOOL_DEFS})
+# The virtual robot runs in real time and drops the time it falls behind the wall clock: with
+# two whole diagnoses beside it on two cores the recording is no longer the hidden model's
+# (seen: verdict none, no residual channel white). It runs alone.
+set_tests_properties(test_robot_diagnose PROPERTIES RUN_SERIAL ON)
 add_dependencies(test_robot_diagnose gaitstudio-robotd gaitstudio-cli)
