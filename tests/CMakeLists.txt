@@ -1,7 +1,26 @@
 set(CMAKE_AUTOMOC ON)
 
+# gs_add_test_run(NAME PROGRAM prog [ARGS a ...] [LABELS l ...] [TIMEOUT s] [ENV K=V ...])
+# A CTest run of a test program (a second run of one gs_add_test built, with other functions
+# or environment). ARGS: the test functions to run (QtTest), default all. ENV comes after the
+# defaults, so it overrides them.
+function(gs_add_test_run name)
+    cmake_parse_arguments(T "" "PROGRAM;TIMEOUT" "ARGS;LABELS;ENV" ${ARGN})
+    add_test(NAME ${name} COMMAND ${T_PROGRAM} ${T_ARGS})
+    # QTEST_FUNCTION_TIMEOUT: the identification tests run whole fits in one test function.
+    set(env "QT_QPA_PLATFORM=offscreen" "GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources"
+        "QTEST_FUNCTION_TIMEOUT=1800000" ${T_ENV})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}")
+    if(T_LABELS)
+        set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+    endif()
+    if(T_TIMEOUT)
+        set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
+    endif()
+endfunction()
+
 # gs_add_test(NAME SOURCES a.cpp ... LIBS lib ... [LABELS l ...] [TIMEOUT s] [ENV K=V ...]
-#             [ARGS a ...])   ARGS: the test functions to run (QtTest), default all
+#             [ARGS a ...]): builds test program NAME and runs it as test NAME.
 function(gs_add_test name)
     cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;ENV;ARGS" ${ARGN})
     add_executable(${name} ${T_SOURCES})
@@ -14,17 +33,8 @@ function(gs_add_test name)
         GS_SHARED_DIR="${GS_SHARED_DIR}"
         GS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
-    # QTEST_FUNCTION_TIMEOUT: the identification tests run whole fits in one test function.
-    set(env "QT_QPA_PLATFORM=offscreen" "GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources"
-        "QTEST_FUNCTION_TIMEOUT=1800000" ${T_ENV})
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}")
-    if(T_LABELS)
-        set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
-    endif()
-    if(T_TIMEOUT)
-        set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
-    endif()
+    gs_add_test_run(${name} PROGRAM ${name} ARGS ${T_ARGS} LABELS ${T_LABELS}
+                    TIMEOUT ${T_TIMEOUT} ENV ${T_ENV})
 endfunction()
 
 file(GLOB area_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)

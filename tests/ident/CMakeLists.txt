@@ -10,9 +10,8 @@ gs_add_test(test_objective SOURCES test_objective.cpp LIBS gs_ident)
 gs_add_test(test_diagnose SOURCES test_diagnose.cpp LIBS gs_ident TIMEOUT 1500 LABELS nosan
             ARGS backlashExampleNamesBacklash loopClosesOnTheBacklashExample
                  baselineExampleGetsNone identifyRecoversServoParameters)
-add_test(NAME test_diagnose_latency COMMAND test_diagnose hiddenLatencyIsNamed)
-set_tests_properties(test_diagnose_latency PROPERTIES LABELS long TIMEOUT 900 ENVIRONMENT
-    "GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources;QTEST_FUNCTION_TIMEOUT=1800000")
+gs_add_test_run(test_diagnose_latency PROGRAM test_diagnose ARGS hiddenLatencyIsNamed
+                LABELS long TIMEOUT 900)
 gs_add_test(test_diagnose_channels SOURCES test_diagnose_channels.cpp LIBS gs_ident TIMEOUT 900
             LABELS nosan)
 # The confusion table of issue 3: every effect x 3 seeds (+ none), all candidates. Hours of CPU:
@@ -23,6 +22,5 @@ gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp LIBS gs_
 # The quick version for CI: one seed of an effect seen on the stand and on the floor, diagnosed
 # against every candidate (test_diagnose covers the backlash example and none; test_robot_diagnose
 # a hidden effect recorded through the robot link).
-add_test(NAME test_diagnose_effects COMMAND test_diagnose_confusion)
-set_tests_properties(test_diagnose_effects PROPERTIES LABELS nosan TIMEOUT 1500 ENVIRONMENT
-    "GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources;QTEST_FUNCTION_TIMEOUT=1800000;GS_CONFUSION_SEEDS=1;GS_CONFUSION_EFFECTS=weak_servo")
+gs_add_test_run(test_diagnose_effects PROGRAM test_diagnose_confusion LABELS nosan TIMEOUT 1500
+                ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo)
