@@ -18,27 +18,24 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
     target_compile_options(fuzz_link_decoder PRIVATE -fsanitize=fuzzer,address,undefined
                            -fno-sanitize-recover=undefined)
     target_link_options(fuzz_link_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
-    foreach(kind "" _long)
-        file(MAKE_DIRECTORY "${fuzz_dir}${kind}/corpus")
-    endforeach()
-    add_test(NAME fuzz_link_decoder
-             COMMAND fuzz_link_decoder -max_total_time=${GS_FUZZ_SECONDS} -print_final_stats=1
-                     "${fuzz_dir}/corpus")
-    add_test(NAME fuzz_link_decoder_long
-             COMMAND fuzz_link_decoder -max_total_time=${GS_FUZZ_LONG_SECONDS}
-                     -print_final_stats=1 "${fuzz_dir}_long/corpus")
-else()
-    add_test(NAME fuzz_link_decoder
-             COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh" ${GS_FUZZ_SECONDS} "${fuzz_dir}")
-    add_test(NAME fuzz_link_decoder_long
-             COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh" ${GS_FUZZ_LONG_SECONDS}
-                     "${fuzz_dir}_long")
-    set_tests_properties(fuzz_link_decoder fuzz_link_decoder_long PROPERTIES SKIP_RETURN_CODE 77)
 endif()
-set_tests_properties(fuzz_link_decoder PROPERTIES LABELS "fuzz" TIMEOUT 300)
+# A fuzz run of SECONDS keeping its corpus in WORKDIR, killed after TIMEOUT s.
+function(gs_add_fuzz_test name seconds workdir timeout labels)
+    if(TARGET fuzz_link_decoder)
+        file(MAKE_DIRECTORY "${workdir}/corpus")
+        add_test(NAME ${name} COMMAND fuzz_link_decoder -max_total_time=${seconds}
+                                      -print_final_stats=1 "${workdir}/corpus")
+    else()
+        add_test(NAME ${name}
+                 COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh" ${seconds} "${workdir}")
+        set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+endfunction()
+gs_add_fuzz_test(fuzz_link_decoder ${GS_FUZZ_SECONDS} "${fuzz_dir}" 300 fuzz)
 math(EXPR fuzz_long_timeout "${GS_FUZZ_LONG_SECONDS} + 300")
-set_tests_properties(fuzz_link_decoder_long PROPERTIES LABELS "fuzz;long"
-                     TIMEOUT ${fuzz_long_timeout})
+gs_add_fuzz_test(fuzz_link_decoder_long ${GS_FUZZ_LONG_SECONDS} "${fuzz_dir}_long"
+                 ${fuzz_long_timeout} "fuzz;long")
 
 # `cmake --build . --target fuzz_link` fuzzes for GS_FUZZ_SECONDS in the terminal.
 add_custom_target(fuzz_link
