@@ -9,8 +9,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
-# Release makes the code RelWithDebInfo makes (-O2), without the debug information, which
-# costs a third of the compile time: both builds give bit-identical figures. Only CMake's own
+# Release makes the code RelWithDebInfo makes (-O2), without the debug information (10 % of
+# the build's CPU time here): both builds give bit-identical figures. Only CMake's own
 # default is replaced; a -DCMAKE_CXX_FLAGS_RELEASE=... of the user's stays.
 foreach(lang C CXX)
     if(CMAKE_${lang}_FLAGS_RELEASE STREQUAL "-O3 -DNDEBUG")

@@ -14,11 +14,13 @@ gs_add_test_run(test_diagnose_latency PROGRAM test_diagnose ARGS hiddenLatencyIs
                 LABELS long TIMEOUT 900)
 gs_add_test(test_diagnose_channels SOURCES test_diagnose_channels.cpp LIBS gs_ident TIMEOUT 900
             LABELS nosan)
-# The confusion table of issue 3: every effect x 3 seeds (+ none), all candidates. Hours of CPU:
+# The confusion table of issue 3: every effect x 3 seeds (+ none), all candidates. Hours of CPU
+# in one test function, so QtTest's function timeout is the test's own 4 h:
 # `ctest -L long -R confusion`. CI runs the quick version below on the same code.
-# It passes when 85 % of the cases are named right (payload is a known weak spot: README).
+# It passes when 85 % of the cases are named right (17 of 30 measured: README).
 gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp LIBS gs_ident
-            TIMEOUT 14400 LABELS long ENV GS_CONFUSION_MIN_CORRECT=0.85)
+            TIMEOUT 14400 LABELS long
+            ENV GS_CONFUSION_MIN_CORRECT=0.85 QTEST_FUNCTION_TIMEOUT=14400000)
 # The quick version for CI: one seed of an effect seen on the stand and on the floor, diagnosed
 # against every candidate (test_diagnose covers the backlash example and none; test_robot_diagnose
 # a hidden effect recorded through the robot link).
