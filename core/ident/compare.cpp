@@ -127,9 +127,7 @@ std::vector<WorstWindow> findWorstWindows(const Experiment& e, const ExperimentR
         channel = "joint angles";
         series.assign(n, std::numeric_limits<double>::quiet_NaN());
         for (int j = 0; j < robot::kJoints; ++j) {
-            const std::string name =
-                "q" + std::to_string(j / 3 + 1) + "_" + std::to_string(j % 3 + 1);
-            const auto res = residualSeries(e, r, name);
+            const auto res = residualSeries(e, r, angleColumnName(j));
             for (size_t i = 0; i < n; ++i)
                 if (std::isfinite(res[i]))
                     series[i] = (std::isfinite(series[i]) ? series[i] : 0.0) + res[i] * res[i];

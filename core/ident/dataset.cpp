@@ -31,9 +31,8 @@ std::optional<Score> parseScore(const std::string& text) {
 const std::vector<std::string>& knownMeasuredChannels() {
     static const std::vector<std::string> names = [] {
         std::vector<std::string> out;
-        for (int leg = 1; leg <= robot::kLegs; ++leg)
-            for (int joint = 1; joint <= robot::kJointsPerLeg; ++joint)
-                out.push_back("q" + std::to_string(leg) + "_" + std::to_string(joint));
+        for (int joint = 0; joint < robot::kJoints; ++joint)
+            out.push_back(angleColumnName(joint));
         for (int leg = 1; leg <= robot::kLegs; ++leg)
             for (const char* axis : {"x", "y", "z"})
                 out.push_back("foot" + std::to_string(leg) + "_" + axis);
@@ -61,13 +60,19 @@ bool isKnownMeasuredColumn(const std::string& name) {
     return canonicalChannelIndex(name) >= 0;
 }
 
-std::string refColumnName(int jointIndex) {
+namespace {
+std::string jointColumnName(const char* prefix, int jointIndex) {
     if (jointIndex < 0 || jointIndex >= robot::kJoints)
-        throw std::out_of_range("refColumnName: joint index " + std::to_string(jointIndex) +
-                                " is not in 0..17");
-    return "ref" + std::to_string(jointIndex / robot::kJointsPerLeg + 1) + "_" +
+        throw std::out_of_range(std::string(prefix) + " column: joint index " +
+                                std::to_string(jointIndex) + " is not in 0..17");
+    return prefix + std::to_string(jointIndex / robot::kJointsPerLeg + 1) + "_" +
            std::to_string(jointIndex % robot::kJointsPerLeg + 1);
 }
+} // namespace
+
+std::string refColumnName(int jointIndex) { return jointColumnName("ref", jointIndex); }
+
+std::string angleColumnName(int jointIndex) { return jointColumnName("q", jointIndex); }
 
 bool ExperimentTable::has(const std::string& name) const {
     return measured.count(name) > 0;

@@ -38,6 +38,8 @@ bool isKnownMeasuredColumn(const std::string& name);
 int canonicalChannelIndex(const std::string& name);
 /// "ref<L>_<J>" for the joint index (L-1)*3 + (J-1), 0..17.
 std::string refColumnName(int jointIndex);
+/// "q<L>_<J>", the measured angle of the same joint.
+std::string angleColumnName(int jointIndex);
 
 /// One experiment's samples. Row i is (t_s[i], refs_deg[i], measured[name][i] ...).
 struct ExperimentTable {

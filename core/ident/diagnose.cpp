@@ -30,6 +30,11 @@ Visibility visibilityOf(const std::string& effect) {
     return Visibility::Stand;
 }
 
+/// An effect on what is measured only, not on the motion: it is seen on its own joint's angle
+/// channel alone, which the scored channels (feet, end positions) never include, so it is fitted
+/// and judged on every channel, without refitting the servo it does not touch.
+bool measurementOnly(const std::string& effect) { return effect == "sensor_offset"; }
+
 ExperimentList select(const ExperimentList& list,
                       const std::function<bool(const Experiment&)>& keep) {
     ExperimentList out;
@@ -70,9 +75,7 @@ int pickJoint(const std::string& effect, const ComparisonResult& base, const Dat
         if (!useIt)
             continue;
         for (int j = 0; j < robot::kJoints; ++j) {
-            const std::string name =
-                "q" + std::to_string(j / 3 + 1) + "_" + std::to_string(j % 3 + 1);
-            const auto res = residualSeries(e, base.replays[i], name);
+            const auto res = residualSeries(e, base.replays[i], angleColumnName(j));
             double sum = 0, sq = 0;
             int n = 0;
             for (double v : res)
@@ -143,6 +146,17 @@ double crossValidate(const sim::SimModel& m, const std::vector<std::string>& nam
            sumError(b.model, data, l.foldA, threads, true);
 }
 
+/// Sum over `list` of one channel's mean square residual.
+double channelError(const sim::SimModel& m, const Dataset& data, const ExperimentList& list,
+                    int threads, const std::string& channel) {
+    double sum = 0;
+    for (const ExperimentScore& sc : scoreModel(m, data, list, threads))
+        for (const ChannelError& c : sc.channels)
+            if (c.channel == channel)
+                sum += c.rms * c.rms;
+    return sum;
+}
+
 /// A candidate must remove at least this share of the error on its fit experiments.
 constexpr double kMinFitGain = 0.1;
 
@@ -163,7 +177,42 @@ int costRank(const std::string& effect) {
     return 2;
 }
 
-std::string verdictExplanation(const DiagnoseResult& out, const ComparisonResult& baseCompare) {
+/// "the measured angle of leg4_coxa reads 4.9 deg off the model's ..." for a sensor offset:
+/// the mean residual of that joint's angle in each experiment that measures it.
+std::string offsetEvidence(const std::string& joint, const ComparisonResult& base,
+                           const Dataset& data) {
+    const auto index = sim::parseJointName(joint);
+    if (!index)
+        return {};
+    const std::string column = angleColumnName(*index);
+    double lo = 1e9, hi = -1e9;
+    int experiments = 0;
+    for (size_t i = 0; i < base.replays.size() && i < data.experiments.size(); ++i) {
+        double sum = 0;
+        int n = 0;
+        for (double v : residualSeries(data.experiments[i], base.replays[i], column))
+            if (std::isfinite(v)) {
+                sum += v;
+                ++n;
+            }
+        if (n == 0)
+            continue;
+        lo = std::min(lo, sum / n);
+        hi = std::max(hi, sum / n);
+        ++experiments;
+    }
+    if (experiments == 0)
+        return {};
+    std::ostringstream s;
+    s.precision(2);
+    s << std::fixed << "the measured angle of " << joint << " (" << column
+      << ") reads off the model's by a mean of " << lo << " to " << hi << " deg in each of the "
+      << experiments << " experiments that measure it, at rest as in motion; ";
+    return s.str();
+}
+
+std::string verdictExplanation(const DiagnoseResult& out, const ComparisonResult& baseCompare,
+                               const Dataset& data) {
     std::ostringstream ex;
     ex.precision(3);
     if (out.verdict == "none") {
@@ -186,7 +235,11 @@ std::string verdictExplanation(const DiagnoseResult& out, const ComparisonResult
     const double shareHeld =
         best.heldoutBefore > 0 ? 1 - best.heldoutAfter / best.heldoutBefore : 0;
     const double shareFit = best.errorBefore > 0 ? 1 - best.errorAfter / best.errorBefore : 0;
-    if (best.effect == "backlash" && reversing > 0)
+    const std::string offset =
+        measurementOnly(best.effect) ? offsetEvidence(best.joint, baseCompare, data) : "";
+    if (!offset.empty())
+        ex << offset;
+    else if (best.effect == "backlash" && reversing > 0)
         ex << reversing << " of the " << out.evidence.size()
            << " worst windows fall where a joint reverses its velocity; ";
     else if (saturated > 0 && (best.effect == "weak_servo" || best.effect == "joint_friction"))
@@ -235,7 +288,7 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
     }
     r.fitExperiments = ids(on);
     std::vector<std::string> names = info->parameters;
-    if (vis == Visibility::Stand)
+    if (vis == Visibility::Stand && !measurementOnly(effect))
         names.insert(names.end(), task.servo.begin(), task.servo.end());
     // floor experiments cost ~10x the stand ones: fewer refinement steps there
     const int iterations =
@@ -268,7 +321,8 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
         r.note = "cuts the fit error by " + percent(rFit) + " only: not tried on held-out data";
         return finish();
     }
-    r.heldoutAfter = heldoutError(r.model, data, lists.held, threads, measure);
+    if (!measurementOnly(effect))
+        r.heldoutAfter = heldoutError(r.model, data, lists.held, threads, measure);
     // BIC on the least-squares residuals of the fit experiments
     const std::vector<double> r1 =
         objectiveFor(r.model, data, {}, on, threads, measure)->residuals({});
@@ -280,6 +334,26 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
     // held-out improvement: verification gaits, and the stand cross-validation
     const double rHeld = r.heldoutBefore > 0 ? 1.0 - r.heldoutAfter / r.heldoutBefore : 0.0;
     double rCv = 0;
+    // A leg-wise cross-validation cannot test a one-joint effect (the other side's fold never
+    // sees that joint); the verification gaits, which measure every joint, do.
+    // Its held-out error is that of its own channel: an offset fitted on the stand must
+    // predict the offset of the same sensor in gaits on the floor, whatever else the model
+    // still gets wrong there.
+    if (measurementOnly(effect)) {
+        if (!lists.held.empty()) {
+            const std::string column = angleColumnName(task.joint);
+            r.heldoutBefore = channelError(task.base, data, lists.held, threads, column);
+            r.heldoutAfter = channelError(r.model, data, lists.held, threads, column);
+            std::ostringstream s;
+            s.precision(3);
+            s << "held-out: " << column << " on the verification gaits, mean square "
+              << r.heldoutBefore << " -> " << r.heldoutAfter << " deg^2";
+            r.note = s.str();
+        }
+        r.score = r.heldoutBefore > 0 ? 1.0 - r.heldoutAfter / r.heldoutBefore : rFit;
+        r.significant = r.score >= 0.2 && rFit >= kMinFitGain && r.deltaBic < -10;
+        return finish();
+    }
     if (vis == Visibility::Stand && task.baseCv > 0) {
         const double cv = crossValidate(start, names, data, lists, threads, task.refineIterations);
         rCv = 1.0 - cv / task.baseCv;
@@ -340,8 +414,11 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     // so that the base has absorbed what it can in the same measure).
     const Measure floorMeasure{opt.allChannels ? ErrorMeasure::AllChannels : ErrorMeasure::Scored,
                                opt.sensorNoise};
-    auto measureOf = [&](Visibility v) {
-        return v == Visibility::Stand ? Measure{} : floorMeasure;
+    const Measure everyChannel{ErrorMeasure::AllChannels, opt.sensorNoise};
+    auto measureOf = [&](const std::string& effect) {
+        if (measurementOnly(effect))
+            return everyChannel;
+        return visibilityOf(effect) == Visibility::Stand ? Measure{} : floorMeasure;
     };
     if (!lists.floor.empty() && !cancelled)
         base = fitParameters(base, data, {"trunk_mass"}, lists.floor, threads, 2,
@@ -349,21 +426,24 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
                    .model;
     out.baseModel = base;
     // The base model's error and residuals on each candidate's fit experiments (stand, floor,
-    // both) in its measure, computed once rather than once per candidate.
-    std::map<Visibility, std::pair<double, std::vector<double>>> baseOn;
-    for (Visibility v : {Visibility::Stand, Visibility::Floor, Visibility::Both}) {
-        if (listFor(lists, v).empty())
+    // both) in its measure, computed once per list and measure rather than once per candidate.
+    using ListAndMeasure = std::pair<Visibility, ErrorMeasure>;
+    std::map<ListAndMeasure, std::pair<double, std::vector<double>>> baseOn;
+    for (const std::string& effect : candidates) {
+        const ListAndMeasure key{visibilityOf(effect), measureOf(effect).kind};
+        if (baseOn.count(key) || listFor(lists, key.first).empty())
             continue;
-        const auto f = objectiveFor(base, data, {}, listFor(lists, v), threads, measureOf(v));
-        baseOn[v] = {f->error({}), f->residuals({})};
-        if (v == Visibility::Both) // eq. 8 from the same replays, whatever the measure
-            for (const ExperimentScore& sc : f->scores({}))
-                out.baseError += sc.weighted;
+        const auto f = objectiveFor(base, data, {}, listFor(lists, key.first), threads,
+                                    measureOf(effect));
+        baseOn[key] = {f->error({}), f->residuals({})};
     }
+    out.baseError = sumError(base, data, lists.fit, threads, true);
     out.baseHeldout = sumError(base, data, lists.held, threads, false);
-    const double baseHeldoutFloor =
-        opt.allChannels ? heldoutError(base, data, lists.held, threads, floorMeasure)
-                        : out.baseHeldout;
+    std::map<ErrorMeasure, double> baseHeldoutIn{{ErrorMeasure::Scored, out.baseHeldout}};
+    for (const std::string& effect : candidates)
+        if (!baseHeldoutIn.count(measureOf(effect).kind))
+            baseHeldoutIn[measureOf(effect).kind] =
+                heldoutError(base, data, lists.held, threads, measureOf(effect));
     const double baseCv = crossValidate(base, servo, data, lists, threads, opt.refineIterations);
 
     report("comparing the base model with the data", 0.1);
@@ -381,13 +461,13 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
         if (effect == "weak_servo" || effect == "sensor_offset")
             t.joint = pickJoint(effect, baseCompare, data);
         t.servo = servo;
-        const Measure m = measureOf(visibilityOf(effect));
+        const Measure m = measureOf(effect);
         t.measure = m.kind;
         t.noise = m.noise;
-        t.baseHeldout = m.kind == ErrorMeasure::Scored ? out.baseHeldout : baseHeldoutFloor;
+        t.baseHeldout = baseHeldoutIn.at(m.kind);
         t.baseCv = baseCv;
         t.refineIterations = opt.refineIterations;
-        const auto& [error, residuals] = baseOn[visibilityOf(effect)];
+        const auto& [error, residuals] = baseOn[{visibilityOf(effect), m.kind}];
         t.baseErrorOn = error;
         t.baseResidualsOn = residuals;
         tasks.push_back(std::move(t));
@@ -436,7 +516,8 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     // base model was, before its held-out error is taken. The base's trunk mass may have
     // absorbed part of the missing effect, so the search starts afresh over a grid.
     if (!out.ranking.empty() && out.ranking[0].significant && !lists.floor.empty() &&
-        visibilityOf(out.ranking[0].effect) == Visibility::Stand) {
+        visibilityOf(out.ranking[0].effect) == Visibility::Stand &&
+        !measurementOnly(out.ranking[0].effect)) {
         report("re-identifying " + out.ranking[0].effect + " on the floor", 0.95);
         CandidateResult& best = out.ranking[0];
         best.model = fitParameters(best.model, data, {"trunk_mass"}, lists.floor, threads, 2,
@@ -449,7 +530,7 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     // 3. Verdict and explanation.
     out.verdict =
         !out.ranking.empty() && out.ranking[0].significant ? out.ranking[0].effect : "none";
-    out.explanation = verdictExplanation(out, baseCompare);
+    out.explanation = verdictExplanation(out, baseCompare, data);
     report("done", 1.0);
     out.wall_s = elapsed();
     return out;

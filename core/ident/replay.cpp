@@ -50,7 +50,7 @@ void appendChannels(const sim::TraceSample& s, sim::Setup setup, const sim::LegM
             continue;
         const std::string L = std::to_string(leg + 1);
         for (int j = 0; j < robot::kJointsPerLeg; ++j)
-            out["q" + L + "_" + std::to_string(j + 1)].push_back(
+            out[angleColumnName(robot::jointIndex(leg, j))].push_back(
                 s.q_deg[robot::jointIndex(leg, j)]);
         for (int a = 0; a < 3; ++a)
             out["foot" + L + axes[a]].push_back(s.foot_trunk_m[leg][a]);

@@ -13,9 +13,8 @@ const char* kJointWord[3] = {"joint 1", "joint 2", "joint 3"};
 
 std::vector<std::string> columnsFor(Setup setup, int footLeg) {
     std::vector<std::string> cols;
-    for (int l = 1; l <= 6; ++l)
-        for (int j = 1; j <= 3; ++j)
-            cols.push_back("q" + std::to_string(l) + "_" + std::to_string(j));
+    for (int j = 0; j < robot::kJoints; ++j)
+        cols.push_back(angleColumnName(j));
     if (setup == Setup::Stand) {
         for (const char* a : {"_x", "_y", "_z"})
             cols.push_back("foot" + std::to_string(footLeg + 1) + a);

@@ -126,8 +126,17 @@ private slots:
                 std::ostringstream hidden;
                 for (const auto& name : sim::freeParameterNames(truth))
                     hidden << " " << name << "=" << sim::getParameter(truth, name);
-                qInfo("%s seed %d (truth:%s) -> %s (%.0f s): %s", effect.c_str(), seed,
-                      hidden.str().c_str(), r.verdict.c_str(), r.wall_s, r.explanation.c_str());
+                if (sim::effectEnabled(truth, "weak_servo"))
+                    hidden << " on " << sim::jointName(truth.effects.weakServo.joint);
+                if (sim::effectEnabled(truth, "sensor_offset"))
+                    hidden << " on " << sim::jointName(truth.effects.sensorOffset.joint);
+                std::ostringstream ranking;
+                for (const auto& c : r.ranking)
+                    ranking << " " << c.effect << (c.joint.empty() ? "" : "@" + c.joint) << "="
+                            << c.score << (c.significant ? "*" : "");
+                qInfo("%s seed %d (truth:%s) -> %s (%.0f s): %s\n  ranking (score, * significant):%s",
+                      effect.c_str(), seed, hidden.str().c_str(), r.verdict.c_str(), r.wall_s,
+                      r.explanation.c_str(), ranking.str().c_str());
             }
         }
         std::ostringstream s;

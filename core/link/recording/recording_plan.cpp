@@ -1,4 +1,5 @@
 #include "link/recording/recording_plan.h"
+#include "ident/dataset.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -7,9 +8,8 @@ namespace gs::link {
 
 std::vector<std::string> floorColumns() {
     std::vector<std::string> out;
-    for (int leg = 1; leg <= robot::kLegs; ++leg)
-        for (int j = 1; j <= robot::kJointsPerLeg; ++j)
-            out.push_back("q" + std::to_string(leg) + "_" + std::to_string(j));
+    for (int j = 0; j < robot::kJoints; ++j)
+        out.push_back(ident::angleColumnName(j));
     for (const char* c : {"trunk_x", "trunk_y", "trunk_z", "trunk_roll", "trunk_pitch", "trunk_yaw",
                           "acc_x", "acc_y", "gyro_x", "gyro_y", "gyro_z"})
         out.push_back(c);
