@@ -122,6 +122,7 @@ QWidget* RealityGapPanel::makeToolbar() {
     allChannels_->setToolTip(
         tr("Diagnose: fit and judge the floor effects (payload, floor, friction, weak servo) on "
            "every measured channel in units of the sensor noise, not only on the scored ones"));
+    allChannels_->setChecked(true);
     row->addWidget(allChannels_);
     identify_ = button(tr("Identify"), tr("Fit the model's free parameters to the data set"));
     cancel_ = button(tr("Cancel"), tr("Stop the running job"));

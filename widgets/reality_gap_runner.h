@@ -29,7 +29,7 @@ public:
 
     bool compare(const sim::SimModel& model, DatasetPtr data);
     /// allChannels: DiagnoseOptions::allChannels (floor candidates judged on every channel).
-    bool diagnose(const sim::SimModel& model, DatasetPtr data, bool allChannels = false);
+    bool diagnose(const sim::SimModel& model, DatasetPtr data, bool allChannels = true);
     /// Identification with `options` (its progress callback is replaced).
     bool identify(const sim::SimModel& model, DatasetPtr data, ident::IdentifyOptions options);
     void cancel() { cancel_ = true; }

@@ -124,7 +124,7 @@ int runIdentify(const IdentifyArgs& a) {
 
 struct DiagnoseArgs : CommonArgs {
     std::string candidates;
-    std::string channels = "scored";
+    std::string channels = "all";
     bool mpi = false;
     double mpiTimeout_s = 3600;
 };
@@ -242,8 +242,8 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
     diag->add_option("--candidates", d->candidates,
                      "Effects to try (default: all not in the model)");
     diag->add_option("--channels", d->channels,
-                     "What floor candidates are fitted and judged on: 'scored' (paper eq. 8, "
-                     "default) or 'all' (every measured channel in units of the sensor noise)")
+                     "What floor candidates are fitted and judged on: 'all' (every measured "
+                     "channel in units of the sensor noise, default) or 'scored' (paper eq. 8)")
         ->check(CLI::IsMember({"scored", "all"}));
     diag->add_flag("--mpi", d->mpi,
                    "Fit the candidates on MPI ranks (mpirun -n N ... --mpi); same result");

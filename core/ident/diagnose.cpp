@@ -296,8 +296,11 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
     const Measure measure{task.measure, task.noise};
     r.measure = task.measure;
     const Grid grid = gridFor(effect, measure.kind);
-    if (effect == "payload" && measure.kind == ErrorMeasure::AllChannels)
-        names.push_back("trunk_mass"); // fitted together: the base's has absorbed the payload
+    // Fitted together with the trunk mass: the base's has absorbed the payload, or stands in
+    // for the slip of the feet (a heavier trunk is slower too).
+    if ((effect == "payload" || effect == "foot_friction") &&
+        measure.kind == ErrorMeasure::AllChannels)
+        names.push_back("trunk_mass");
     const Fit fitted = fitParameters(start, data, names, on, threads, iterations, grid, measure);
     r.model = fitted.model;
     r.parameters = names;

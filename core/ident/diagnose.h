@@ -45,8 +45,10 @@ struct DiagnoseOptions {
     /// joint_friction, which act on both setups) are fitted and judged on every measured
     /// channel in units of the sensor noise (ErrorMeasure::AllChannels): joint angles during
     /// gaits, trunk attitude and IMU show what the scored end positions only hint at (a
-    /// payload's offset). Off: paper eq. 8 on the scored channels for every candidate.
-    bool allChannels = false;
+    /// payload's offset, friction in the joints). Off: paper eq. 8 on the scored channels for
+    /// them. Stand candidates are judged on the scored channels either way, and sensor_offset,
+    /// which only the joint's own angle shows, on every channel either way.
+    bool allChannels = true;
     NoiseLevels sensorNoise;
     /// Progress: a stage text and the fraction of the diagnosis done; false cancels.
     std::function<bool(const std::string& stage, double fraction)> progress;

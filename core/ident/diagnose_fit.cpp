@@ -75,6 +75,13 @@ Grid gridFor(const std::string& effect, ErrorMeasure measure) {
         return grid1({0.5, 2.0, 5.0});
     if (effect == "joint_friction")
         return grid1({0.2});
+    if (effect == "foot_friction" && measure == ErrorMeasure::AllChannels) {
+        Grid g; // mu and the trunk's own mass (see payload)
+        for (double trunk : {1.0, 1.2})
+            for (double mu : {0.3, 0.45, 0.7, 1.2})
+                g.push_back({mu, trunk});
+        return g;
+    }
     if (effect == "foot_friction")
         return grid1({0.3, 0.8, 1.5});
     if (effect == "soft_floor")

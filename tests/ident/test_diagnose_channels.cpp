@@ -1,6 +1,7 @@
 // Diagnosis on every measured channel (DiagnoseOptions::allChannels): a payload carried at an
 // offset, which the scored end positions barely show, is named from the joint angles, trunk
-// attitude and IMU of the floor experiments, with its offset.
+// attitude and IMU of the floor experiments, with its offset; a sensor offset, which only its
+// own joint's measured angle shows, is named with its joint and size, and the loop closes.
 #include "ident/diagnose.h"
 #include "ident/synthesize.h"
 #include "sim/parameters.h"
@@ -42,6 +43,33 @@ private slots:
         for (const auto& other : r.ranking)
             if (other.effect == "latency")
                 QCOMPARE(other.measure, ident::ErrorMeasure::Scored);
+    }
+
+    void sensorOffsetIsNamedOnItsOwnChannel() {
+        sim::SimModel truth = sim::defaultModel();
+        sim::setEffectEnabled(truth, "sensor_offset", true);
+        truth.effects.sensorOffset.joint = robot::jointIndex(2, 2); // leg3_tibia
+        truth.effects.sensorOffset.offset_deg = -3.0;
+        ident::SynthesizeOptions so;
+        so.seed = 4;
+        const ident::Dataset data = ident::synthesizeDataset(truth, so);
+        ident::DiagnoseOptions o;
+        // stand candidates only: what competes with an offset for a joint's angle residual
+        o.candidates = {"sensor_offset", "deadband", "backlash"};
+        const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), data, o);
+        qInfo("%s (%.0f s)", r.explanation.c_str(), r.wall_s);
+        QCOMPARE(QString::fromStdString(r.verdict), QString("sensor_offset"));
+        const ident::CandidateResult& c = r.ranking.front();
+        QCOMPARE(QString::fromStdString(c.joint), QString("leg3_tibia"));
+        const double offset = c.values.at("sensor_offset.offset_deg");
+        QVERIFY2(std::abs(offset + 3.0) < 0.2, qPrintable(QString::number(offset)));
+        QVERIFY(c.heldoutAfter < 0.2 * c.heldoutBefore);
+
+        // the loop closes: with the offset in the model nothing is left to explain
+        o.candidates = {"deadband", "backlash"};
+        const ident::DiagnoseResult again = ident::diagnose(c.model, data, o);
+        qInfo("again: %s", again.explanation.c_str());
+        QCOMPARE(QString::fromStdString(again.verdict), QString("none"));
     }
 };
 

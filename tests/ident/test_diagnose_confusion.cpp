@@ -6,7 +6,7 @@
 // Environment: GS_CONFUSION_SEEDS (default 3), GS_CONFUSION_EFFECTS (comma list, default
 // all effects and "none"), GS_CONFUSION_CANDIDATES (comma list: restrict the candidates;
 // default all), GS_CONFUSION_MIN_CORRECT (share that must be right, default 1.0),
-// GS_CONFUSION_CHANNELS ("scored", the default, or "all": DiagnoseOptions::allChannels).
+// GS_CONFUSION_CHANNELS ("all", the default, or "scored": DiagnoseOptions::allChannels).
 #include "common/rng.h"
 #include "ident/diagnose.h"
 #include "ident/synthesize.h"
@@ -105,7 +105,7 @@ private slots:
         const std::vector<std::string> candidates =
             splitList(std::getenv("GS_CONFUSION_CANDIDATES"));
         const char* channels = std::getenv("GS_CONFUSION_CHANNELS");
-        const bool allChannels = channels && std::string(channels) == "all";
+        const bool allChannels = !channels || std::string(channels) != "scored";
         std::map<std::string, std::map<std::string, int>> table;
         int correct = 0, total = 0;
         double slowest = 0;
