@@ -70,9 +70,13 @@ std::string jointColumnName(const char* prefix, int jointIndex) {
 }
 } // namespace
 
-std::string refColumnName(int jointIndex) { return jointColumnName("ref", jointIndex); }
+std::string refColumnName(int jointIndex) {
+    return jointColumnName("ref", jointIndex);
+}
 
-std::string angleColumnName(int jointIndex) { return jointColumnName("q", jointIndex); }
+std::string angleColumnName(int jointIndex) {
+    return jointColumnName("q", jointIndex);
+}
 
 bool ExperimentTable::has(const std::string& name) const {
     return measured.count(name) > 0;

@@ -33,7 +33,9 @@ Visibility visibilityOf(const std::string& effect) {
 /// An effect on what is measured only, not on the motion: it is seen on its own joint's angle
 /// channel alone, which the scored channels (feet, end positions) never include, so it is fitted
 /// and judged on every channel, without refitting the servo it does not touch.
-bool measurementOnly(const std::string& effect) { return effect == "sensor_offset"; }
+bool measurementOnly(const std::string& effect) {
+    return effect == "sensor_offset";
+}
 
 ExperimentList select(const ExperimentList& list,
                       const std::function<bool(const Experiment&)>& keep) {
@@ -436,8 +438,8 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
         const ListAndMeasure key{visibilityOf(effect), measureOf(effect).kind};
         if (baseOn.count(key) || listFor(lists, key.first).empty())
             continue;
-        const auto f = objectiveFor(base, data, {}, listFor(lists, key.first), threads,
-                                    measureOf(effect));
+        const auto f =
+            objectiveFor(base, data, {}, listFor(lists, key.first), threads, measureOf(effect));
         baseOn[key] = {f->error({}), f->residuals({})};
     }
     out.baseError = sumError(base, data, lists.fit, threads, true);

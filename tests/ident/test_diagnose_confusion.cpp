@@ -134,9 +134,10 @@ private slots:
                 for (const auto& c : r.ranking)
                     ranking << " " << c.effect << (c.joint.empty() ? "" : "@" + c.joint) << "="
                             << c.score << (c.significant ? "*" : "");
-                qInfo("%s seed %d (truth:%s) -> %s (%.0f s): %s\n  ranking (score, * significant):%s",
-                      effect.c_str(), seed, hidden.str().c_str(), r.verdict.c_str(), r.wall_s,
-                      r.explanation.c_str(), ranking.str().c_str());
+                qInfo(
+                    "%s seed %d (truth:%s) -> %s (%.0f s): %s\n  ranking (score, * significant):%s",
+                    effect.c_str(), seed, hidden.str().c_str(), r.verdict.c_str(), r.wall_s,
+                    r.explanation.c_str(), ranking.str().c_str());
             }
         }
         std::ostringstream s;
