@@ -68,27 +68,39 @@ double sumSquares(const std::vector<double>& r) {
     return s;
 }
 
-/// The joint a per-joint effect most plausibly sits on, from the base model's residuals.
+/// A joint the model loads beyond this torque would be at the limit of a weak servo (the
+/// candidate's range starts here).
+constexpr double kLoadedTorque_nm = 0.2;
+
+/// The joint a per-joint effect most plausibly sits on, from the base model's residuals: for
+/// a sensor offset the largest mean residual of a measured angle; for a weak servo the largest
+/// residual while the model loads that joint beyond kLoadedTorque_nm (a joint the floor slip or
+/// the trunk misfit moves wrongly, unloaded, is no weak-servo suspect).
 int pickJoint(const std::string& effect, const ComparisonResult& base, const Dataset& data) {
+    const bool weakServo = effect == "weak_servo";
     std::array<double, robot::kJoints> score{};
     for (size_t i = 0; i < base.experiments.size(); ++i) {
         const Experiment& e = data.experiments[i];
-        const bool useIt = effect == "weak_servo" ? e.setup == Setup::Floor : true;
-        if (!useIt)
+        if (weakServo && e.setup != Setup::Floor)
             continue;
+        const ReplayContext& context = base.replays[i].context;
         for (int j = 0; j < robot::kJoints; ++j) {
             const auto res = residualSeries(e, base.replays[i], angleColumnName(j));
             double sum = 0, sq = 0;
             int n = 0;
-            for (double v : res)
-                if (std::isfinite(v)) {
-                    sum += v;
-                    sq += v * v;
-                    ++n;
-                }
+            for (size_t k = 0; k < res.size(); ++k) {
+                if (!std::isfinite(res[k]))
+                    continue;
+                ++n;
+                sum += res[k];
+                const bool loaded = k < context.torque_nm.size() &&
+                                    std::abs(context.torque_nm[k][j]) >= kLoadedTorque_nm;
+                if (!weakServo || loaded)
+                    sq += res[k] * res[k];
+            }
             if (n == 0)
                 continue;
-            score[j] += effect == "sensor_offset" ? std::abs(sum / n) : std::sqrt(sq / n);
+            score[j] += weakServo ? std::sqrt(sq / n) : std::abs(sum / n);
         }
     }
     return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
@@ -329,8 +341,7 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
     if (!measurementOnly(effect))
         r.heldoutAfter = heldoutError(r.model, data, lists.held, threads, measure);
     // BIC on the least-squares residuals of the fit experiments
-    const std::vector<double> r1 =
-        objectiveFor(r.model, data, {}, on, threads, measure)->residuals({});
+    const std::vector<double>& r1 = fitted.residuals;
     const double n = static_cast<double>(baseResiduals.size());
     const double k = static_cast<double>(info->parameters.size());
     r.deltaBic =

@@ -63,7 +63,7 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
             u = r.best;
         }
     }
-    return {f.modelAt(u), best};
+    return {f.modelAt(u), best, f.residuals(u)}; // u is most often still remembered
 }
 
 Grid gridFor(const std::string& effect, ErrorMeasure measure) {

@@ -21,6 +21,7 @@ struct Measure {
 struct Fit {
     sim::SimModel model;
     double error = 0;
+    std::vector<double> residuals; // at the fitted point, in the fit's measure
 };
 
 /// Start points of a fit: values of its first parameters (the rest stay where they are).
