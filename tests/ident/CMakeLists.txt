@@ -17,7 +17,8 @@ gs_add_test(test_diagnose_channels SOURCES test_diagnose_channels.cpp LIBS gs_id
 # The confusion table of issue 3: every effect x 3 seeds (+ none), all candidates. Hours of CPU
 # in one test function, so QtTest's function timeout is the test's own 4 h:
 # `ctest -L long -R confusion`. CI runs the quick version below on the same code.
-# It passes when 85 % of the cases are named right (17 of 30 measured: README).
+# It passes when 85 % of the cases are named right (measured: README; 17 of 30 on the scored
+# channels before the all-channel default).
 gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp LIBS gs_ident
             TIMEOUT 14400 LABELS long
             ENV GS_CONFUSION_MIN_CORRECT=0.85 QTEST_FUNCTION_TIMEOUT=14400000)
