@@ -445,6 +445,7 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     // both) in its measure, computed once per list and measure rather than once per candidate.
     using ListAndMeasure = std::pair<Visibility, ErrorMeasure>;
     std::map<ListAndMeasure, std::pair<double, std::vector<double>>> baseOn;
+    bool haveBaseError = false;
     for (const std::string& effect : candidates) {
         const ListAndMeasure key{visibilityOf(effect), measureOf(effect).kind};
         if (baseOn.count(key) || listFor(lists, key.first).empty())
@@ -452,8 +453,14 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
         const auto f =
             objectiveFor(base, data, {}, listFor(lists, key.first), threads, measureOf(effect));
         baseOn[key] = {f->error({}), f->residuals({})};
+        if (key.first == Visibility::Both && !haveBaseError) { // eq. 8 from the same replays
+            for (const ExperimentScore& sc : f->scores({}))
+                out.baseError += sc.weighted;
+            haveBaseError = true;
+        }
     }
-    out.baseError = sumError(base, data, lists.fit, threads, true);
+    if (!haveBaseError)
+        out.baseError = sumError(base, data, lists.fit, threads, true);
     out.baseHeldout = sumError(base, data, lists.held, threads, false);
     std::map<ErrorMeasure, double> baseHeldoutIn{{ErrorMeasure::Scored, out.baseHeldout}};
     for (const std::string& effect : candidates)
