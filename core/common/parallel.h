@@ -1,13 +1,13 @@
 #pragma once
-// Runs fn(i, worker) for i in [0, n) on `threads` workers. Results are written by index, so
-// the outcome does not depend on the number of threads. Exceptions propagate (the first).
+// Runs fn(i, worker) for i in [0, n) on `threads` workers of the process-wide task pool
+// (common/task_pool.h). Results are written by index, so the outcome does not depend on the
+// number of threads; `worker` < threads is never shared by two threads at once, so per-worker
+// state (a simulator, a replay session) needs no lock. The first exception thrown propagates.
+#include "common/task_pool.h"
+
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <functional>
-#include <mutex>
 #include <thread>
-#include <vector>
 
 namespace gs {
 
@@ -16,32 +16,7 @@ inline int defaultThreadCount() {
 }
 
 inline void parallelFor(size_t n, int threads, const std::function<void(size_t, int)>& fn) {
-    threads = std::max(1, std::min<int>(threads, static_cast<int>(n)));
-    if (threads <= 1) {
-        for (size_t i = 0; i < n; ++i)
-            fn(i, 0);
-        return;
-    }
-    std::atomic<size_t> next{0};
-    std::exception_ptr error;
-    std::mutex errorMutex;
-    std::vector<std::thread> pool;
-    for (int w = 0; w < threads; ++w)
-        pool.emplace_back([&, w] {
-            for (size_t i = next++; i < n; i = next++) {
-                try {
-                    fn(i, w);
-                } catch (...) {
-                    std::lock_guard<std::mutex> lock(errorMutex);
-                    if (!error)
-                        error = std::current_exception();
-                }
-            }
-        });
-    for (auto& t : pool)
-        t.join();
-    if (error)
-        std::rethrow_exception(error);
+    runOnTaskPool(n, threads, fn);
 }
 
 } // namespace gs

@@ -1,10 +1,11 @@
 #include "ident/compare.h"
-#include "common/parallel.h"
 #include "sim/model.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 
@@ -112,6 +113,113 @@ std::vector<ResidualTest> residualTests(const Experiment& e, const ExperimentRep
     return out;
 }
 
+namespace {
+
+// The residual to localise: the scored distance for trajectories; for end-position
+// experiments (one number) the joint-angle residual over time shows where it builds up.
+std::vector<double> localisableResidual(const Experiment& e, const ExperimentReplay& r,
+                                        const ExperimentScore& s, size_t n, std::string* channel) {
+    *channel = "scored";
+    if (e.score != Score::EndPosition)
+        return s.distance;
+    *channel = "joint angles";
+    std::vector<double> series(n, std::numeric_limits<double>::quiet_NaN());
+    for (int j = 0; j < robot::kJoints; ++j) {
+        const auto res = residualSeries(e, r, angleColumnName(j));
+        for (size_t i = 0; i < n; ++i)
+            if (std::isfinite(res[i]))
+                series[i] = (std::isfinite(series[i]) ? series[i] : 0.0) + res[i] * res[i];
+    }
+    for (double& v : series)
+        if (std::isfinite(v))
+            v = std::sqrt(v);
+    return series;
+}
+
+// What the simulated robot was doing in samples [first, first + w): joints reversing,
+// moving, at the torque limit or loaded, and the feet down; and the sentence saying so.
+void describeActivity(const Experiment& e, const ExperimentReplay& r, const sim::SimModel& model,
+                      size_t first, size_t w, WorstWindow& ww) {
+    for (int j = 0; j < robot::kJoints; ++j) {
+        double speed = 0, load = 0, peak = 0;
+        bool positive = false, negative = false;
+        for (size_t k = first; k < first + w && k < r.context.qdot_deg_s.size(); ++k) {
+            const double v = r.context.qdot_deg_s[k][j];
+            speed += std::abs(v);
+            positive = positive || v > 10;
+            negative = negative || v < -10;
+            load += std::abs(r.context.torque_nm[k][j]);
+            peak = std::max(peak, std::abs(r.context.torque_nm[k][j]));
+        }
+        speed /= static_cast<double>(w);
+        load /= static_cast<double>(w);
+        const std::string name = sim::jointName(j);
+        const double limit = model.robot.servo.torque_limit_nm;
+        if (positive && negative)
+            ww.reversing.push_back(name);
+        else if (speed > 20)
+            ww.moving.push_back(name);
+        if (peak >= 0.97 * limit)
+            ww.saturated.push_back(name);
+        else if (load > 0.5 * limit)
+            ww.loaded.push_back(name);
+    }
+    if (e.setup == Setup::Floor)
+        for (int leg = 0; leg < robot::kLegs; ++leg) {
+            int on = 0;
+            for (size_t k = first; k < first + w && k < r.context.footContact.size(); ++k)
+                on += r.context.footContact[k][leg];
+            if (2 * on >= static_cast<int>(w))
+                ww.feetInContact.push_back(leg + 1);
+        }
+    std::ostringstream a;
+    a.precision(3);
+    a << e.id << " " << ww.t0_s << "-" << ww.t1_s << " s: ";
+    std::vector<std::string> parts;
+    if (!ww.reversing.empty())
+        parts.push_back("reversing " + joinNames(ww.reversing));
+    if (!ww.moving.empty())
+        parts.push_back("moving " + joinNames(ww.moving));
+    if (!ww.saturated.empty())
+        parts.push_back("at the torque limit " + joinNames(ww.saturated));
+    if (!ww.loaded.empty())
+        parts.push_back("loaded " + joinNames(ww.loaded));
+    if (parts.empty())
+        parts.push_back("joints at rest");
+    a << joinNames(parts);
+    if (e.setup == Setup::Floor) {
+        a << "; feet down:";
+        for (int f : ww.feetInContact)
+            a << " " << f;
+    }
+    ww.activity = a.str();
+}
+
+// Start indices of the `count` non-overlapping windows of w samples with the largest sums.
+std::vector<size_t> largestWindows(const std::vector<double>& windowSum, size_t n, size_t w,
+                                   int count) {
+    std::vector<size_t> out;
+    std::vector<bool> taken(n, false);
+    for (int c = 0; c < count; ++c) {
+        size_t best = SIZE_MAX;
+        for (size_t i = 0; i + w <= n; ++i) {
+            bool free = true;
+            for (size_t k = i; k < i + w && free; ++k)
+                free = !taken[k];
+            if (free && (best == SIZE_MAX || windowSum[i] > windowSum[best]))
+                best = i;
+        }
+        if (best == SIZE_MAX || windowSum[best] <= 0)
+            break;
+        for (size_t k = best; k < best + w; ++k)
+            taken[k] = true;
+        out.push_back(best);
+    }
+    return out;
+}
+
+} // namespace
+
 std::vector<WorstWindow> findWorstWindows(const Experiment& e, const ExperimentReplay& r,
                                           const ExperimentScore& s, const sim::SimModel& model,
                                           double window_s, int count) {
@@ -119,23 +227,8 @@ std::vector<WorstWindow> findWorstWindows(const Experiment& e, const ExperimentR
     const size_t n = std::min(e.table.rows(), r.t_s.size());
     if (n < 2)
         return out;
-    // The residual to localise: the scored distance for trajectories; for end-position
-    // experiments (one number) the joint-angle residual over time shows where it builds up.
-    std::vector<double> series = s.distance;
-    std::string channel = "scored";
-    if (e.score == Score::EndPosition) {
-        channel = "joint angles";
-        series.assign(n, std::numeric_limits<double>::quiet_NaN());
-        for (int j = 0; j < robot::kJoints; ++j) {
-            const auto res = residualSeries(e, r, angleColumnName(j));
-            for (size_t i = 0; i < n; ++i)
-                if (std::isfinite(res[i]))
-                    series[i] = (std::isfinite(series[i]) ? series[i] : 0.0) + res[i] * res[i];
-        }
-        for (double& v : series)
-            if (std::isfinite(v))
-                v = std::sqrt(v);
-    }
+    std::string channel;
+    const std::vector<double> series = localisableResidual(e, r, s, n, &channel);
     const double dt = (r.t_s[n - 1] - r.t_s[0]) / static_cast<double>(n - 1);
     const size_t w = std::max<size_t>(2, static_cast<size_t>(std::lround(window_s / dt)));
     if (n < w)
@@ -151,20 +244,7 @@ std::vector<WorstWindow> findWorstWindows(const Experiment& e, const ExperimentR
         for (size_t k = i; k < i + w; ++k)
             if (std::isfinite(series[k]))
                 windowSum[i] += series[k];
-    std::vector<bool> taken(n, false);
-    for (int c = 0; c < count; ++c) {
-        size_t best = SIZE_MAX;
-        for (size_t i = 0; i + w <= n; ++i) {
-            bool free = true;
-            for (size_t k = i; k < i + w && free; ++k)
-                free = !taken[k];
-            if (free && (best == SIZE_MAX || windowSum[i] > windowSum[best]))
-                best = i;
-        }
-        if (best == SIZE_MAX || windowSum[best] <= 0)
-            break;
-        for (size_t k = best; k < best + w; ++k)
-            taken[k] = true;
+    for (size_t best : largestWindows(windowSum, n, w, count)) {
         WorstWindow ww;
         ww.experiment = e.id;
         ww.channel = channel == "scored" && !e.channels.empty() ? joinNames(e.channels) : channel;
@@ -172,60 +252,7 @@ std::vector<WorstWindow> findWorstWindows(const Experiment& e, const ExperimentR
         ww.t1_s = r.t_s[best + w - 1];
         ww.meanResidual = windowSum[best] / static_cast<double>(w);
         ww.shareOfExperiment = windowSum[best] / total;
-        // what the simulated robot was doing then
-        for (int j = 0; j < robot::kJoints; ++j) {
-            double speed = 0, load = 0, peak = 0;
-            bool positive = false, negative = false;
-            for (size_t k = best; k < best + w && k < r.context.qdot_deg_s.size(); ++k) {
-                const double v = r.context.qdot_deg_s[k][j];
-                speed += std::abs(v);
-                positive = positive || v > 10;
-                negative = negative || v < -10;
-                load += std::abs(r.context.torque_nm[k][j]);
-                peak = std::max(peak, std::abs(r.context.torque_nm[k][j]));
-            }
-            speed /= static_cast<double>(w);
-            load /= static_cast<double>(w);
-            const std::string name = sim::jointName(j);
-            const double limit = model.robot.servo.torque_limit_nm;
-            if (positive && negative)
-                ww.reversing.push_back(name);
-            else if (speed > 20)
-                ww.moving.push_back(name);
-            if (peak >= 0.97 * limit)
-                ww.saturated.push_back(name);
-            else if (load > 0.5 * limit)
-                ww.loaded.push_back(name);
-        }
-        if (e.setup == Setup::Floor)
-            for (int leg = 0; leg < robot::kLegs; ++leg) {
-                int on = 0;
-                for (size_t k = best; k < best + w && k < r.context.footContact.size(); ++k)
-                    on += r.context.footContact[k][leg];
-                if (2 * on >= static_cast<int>(w))
-                    ww.feetInContact.push_back(leg + 1);
-            }
-        std::ostringstream a;
-        a.precision(3);
-        a << e.id << " " << ww.t0_s << "-" << ww.t1_s << " s: ";
-        std::vector<std::string> parts;
-        if (!ww.reversing.empty())
-            parts.push_back("reversing " + joinNames(ww.reversing));
-        if (!ww.moving.empty())
-            parts.push_back("moving " + joinNames(ww.moving));
-        if (!ww.saturated.empty())
-            parts.push_back("at the torque limit " + joinNames(ww.saturated));
-        if (!ww.loaded.empty())
-            parts.push_back("loaded " + joinNames(ww.loaded));
-        if (parts.empty())
-            parts.push_back("joints at rest");
-        a << joinNames(parts);
-        if (e.setup == Setup::Floor) {
-            a << "; feet down:";
-            for (int f : ww.feetInContact)
-                a << " " << f;
-        }
-        ww.activity = a.str();
+        describeActivity(e, r, model, best, w, ww);
         out.push_back(std::move(ww));
     }
     return out;
@@ -235,14 +262,9 @@ std::vector<ExperimentScore> scoreModel(const sim::SimModel& model, const Datase
                                         const std::vector<const Experiment*>& experiments,
                                         int threads) {
     std::vector<ExperimentScore> scores(experiments.size());
-    const int t = threads > 0 ? threads : defaultThreadCount();
-    const std::vector<size_t> order = floorFirstOrder(experiments);
-    std::vector<std::unique_ptr<ReplaySession>> sessions(static_cast<size_t>(t));
-    parallelFor(order.size(), t, [&](size_t k, int worker) {
-        if (!sessions[worker])
-            sessions[worker] = std::make_unique<ReplaySession>(model);
-        const Experiment& e = *experiments[order[k]];
-        scores[order[k]] = scoreExperiment(e, sessions[worker]->replay(e));
+    replayAll(model, experiments, threads, {}, [&](size_t i, ExperimentReplay&& r) {
+        scores[i] = scoreExperiment(*experiments[i], r);
+        return true;
     });
     return scores;
 }
@@ -255,31 +277,22 @@ ComparisonResult compareModel(const sim::SimModel& model, const Dataset& data,
     for (const auto& e : data.experiments)
         if (opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), e.id) != opt.only.end())
             list.push_back(&e);
-    const int threads = opt.threads > 0 ? opt.threads : defaultThreadCount();
     result.replays.resize(list.size());
     result.experiments.resize(list.size());
-    std::vector<std::unique_ptr<ReplaySession>> sessions(static_cast<size_t>(threads));
+    ReplayOptions ro;
+    ro.allLegs = opt.allLegs;
     std::atomic<int> done{0};
-    std::atomic<bool> cancel{false};
     std::mutex progressMutex;
-    parallelFor(list.size(), threads, [&](size_t i, int worker) {
-        if (cancel)
-            return;
-        if (!sessions[worker]) {
-            ReplayOptions ro;
-            ro.allLegs = opt.allLegs;
-            sessions[worker] = std::make_unique<ReplaySession>(model, ro);
-        }
-        result.replays[i] = sessions[worker]->replay(*list[i]);
-        result.experiments[i] = scoreExperiment(*list[i], result.replays[i]);
-        const int d = ++done;
-        if (opt.progress) {
+    result.cancelled =
+        !replayAll(model, list, opt.threads, ro, [&](size_t i, ExperimentReplay&& r) {
+            result.replays[i] = std::move(r);
+            result.experiments[i] = scoreExperiment(*list[i], result.replays[i]);
+            const int d = ++done;
+            if (!opt.progress)
+                return true;
             std::lock_guard<std::mutex> lock(progressMutex);
-            if (!opt.progress(static_cast<double>(d) / static_cast<double>(list.size())))
-                cancel = true;
-        }
-    });
-    result.cancelled = cancel;
+            return opt.progress(static_cast<double>(d) / static_cast<double>(list.size()));
+        });
     std::vector<std::pair<double, WorstWindow>> windows;
     for (size_t i = 0; i < list.size(); ++i) {
         const Experiment& e = *list[i];

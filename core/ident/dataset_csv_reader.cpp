@@ -5,7 +5,9 @@
 #include "ident/dataset_text.h"
 
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <map>
 #include <string_view>
 
 namespace gs::ident {
@@ -81,55 +83,40 @@ int refIndexOf(const std::string& name) {
     return -1;
 }
 
-} // namespace
+using Warn = std::function<void(const std::string&)>;
 
-ExperimentTable parseExperimentCsv(const std::string& textIn, const std::string& source,
-                                   std::vector<std::string>* warnings,
-                                   bool tolerateTruncatedLastLine) {
-    auto warn = [&](const std::string& message) {
-        if (warnings)
-            warnings->push_back(message);
-    };
-
-    std::string_view text(textIn);
-    if (text.substr(0, 3) == "\xEF\xBB\xBF") // UTF-8 byte order mark
-        text.remove_prefix(3);
-
-    // Physical lines, then the meaningful ones (header and rows).
+// The meaningful lines (header and rows) of the text: blank lines and comments dropped.
+std::vector<Line> meaningfulLines(std::string_view text) {
     std::vector<Line> lines;
-    {
-        size_t pos = 0;
-        int number = 0;
-        while (pos < text.size()) {
-            size_t nl = text.find('\n', pos);
-            Line line;
-            line.number = ++number;
-            line.endsWithNewline = nl != std::string_view::npos;
-            line.text = text.substr(pos, line.endsWithNewline ? nl - pos : std::string_view::npos);
-            if (!line.text.empty() && line.text.back() == '\r')
-                line.text.remove_suffix(1);
-            pos = line.endsWithNewline ? nl + 1 : text.size();
-            std::string_view t = trimmed(line.text);
-            if (t.empty() || t.front() == '#')
-                continue;
-            lines.push_back(line);
-        }
+    size_t pos = 0;
+    int number = 0;
+    while (pos < text.size()) {
+        size_t nl = text.find('\n', pos);
+        Line line;
+        line.number = ++number;
+        line.endsWithNewline = nl != std::string_view::npos;
+        line.text = text.substr(pos, line.endsWithNewline ? nl - pos : std::string_view::npos);
+        if (!line.text.empty() && line.text.back() == '\r')
+            line.text.remove_suffix(1);
+        pos = line.endsWithNewline ? nl + 1 : text.size();
+        std::string_view t = trimmed(line.text);
+        if (t.empty() || t.front() == '#')
+            continue;
+        lines.push_back(line);
     }
-    if (lines.empty())
-        throwInputError(source, "", "no header line: the file is empty or holds only comments");
+    return lines;
+}
 
-    // Header.
-    const Line& headerLine = lines.front();
-    const std::vector<std::string> header = splitCells(headerLine.text);
-    const int headerNo = headerLine.number;
+// The header: each column's role (time, reference, measured or ignored), the table's kept
+// columns; `seen` maps each name to its column.
+std::vector<ColumnRole> readHeader(const std::vector<std::string>& header, int headerNo,
+                                   const std::string& source, ExperimentTable& table,
+                                   std::map<std::string, size_t>& seen, const Warn& warn) {
     if (header.size() == 1 && header[0].find(';') != std::string::npos)
         throwInputError(source, "line " + std::to_string(headerNo),
                         "the header is separated by ';': the format separates cells with ','",
                         shortened(header[0]));
-
-    ExperimentTable table;
     std::vector<ColumnRole> roles(header.size());
-    std::map<std::string, size_t> seen;
     for (size_t c = 0; c < header.size(); ++c) {
         const std::string& name = header[c];
         if (name.empty())
@@ -161,62 +148,106 @@ ExperimentTable parseExperimentCsv(const std::string& textIn, const std::string&
             throwInputError(source, where(headerNo, refColumnName(j)),
                             "required column missing from the header (all 18 ref<L>_<J> are "
                             "required)");
+    return roles;
+}
 
-    // Rows.
-    const double nan = std::numeric_limits<double>::quiet_NaN();
+// One cell's value; an empty measured cell is NaN ("not measured here").
+double readCell(const std::string& cell, const ColumnRole& role, int lineNo,
+                const std::string& column, const std::string& source) {
+    double value = std::numeric_limits<double>::quiet_NaN();
+    switch (detail::parseCell(cell, value)) {
+    case detail::CellParse::Ok:
+        return value;
+    case detail::CellParse::Empty:
+        if (role.role != Role::Measured)
+            throwInputError(source, where(lineNo, column),
+                            "empty cell: t and the 18 ref columns need a value in every row");
+        return std::numeric_limits<double>::quiet_NaN();
+    case detail::CellParse::NotFinite:
+        throwInputError(source, where(lineNo, column),
+                        role.role == Role::Measured
+                            ? "not a finite number (leave the cell empty for \"not measured "
+                              "here\")"
+                            : "not a finite number",
+                        shortened(cell));
+    case detail::CellParse::NotANumber:
+        break;
+    }
+    throwInputError(source, where(lineNo, column),
+                    "not a number ('.' is the decimal point, no thousands separators)",
+                    shortened(cell));
+}
+
+void checkCellCount(const std::vector<std::string>& cells, const std::vector<std::string>& header,
+                    int lineNo, int headerNo, const std::string& source) {
+    if (cells.size() < header.size())
+        throwInputError(source, where(lineNo, header[cells.size()]),
+                        "missing cell: the row has " + std::to_string(cells.size()) +
+                            " cells, the header (line " + std::to_string(headerNo) + ") has " +
+                            std::to_string(header.size()));
+    if (cells.size() > header.size())
+        throwInputError(source, where(lineNo, std::to_string(header.size() + 1)),
+                        "extra cell: the header (line " + std::to_string(headerNo) + ") has " +
+                            std::to_string(header.size()) +
+                            " columns (a decimal comma? '.' is the decimal point)",
+                        shortened(cells[header.size()]));
+}
+
+void warnAboutEmptyTable(const ExperimentTable& table, int headerNo, const std::string& source,
+                         const Warn& warn) {
+    if (table.t_s.empty())
+        warn(formatInputError(
+            source, "", "no data rows after the header (line " + std::to_string(headerNo) + ")"));
+    for (const auto& [name, values] : table.measured) {
+        bool any = false;
+        for (double v : values)
+            any = any || !std::isnan(v);
+        if (!any && !values.empty())
+            warn(formatInputError(source, "column " + name, "no values (every cell empty)"));
+    }
+}
+
+} // namespace
+
+ExperimentTable parseExperimentCsv(const std::string& textIn, const std::string& source,
+                                   std::vector<std::string>* warnings,
+                                   bool tolerateTruncatedLastLine) {
+    const Warn warn = [&](const std::string& message) {
+        if (warnings)
+            warnings->push_back(message);
+    };
+    std::string_view text(textIn);
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") // UTF-8 byte order mark
+        text.remove_prefix(3);
+    const std::vector<Line> lines = meaningfulLines(text);
+    if (lines.empty())
+        throwInputError(source, "", "no header line: the file is empty or holds only comments");
+
+    const std::vector<std::string> header = splitCells(lines.front().text);
+    const int headerNo = lines.front().number;
+    ExperimentTable table;
+    std::map<std::string, size_t> seen;
+    const std::vector<ColumnRole> roles = readHeader(header, headerNo, source, table, seen, warn);
+
     int previousLine = 0;
     for (size_t r = 1; r < lines.size(); ++r) {
         const Line& line = lines[r];
         const std::vector<std::string> cells = splitCells(line.text);
-        if (cells.size() < header.size()) {
-            if (tolerateTruncatedLastLine && r + 1 == lines.size() && !line.endsWithNewline) {
-                warn(formatInputError(source, "line " + std::to_string(line.number),
-                                      "incomplete last row (the recording stopped while "
-                                      "writing it), dropped"));
-                break;
-            }
-            throwInputError(source, where(line.number, header[cells.size()]),
-                            "missing cell: the row has " + std::to_string(cells.size()) +
-                                " cells, the header (line " + std::to_string(headerNo) + ") has " +
-                                std::to_string(header.size()));
+        if (cells.size() < header.size() && tolerateTruncatedLastLine && r + 1 == lines.size() &&
+            !line.endsWithNewline) {
+            warn(formatInputError(source, "line " + std::to_string(line.number),
+                                  "incomplete last row (the recording stopped while writing "
+                                  "it), dropped"));
+            break;
         }
-        if (cells.size() > header.size())
-            throwInputError(source, where(line.number, std::to_string(header.size() + 1)),
-                            "extra cell: the header (line " + std::to_string(headerNo) + ") has " +
-                                std::to_string(header.size()) +
-                                " columns (a decimal comma? '.' is the decimal point)",
-                            shortened(cells[header.size()]));
-
+        checkCellCount(cells, header, line.number, headerNo, source);
         double t = 0;
         robot::JointArray refs{};
         for (size_t c = 0; c < header.size(); ++c) {
             const ColumnRole& role = roles[c];
             if (role.role == Role::Ignored)
                 continue;
-            double value = nan;
-            switch (detail::parseCell(cells[c], value)) {
-            case detail::CellParse::Ok:
-                break;
-            case detail::CellParse::Empty:
-                if (role.role != Role::Measured)
-                    throwInputError(source, where(line.number, header[c]),
-                                    "empty cell: t and the 18 ref columns need a value in every "
-                                    "row");
-                value = nan; // "not measured here"
-                break;
-            case detail::CellParse::NotFinite:
-                throwInputError(source, where(line.number, header[c]),
-                                role.role == Role::Measured
-                                    ? "not a finite number (leave the cell empty for "
-                                      "\"not measured here\")"
-                                    : "not a finite number",
-                                shortened(cells[c]));
-            case detail::CellParse::NotANumber:
-                throwInputError(source, where(line.number, header[c]),
-                                "not a number ('.' is the decimal point, no thousands "
-                                "separators)",
-                                shortened(cells[c]));
-            }
+            const double value = readCell(cells[c], role, line.number, header[c], source);
             if (role.role == Role::Time)
                 t = value;
             else if (role.role == Role::Ref)
@@ -233,17 +264,7 @@ ExperimentTable parseExperimentCsv(const std::string& textIn, const std::string&
         table.refs_deg.push_back(refs);
         previousLine = line.number;
     }
-
-    if (table.t_s.empty())
-        warn(formatInputError(
-            source, "", "no data rows after the header (line " + std::to_string(headerNo) + ")"));
-    for (const auto& [name, values] : table.measured) {
-        bool any = false;
-        for (double v : values)
-            any = any || !std::isnan(v);
-        if (!any && !values.empty())
-            warn(formatInputError(source, "column " + name, "no values (every cell empty)"));
-    }
+    warnAboutEmptyTable(table, headerNo, source, warn);
     return table;
 }
 

@@ -101,61 +101,16 @@ std::vector<TableRow> makeTable(const Dataset& data, const sim::SimModel& before
     return rows;
 }
 
-IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
-                        const IdentifyOptions& opt) {
-    const auto t0 = std::chrono::steady_clock::now();
-    IdentifyResult r;
-    std::vector<std::string> names =
-        opt.parameters.empty() ? sim::freeParameterNames(start) : opt.parameters;
-    Objective f(start, data, names, fitExperiments(data, opt.experiments), opt.threads);
-    if (f.experiments().empty())
-        throwInputError(data.folder, "experiments", "no experiment to fit (all weights are 0?)");
-    const std::vector<double> u0 = f.normalisedStart();
-    r.errorBefore = f.error(u0);
-    r.history.push_back(r.errorBefore);
-    std::vector<double> best = u0;
-    double bestError = r.errorBefore;
-    auto track = [&](const SearchResult& s) {
-        r.history.insert(r.history.end(), s.history.begin(), s.history.end());
-        if (s.bestError < bestError) {
-            bestError = s.bestError;
-            best = s.best;
-        }
-        r.cancelled = r.cancelled || s.cancelled;
-    };
-    auto search = [&](int budget, uint64_t seed) {
-        return opt.optimizer == Optimizer::EA ? searchEA(f, best, budget, 40, seed, opt.progress)
-                                              : searchCMAES(f, best, budget, seed, opt.progress);
-    };
-    if (opt.maxEvaluations > 0) {
-        if (opt.staged) {
-            track(search(opt.maxEvaluations / 2, opt.seed));
-            if (!r.cancelled) {
-                // the new box changes the normalisation: carry the best point across
-                std::vector<double> physicalBest;
-                for (size_t i = 0; i < f.dimension(); ++i)
-                    physicalBest.push_back(f.physical(i, best[i]));
-                narrowBounds(f);
-                for (size_t i = 0; i < f.dimension(); ++i)
-                    best[i] = f.normalised(i, physicalBest[i]);
-                track(search(opt.maxEvaluations - opt.maxEvaluations / 2, opt.seed + 1));
-            }
-        } else {
-            track(search(opt.maxEvaluations, opt.seed));
-        }
-    }
-    RefineResult refined;
-    if (!r.cancelled && opt.refineIterations > 0) {
-        refined = refineLM(f, best, opt.refineIterations, opt.progress);
-        const double e = f.error(refined.best);
-        if (e <= bestError) {
-            bestError = e;
-            best = refined.best;
-        }
-        r.history.push_back(bestError);
-    }
-    r.errorAfter = bestError;
-    r.model = f.modelAt(best);
+namespace {
+
+// The parameters' values with 95 % intervals from the refinement's curvature; a parameter
+// whose interval is wide (or undetermined) is flagged and a warning says so.
+std::vector<ParameterEstimate> estimates(const Objective& f, const std::vector<std::string>& names,
+                                         const sim::SimModel& start,
+                                         const std::vector<double>& best,
+                                         const RefineResult& refined,
+                                         std::vector<std::string>& warnings) {
+    std::vector<ParameterEstimate> out;
     for (size_t i = 0; i < f.dimension(); ++i) {
         const sim::ParameterInfo& info = sim::parameterInfo(names[i]);
         ParameterEstimate p;
@@ -176,11 +131,79 @@ IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
             p.identifiable = false;
         }
         if (!p.identifiable)
-            r.warnings.push_back(
+            warnings.push_back(
                 p.name + ": the data cannot pin this parameter down (95 % interval " +
                 std::to_string(p.ciLow) + " .. " + std::to_string(p.ciHigh) + " " + p.unit + ")");
-        r.parameters.push_back(p);
+        out.push_back(p);
     }
+    return out;
+}
+
+// The global search (CMA-ES or the paper's EA), staged as the paper's: half the budget over
+// the full box, then the other half in the narrowed box. Moves `best` and `bestError`.
+void globalSearch(Objective& f, const IdentifyOptions& opt, std::vector<double>& best,
+                  double& bestError, IdentifyResult& r) {
+    auto track = [&](const SearchResult& s) {
+        r.history.insert(r.history.end(), s.history.begin(), s.history.end());
+        if (s.bestError < bestError) {
+            bestError = s.bestError;
+            best = s.best;
+        }
+        r.cancelled = r.cancelled || s.cancelled;
+    };
+    auto search = [&](int budget, uint64_t seed) {
+        return opt.optimizer == Optimizer::EA ? searchEA(f, best, budget, 40, seed, opt.progress)
+                                              : searchCMAES(f, best, budget, seed, opt.progress);
+    };
+    if (opt.maxEvaluations <= 0)
+        return;
+    if (!opt.staged) {
+        track(search(opt.maxEvaluations, opt.seed));
+        return;
+    }
+    track(search(opt.maxEvaluations / 2, opt.seed));
+    if (r.cancelled)
+        return;
+    // the new box changes the normalisation: carry the best point across
+    std::vector<double> physicalBest;
+    for (size_t i = 0; i < f.dimension(); ++i)
+        physicalBest.push_back(f.physical(i, best[i]));
+    narrowBounds(f);
+    for (size_t i = 0; i < f.dimension(); ++i)
+        best[i] = f.normalised(i, physicalBest[i]);
+    track(search(opt.maxEvaluations - opt.maxEvaluations / 2, opt.seed + 1));
+}
+
+} // namespace
+
+IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
+                        const IdentifyOptions& opt) {
+    const auto t0 = std::chrono::steady_clock::now();
+    IdentifyResult r;
+    std::vector<std::string> names =
+        opt.parameters.empty() ? sim::freeParameterNames(start) : opt.parameters;
+    Objective f(start, data, names, fitExperiments(data, opt.experiments), opt.threads);
+    if (f.experiments().empty())
+        throwInputError(data.folder, "experiments", "no experiment to fit (all weights are 0?)");
+    const std::vector<double> u0 = f.normalisedStart();
+    r.errorBefore = f.error(u0);
+    r.history.push_back(r.errorBefore);
+    std::vector<double> best = u0;
+    double bestError = r.errorBefore;
+    globalSearch(f, opt, best, bestError, r);
+    RefineResult refined;
+    if (!r.cancelled && opt.refineIterations > 0) {
+        refined = refineLM(f, best, opt.refineIterations, opt.progress);
+        const double e = f.error(refined.best);
+        if (e <= bestError) {
+            bestError = e;
+            best = refined.best;
+        }
+        r.history.push_back(bestError);
+    }
+    r.errorAfter = bestError;
+    r.model = f.modelAt(best);
+    r.parameters = estimates(f, names, start, best, refined, r.warnings);
     const auto held = heldOutExperiments(data);
     if (!held.empty()) {
         auto sum = [&](const sim::SimModel& m) {

@@ -68,12 +68,9 @@ std::shared_ptr<const Objective::Replays> Objective::replays(const std::vector<d
     ++evaluations_;
     const sim::SimModel model = modelAt(u);
     auto out = std::make_shared<Replays>(experiments_.size());
-    const std::vector<size_t> order = floorFirstOrder(experiments_);
-    std::vector<std::unique_ptr<ReplaySession>> sessions(static_cast<size_t>(threads_));
-    parallelFor(order.size(), threads_, [&](size_t k, int worker) {
-        if (!sessions[worker])
-            sessions[worker] = std::make_unique<ReplaySession>(model);
-        (*out)[order[k]] = sessions[worker]->replay(*experiments_[order[k]]);
+    replayAll(model, experiments_, threads_, {}, [&](size_t i, ExperimentReplay&& r) {
+        (*out)[i] = std::move(r);
+        return true;
     });
     constexpr size_t kRemembered = 4;
     std::lock_guard<std::mutex> lock(memoMutex_);

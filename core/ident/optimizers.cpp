@@ -14,6 +14,17 @@
 namespace gs::ident {
 
 namespace {
+// Ceres reports a rank-deficient covariance through glog's LOG(ERROR), which no Ceres option
+// silences; refineLM handles that case itself. glog's threshold is a process-wide flag, so it
+// is set once while the program loads, before any thread runs a fit (setting it in every fit
+// raced with the fits running in parallel).
+[[maybe_unused]] const bool kCeresCovarianceQuiet = [] {
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    return true;
+}();
+} // namespace
+
+namespace {
 
 struct Individual {
     std::vector<double> x;
@@ -209,6 +220,61 @@ private:
     std::vector<double>* history_;
 };
 
+// Standard deviations of the fitted parameters from the curvature of the error at the fit:
+// Ceres's covariance where the Jacobian has full rank; otherwise the parameters that take part
+// in the directions the data cannot see stay undetermined (NaN) and the others get their
+// variance from the pseudo-inverse of JᵀJ.
+void estimateCovariance(ceres::Problem& problem, RefineResult& out) {
+    const size_t p = out.best.size();
+    const int m = out.residuals;
+    const double dof = std::max(1, m - static_cast<int>(p));
+    const double sigma2 = 2.0 * out.cost / dof;
+    out.stddev.assign(p, std::numeric_limits<double>::quiet_NaN());
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = 0; // fail on a rank-deficient problem rather than hide it
+    co.min_reciprocal_condition_number = 1e-12;
+    ceres::Covariance covariance(co);
+    std::vector<std::pair<const double*, const double*>> blocks = {
+        {out.best.data(), out.best.data()}};
+    if (covariance.Compute(blocks, &problem)) {
+        std::vector<double> cov(p * p);
+        covariance.GetCovarianceBlock(out.best.data(), out.best.data(), cov.data());
+        for (size_t i = 0; i < p; ++i) {
+            const double v = cov[i * p + i] * sigma2;
+            out.stddev[i] = v >= 0 ? std::sqrt(v) : std::numeric_limits<double>::quiet_NaN();
+        }
+        out.covarianceOk = true;
+    } else {
+        ceres::CRSMatrix jac;
+        double c = 0;
+        problem.Evaluate(ceres::Problem::EvaluateOptions(), &c, nullptr, nullptr, &jac);
+        Eigen::MatrixXd J = Eigen::MatrixXd::Zero(jac.num_rows, jac.num_cols);
+        for (int r = 0; r < jac.num_rows; ++r)
+            for (int k = jac.rows[r]; k < jac.rows[r + 1]; ++k)
+                J(r, jac.cols[k]) = jac.values[k];
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
+        const Eigen::VectorXd sv = svd.singularValues();
+        const double tol = 1e-4 * (sv.size() ? sv(0) : 1.0);
+        Eigen::MatrixXd pinv = Eigen::MatrixXd::Zero(static_cast<long>(p), static_cast<long>(p));
+        std::vector<bool> undetermined(p, false);
+        for (long k = 0; k < sv.size(); ++k) {
+            const Eigen::VectorXd v = svd.matrixV().col(k);
+            if (sv(k) > tol) {
+                pinv += v * v.transpose() / (sv(k) * sv(k));
+            } else {
+                for (size_t i = 0; i < p; ++i)
+                    if (std::abs(v(static_cast<long>(i))) > 0.3)
+                        undetermined[i] = true;
+            }
+        }
+        for (size_t i = 0; i < p; ++i)
+            if (!undetermined[i])
+                out.stddev[i] = std::sqrt(
+                    std::max(0.0, pinv(static_cast<long>(i), static_cast<long>(i)) * sigma2));
+    }
+}
+
 } // namespace
 
 RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
@@ -240,58 +306,8 @@ RefineResult refineLM(const Objective& f, const std::vector<double>& start, int 
     out.cost = summary.final_cost;
     out.report = summary.BriefReport();
 
-    if (!computeCovariance)
-        return out;
-    FLAGS_minloglevel = google::GLOG_FATAL; // a rank-deficient covariance is handled below
-    const double dof = std::max(1, m - static_cast<int>(p));
-    const double sigma2 = 2.0 * out.cost / dof;
-    out.stddev.assign(p, std::numeric_limits<double>::quiet_NaN());
-    ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
-    co.null_space_rank = 0; // fail on a rank-deficient problem rather than hide it
-    co.min_reciprocal_condition_number = 1e-12;
-    ceres::Covariance covariance(co);
-    std::vector<std::pair<const double*, const double*>> blocks = {
-        {out.best.data(), out.best.data()}};
-    if (covariance.Compute(blocks, &problem)) {
-        std::vector<double> cov(p * p);
-        covariance.GetCovarianceBlock(out.best.data(), out.best.data(), cov.data());
-        for (size_t i = 0; i < p; ++i) {
-            const double v = cov[i * p + i] * sigma2;
-            out.stddev[i] = v >= 0 ? std::sqrt(v) : std::numeric_limits<double>::quiet_NaN();
-        }
-        out.covarianceOk = true;
-    } else {
-        // Rank-deficient: the Jacobian (from Ceres) has directions the data cannot see.
-        // Parameters that take part in them stay undetermined (NaN); the others get their
-        // variance from the pseudo-inverse of JᵀJ.
-        ceres::CRSMatrix jac;
-        double c = 0;
-        problem.Evaluate(ceres::Problem::EvaluateOptions(), &c, nullptr, nullptr, &jac);
-        Eigen::MatrixXd J = Eigen::MatrixXd::Zero(jac.num_rows, jac.num_cols);
-        for (int r = 0; r < jac.num_rows; ++r)
-            for (int k = jac.rows[r]; k < jac.rows[r + 1]; ++k)
-                J(r, jac.cols[k]) = jac.values[k];
-        Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
-        const Eigen::VectorXd sv = svd.singularValues();
-        const double tol = 1e-4 * (sv.size() ? sv(0) : 1.0);
-        Eigen::MatrixXd pinv = Eigen::MatrixXd::Zero(static_cast<long>(p), static_cast<long>(p));
-        std::vector<bool> undetermined(p, false);
-        for (long k = 0; k < sv.size(); ++k) {
-            const Eigen::VectorXd v = svd.matrixV().col(k);
-            if (sv(k) > tol) {
-                pinv += v * v.transpose() / (sv(k) * sv(k));
-            } else {
-                for (size_t i = 0; i < p; ++i)
-                    if (std::abs(v(static_cast<long>(i))) > 0.3)
-                        undetermined[i] = true;
-            }
-        }
-        for (size_t i = 0; i < p; ++i)
-            if (!undetermined[i])
-                out.stddev[i] = std::sqrt(
-                    std::max(0.0, pinv(static_cast<long>(i), static_cast<long>(i)) * sigma2));
-    }
+    if (computeCovariance)
+        estimateCovariance(problem, out);
     return out;
 }
 

@@ -1,7 +1,9 @@
 #include "ident/replay.h"
+#include "common/parallel.h"
 #include "sim/recorder.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 
@@ -158,6 +160,25 @@ std::vector<size_t> floorFirstOrder(const std::vector<const Experiment*>& experi
         return experiments[a]->setup == Setup::Floor && experiments[b]->setup != Setup::Floor;
     });
     return order;
+}
+
+bool replayAll(const sim::SimModel& model, const std::vector<const Experiment*>& experiments,
+               int threads, const ReplayOptions& options,
+               const std::function<bool(size_t, ExperimentReplay&&)>& onReplayed) {
+    const int t = threads > 0 ? threads : defaultThreadCount();
+    const std::vector<size_t> order = floorFirstOrder(experiments);
+    std::vector<std::unique_ptr<ReplaySession>> sessions(static_cast<size_t>(t));
+    std::atomic<bool> stopped{false};
+    parallelFor(order.size(), t, [&](size_t k, int worker) {
+        if (stopped)
+            return;
+        if (!sessions[worker])
+            sessions[worker] = std::make_unique<ReplaySession>(model, options);
+        const size_t i = order[k];
+        if (!onReplayed(i, sessions[worker]->replay(*experiments[i])))
+            stopped = true;
+    });
+    return !stopped;
 }
 
 } // namespace gs::ident

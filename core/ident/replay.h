@@ -6,6 +6,7 @@
 #include "sim/recorder.h"
 #include "sim/simulator.h"
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -64,5 +65,14 @@ void appendChannels(const sim::TraceSample& sample, sim::Setup setup, const sim:
 /// Indices of `experiments`, floor ones first: they cost far more than stand ones, so in a
 /// parallel replay they go first and spread over the workers.
 std::vector<size_t> floorFirstOrder(const std::vector<const Experiment*>& experiments);
+
+/// Replays every experiment in the model on `threads` workers (0: all cores), one session per
+/// worker, floor experiments first. `onReplayed(i, replay)` receives experiment i's replay on
+/// the worker that made it (so it may score it there) and returns false to stop the replays
+/// not yet started; replayAll then returns false. Results go by index: the outcome does not
+/// depend on the number of threads.
+bool replayAll(const sim::SimModel& model, const std::vector<const Experiment*>& experiments,
+               int threads, const ReplayOptions& options,
+               const std::function<bool(size_t, ExperimentReplay&&)>& onReplayed);
 
 } // namespace gs::ident

@@ -118,13 +118,9 @@ robot::LegStateTable tableWithStep(robot::RobotDescription r, double stepLength_
     return robot::makeLegStateTable(r);
 }
 
-} // namespace
-
-std::vector<ExperimentPlan> standardExperiments(const robot::RobotDescription& robot) {
+// exp4: trunk up 30 mm, down to 10 mm below neutral, back: every foot moved by leg IK.
+ExperimentPlan trunkHeightPlan(const robot::RobotDescription& robot) {
     const double tp = robot.controlPeriod_s;
-    std::vector<ExperimentPlan> out = jointSteps(0, tp);
-
-    // exp4: trunk up 30 mm, down to 10 mm below neutral, back: every foot moved by leg IK.
     auto trunkHeight = [&](double dz) {
         robot::JointArray a{};
         for (int leg = 0; leg < robot::kLegs; ++leg) {
@@ -137,15 +133,19 @@ std::vector<ExperimentPlan> standardExperiments(const robot::RobotDescription& r
         return a;
     };
     const robot::JointArray up = trunkHeight(0.030), down = trunkHeight(-0.010), rest{};
-    out.push_back(plan("exp4",
-                       "trunk up 30 mm at t = 0.2 s, down to 10 mm below neutral at 1.1 s, back "
-                       "to neutral at 1.6 s (all feet moved by leg IK)",
-                       Setup::Floor, Score::Trajectory, {"trunk_x", "trunk_y", "trunk_z"}, 1.0,
-                       tableFor(2.0, tp, [&](int s) {
-                           const double t = s * tp + 1e-9;
-                           return t < 0.2 ? rest : t < 1.1 ? up : t < 1.6 ? down : rest;
-                       })));
+    return plan("exp4",
+                "trunk up 30 mm at t = 0.2 s, down to 10 mm below neutral at 1.1 s, back "
+                "to neutral at 1.6 s (all feet moved by leg IK)",
+                Setup::Floor, Score::Trajectory, {"trunk_x", "trunk_y", "trunk_z"}, 1.0,
+                tableFor(2.0, tp, [&](int s) {
+                    const double t = s * tp + 1e-9;
+                    return t < 0.2 ? rest : t < 1.1 ? up : t < 1.6 ? down : rest;
+                }));
+}
 
+// exp5-exp8: tripod gaits of 2-, 3-, 4- and 6-step cycles, scored by the end position.
+std::vector<ExperimentPlan> tripodGaitPlans(const robot::RobotDescription& robot) {
+    const double tp = robot.controlPeriod_s;
     const robot::LegStateTable table = robot::makeLegStateTable(robot);
     struct GaitDef {
         const char* id;
@@ -167,20 +167,24 @@ std::vector<ExperimentPlan> standardExperiments(const robot::RobotDescription& r
          {0, 1, 2, 3, 4, 5},
          {3, 4, 5, 0, 1, 2}},
     };
+    std::vector<ExperimentPlan> out;
     for (const GaitDef& g : gaits)
         out.push_back(plan(
             g.id, g.title, Setup::Floor, Score::EndPosition, {"trunk_x", "trunk_y"}, 6.0,
             tableFor(3.2, tp, [&](int s) { return tripodRefs(table, table, g.a, g.b, 1, s); })));
+    return out;
+}
 
+// ver1 and ver2: the weight-0 verification gaits, unlike any gait the fit sees.
+std::vector<ExperimentPlan> verificationPlans(const robot::RobotDescription& robot) {
+    const double tp = robot.controlPeriod_s;
+    std::vector<ExperimentPlan> out;
     // ver1: an irregular mix of 6-, 4-, 3- and 2-step tripod cycles, step length 70 mm.
     const robot::LegStateTable long70 = tableWithStep(robot, 0.070);
     const std::vector<int> mixA = {0, 1, 2, 3, 4, 5, 5, 1, 2, 4, 5, 1, 2, 4, 5, 1, 4, 5, 1, 4,
                                    1, 4, 1, 4, 1, 4, 0, 1, 2, 3, 4, 5, 5, 1, 2, 4, 5, 1, 2, 4};
-    std::vector<int> mixB;
-    const std::vector<int> mixBStates = {3, 4, 5, 0, 1, 2, 2, 4, 5, 1, 2, 4, 5, 1,
-                                         4, 5, 1, 4, 5, 1, 4, 1, 4, 1, 4, 1, 3, 4,
-                                         5, 0, 1, 2, 2, 4, 5, 1, 2, 4, 5, 1};
-    mixB = mixBStates;
+    const std::vector<int> mixB = {3, 4, 5, 0, 1, 2, 2, 4, 5, 1, 2, 4, 5, 1, 4, 5, 1, 4, 5, 1,
+                                   4, 1, 4, 1, 4, 1, 3, 4, 5, 0, 1, 2, 2, 4, 5, 1, 2, 4, 5, 1};
     out.push_back(plan("ver1",
                        "verification gait: irregular mix of 6-, 4-, 3- and 2-step tripod cycles, "
                        "step length 70 mm, 4.0 s",
@@ -199,6 +203,19 @@ std::vector<ExperimentPlan> standardExperiments(const robot::RobotDescription& r
                        tableFor(4.0, tp, [&](int s) {
                            return tripodRefs(right60, left30, {5, 1, 2, 4}, {2, 4, 5, 1}, 2, s);
                        })));
+    return out;
+}
+
+} // namespace
+
+std::vector<ExperimentPlan> standardExperiments(const robot::RobotDescription& robot) {
+    const double tp = robot.controlPeriod_s;
+    std::vector<ExperimentPlan> out = jointSteps(0, tp);
+    out.push_back(trunkHeightPlan(robot));
+    for (auto& p : tripodGaitPlans(robot))
+        out.push_back(std::move(p));
+    for (auto& p : verificationPlans(robot))
+        out.push_back(std::move(p));
     for (int leg = 1; leg < robot::kLegs; ++leg)
         for (auto& p : jointSteps(leg, tp))
             out.push_back(std::move(p));

@@ -1,5 +1,4 @@
 #include "ident/synthesize.h"
-#include "common/parallel.h"
 #include "common/rng.h"
 #include "ident/replay.h"
 #include "ident/standard_experiments.h"
@@ -41,16 +40,13 @@ Dataset synthesizeDataset(const sim::SimModel& truth, const SynthesizeOptions& o
                            ? "Synthesized by gaitstudio-cli from model '" + truth.name + "'"
                            : opt.description;
     data.experiments.resize(plans.size());
-    const int threads = opt.threads > 0 ? opt.threads : defaultThreadCount();
-    std::vector<std::unique_ptr<ReplaySession>> sessions(static_cast<size_t>(threads));
-    parallelFor(plans.size(), threads, [&](size_t i, int worker) {
-        if (!sessions[worker]) {
-            ReplayOptions ro;
-            ro.allLegs = true;
-            sessions[worker] = std::make_unique<ReplaySession>(truth, ro);
-        }
+    std::vector<const Experiment*> experiments;
+    for (const auto& p : plans)
+        experiments.push_back(&p.experiment);
+    ReplayOptions ro;
+    ro.allLegs = true;
+    replayAll(truth, experiments, opt.threads, ro, [&](size_t i, ExperimentReplay&& r) {
         Experiment e = plans[i].experiment;
-        const ExperimentReplay r = sessions[worker]->replay(e);
         for (const auto& col : plans[i].measuredColumns) {
             auto it = r.simulated.find(col);
             if (it != r.simulated.end()) {
@@ -59,6 +55,7 @@ Dataset synthesizeDataset(const sim::SimModel& truth, const SynthesizeOptions& o
             }
         }
         data.experiments[i] = std::move(e);
+        return true;
     });
     addMeasurementNoise(data, opt.noise, opt.seed);
     return data;

@@ -141,6 +141,93 @@ void TaskFarm::lose(Worker& w, const std::string& why, std::vector<size_t>& pend
     options_.log(line);
 }
 
+bool TaskFarm::handOut(const std::vector<std::string>& tasks, std::vector<size_t>& pending) {
+    bool progressed = false;
+    for (Worker& w : workers_) {
+        if (!w.alive || w.busy || pending.empty())
+            continue;
+        const size_t index = pending.front();
+        pending.erase(pending.begin());
+        if (!issue(w, index, tasks[index]))
+            pending.insert(pending.begin(), index);
+        progressed = true;
+    }
+    return progressed;
+}
+
+void TaskFarm::answerLocally(const std::vector<std::string>& tasks, std::vector<size_t>& pending,
+                             std::vector<Reply>& replies, size_t& done) {
+    while (!pending.empty()) {
+        const size_t index = pending.front();
+        pending.erase(pending.begin());
+        try {
+            replies[index] = {true, local_(tasks[index])};
+        } catch (const std::exception& e) {
+            replies[index] = {false, e.what()[0] ? e.what() : "exception"};
+        }
+        ++answeredLocally_;
+        ++done;
+        if (options_.abortRequested && options_.abortRequested() && done < tasks.size())
+            throw FarmAborted("stopped while answering " +
+                              plural(tasks.size() - done, options_.unit) + " locally");
+    }
+}
+
+bool TaskFarm::collectReply(std::vector<size_t>& pending, std::vector<Reply>& replies,
+                            std::vector<char>& buffer, size_t& done) {
+    int flag = 0;
+    MPI_Status status;
+    if (MPI_Iprobe(MPI_ANY_SOURCE, kReplyTag, MPI_COMM_WORLD, &flag, &status) != MPI_SUCCESS ||
+        !flag)
+        return false;
+    Worker* w = workerOf(status.MPI_SOURCE);
+    const bool received = receive(status, buffer);
+    uint64_t id = 0;
+    if (received && buffer.size() >= sizeof id + 1)
+        std::memcpy(&id, buffer.data(), sizeof id);
+    if (w && w->alive && !received) {
+        lose(*w, "failed while replying", pending);
+    } else if (w && w->alive && w->busy && id == w->id) { // else: stale, dropped
+        MPI_Request& request = requests_->send[static_cast<size_t>(w->rank - 1)];
+        if (request != MPI_REQUEST_NULL)
+            MPI_Wait(&request, MPI_STATUS_IGNORE);
+        request = MPI_REQUEST_NULL;
+        const double took =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - w->sent).count();
+        slowest_s_ = std::max(slowest_s_, took);
+        replies[w->task] = {buffer[sizeof id] != 0,
+                            std::string(buffer.begin() + sizeof id + 1, buffer.end())};
+        w->busy = false;
+        ++w->answered;
+        ++done;
+    }
+    return true;
+}
+
+// Failed sends and silent ranks.
+void TaskFarm::checkRanks(std::vector<size_t>& pending) {
+    const auto now = std::chrono::steady_clock::now();
+    for (Worker& w : workers_) {
+        if (!w.alive || !w.busy)
+            continue;
+        MPI_Request& request = requests_->send[static_cast<size_t>(w.rank - 1)];
+        if (request != MPI_REQUEST_NULL) {
+            int sent = 0;
+            const int rc = MPI_Test(&request, &sent, MPI_STATUS_IGNORE);
+            if (rc != MPI_SUCCESS) {
+                request = MPI_REQUEST_NULL;
+                lose(w, "failed (" + errorText(rc) + ")", pending);
+                continue;
+            }
+        }
+        if (std::chrono::duration<double>(now - w.sent).count() > timeout()) {
+            char why[96];
+            std::snprintf(why, sizeof why, "stopped answering (no reply in %.0f s)", timeout());
+            lose(w, why, pending);
+        }
+    }
+}
+
 std::vector<Reply> TaskFarm::run(const std::vector<std::string>& tasks) {
     std::vector<Reply> replies(tasks.size());
     std::vector<size_t> pending; // front first
@@ -152,84 +239,14 @@ std::vector<Reply> TaskFarm::run(const std::vector<std::string>& tasks) {
         if (options_.abortRequested && options_.abortRequested())
             throw FarmAborted("stopped while waiting for " +
                               plural(tasks.size() - done, options_.unit));
-        bool progressed = false;
-        // 1. Hand out work to idle ranks; answer it here when no rank is left.
-        for (Worker& w : workers_) {
-            if (!w.alive || w.busy || pending.empty())
-                continue;
-            const size_t index = pending.front();
-            pending.erase(pending.begin());
-            if (!issue(w, index, tasks[index]))
-                pending.insert(pending.begin(), index);
-            progressed = true;
-        }
+        // Hand out work to idle ranks; answer it here when no rank is left.
+        bool progressed = handOut(tasks, pending);
         if (liveWorkers() == 0) {
-            while (!pending.empty()) {
-                const size_t index = pending.front();
-                pending.erase(pending.begin());
-                try {
-                    replies[index] = {true, local_(tasks[index])};
-                } catch (const std::exception& e) {
-                    replies[index] = {false, e.what()[0] ? e.what() : "exception"};
-                }
-                ++answeredLocally_;
-                ++done;
-                if (options_.abortRequested && options_.abortRequested() && done < tasks.size())
-                    throw FarmAborted("stopped while answering " +
-                                      plural(tasks.size() - done, options_.unit) + " locally");
-            }
+            answerLocally(tasks, pending, replies, done);
             continue;
         }
-        // 2. Collect a reply.
-        int flag = 0;
-        MPI_Status status;
-        if (MPI_Iprobe(MPI_ANY_SOURCE, kReplyTag, MPI_COMM_WORLD, &flag, &status) == MPI_SUCCESS &&
-            flag) {
-            progressed = true;
-            Worker* w = workerOf(status.MPI_SOURCE);
-            const bool received = receive(status, buffer);
-            uint64_t id = 0;
-            if (received && buffer.size() >= sizeof id + 1)
-                std::memcpy(&id, buffer.data(), sizeof id);
-            if (w && w->alive && !received) {
-                lose(*w, "failed while replying", pending);
-            } else if (w && w->alive && w->busy && id == w->id) { // else: stale, dropped
-                MPI_Request& request = requests_->send[static_cast<size_t>(w->rank - 1)];
-                if (request != MPI_REQUEST_NULL)
-                    MPI_Wait(&request, MPI_STATUS_IGNORE);
-                request = MPI_REQUEST_NULL;
-                const double took =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - w->sent)
-                        .count();
-                slowest_s_ = std::max(slowest_s_, took);
-                replies[w->task] = {buffer[sizeof id] != 0,
-                                    std::string(buffer.begin() + sizeof id + 1, buffer.end())};
-                w->busy = false;
-                ++w->answered;
-                ++done;
-            }
-        }
-        // 3. Failed sends and silent ranks.
-        const auto now = std::chrono::steady_clock::now();
-        for (Worker& w : workers_) {
-            if (!w.alive || !w.busy)
-                continue;
-            MPI_Request& request = requests_->send[static_cast<size_t>(w.rank - 1)];
-            if (request != MPI_REQUEST_NULL) {
-                int sent = 0;
-                const int rc = MPI_Test(&request, &sent, MPI_STATUS_IGNORE);
-                if (rc != MPI_SUCCESS) {
-                    request = MPI_REQUEST_NULL;
-                    lose(w, "failed (" + errorText(rc) + ")", pending);
-                    continue;
-                }
-            }
-            if (std::chrono::duration<double>(now - w.sent).count() > timeout()) {
-                char why[96];
-                std::snprintf(why, sizeof why, "stopped answering (no reply in %.0f s)", timeout());
-                lose(w, why, pending);
-            }
-        }
+        progressed = collectReply(pending, replies, buffer, done) || progressed;
+        checkRanks(pending);
         if (!progressed)
             std::this_thread::sleep_for(kIdlePoll);
     }

@@ -80,6 +80,13 @@ private:
 
     bool issue(Worker& w, size_t index, const std::string& task); // false: the rank is lost
     void lose(Worker& w, const std::string& why, std::vector<size_t>& pending);
+    // The steps of one round of run(): each returns whether anything happened.
+    bool handOut(const std::vector<std::string>& tasks, std::vector<size_t>& pending);
+    void answerLocally(const std::vector<std::string>& tasks, std::vector<size_t>& pending,
+                       std::vector<Reply>& replies, size_t& done);
+    bool collectReply(std::vector<size_t>& pending, std::vector<Reply>& replies,
+                      std::vector<char>& buffer, size_t& done);
+    void checkRanks(std::vector<size_t>& pending);
     double timeout() const;
     Worker* workerOf(int rank);
 

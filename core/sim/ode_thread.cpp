@@ -19,11 +19,14 @@ void ensureOdeReadyForThisThread() {
         dInitODE2(0);
         dSetMessageHandler(quietOdeMessage);
     });
-    thread_local bool ready = false;
-    if (!ready) {
-        dAllocateODEDataForThread(dAllocateMaskAll);
-        ready = true;
-    }
+    // Freed when the thread ends (worker threads of a QThreadPool or of an evolution come and
+    // go; the task pool's live as long as the process).
+    struct ThreadData {
+        ThreadData() { dAllocateODEDataForThread(dAllocateMaskAll); }
+        ~ThreadData() { dCleanupODEAllDataForThread(); }
+    };
+    thread_local ThreadData data;
+    (void)data;
 }
 
 } // namespace gs::sim

@@ -1,15 +1,25 @@
 # --- measurement data sets (gs_dataset) ---
-foreach(t test_dataset test_dataset_manifest test_dataset_csv test_dataset_recorder)
+foreach(t test_dataset_manifest test_dataset_csv test_dataset_recorder)
     gs_add_test(${t} SOURCES ${t}.cpp dataset_test_support.h LIBS gs_dataset)
 endforeach()
+gs_add_test(test_dataset SOURCES test_dataset.cpp dataset_test_support.h LIBS gs_dataset
+            ARGS loadsBacklashExample acceptsPathToDatasetJson savesNaNAsEmptyAndReadsBack
+                 saveRejectsInconsistentData knownChannels)
+gs_add_test_run(test_dataset_shared PROGRAM test_dataset NEEDS_SHARED
+                ARGS loadsBaselineExample roundTripBaseline)
 # --- end gs_dataset ---
-gs_add_test(test_replay SOURCES test_replay.cpp LIBS gs_ident)
+gs_add_test(test_replay SOURCES test_replay.cpp LIBS gs_ident
+            ARGS synthesizedDataReplaysExactly noiseIsSeededAndSized)
+gs_add_test_run(test_replay_shared PROGRAM test_replay NEEDS_SHARED
+                ARGS standardExperimentsMatchTheSharedData baselineReplaysWithinNoise)
 gs_add_test(test_objective SOURCES test_objective.cpp LIBS gs_ident)
 # The synthesized 40 ms latency is a long test: CI names a hidden 40 ms latency end to end
 # through the robot link instead (test_robot_diagnose), the same check by a longer road.
 gs_add_test(test_diagnose SOURCES test_diagnose.cpp LIBS gs_ident TIMEOUT 1500 LABELS nosan
             ARGS backlashExampleNamesBacklash loopClosesOnTheBacklashExample
-                 baselineExampleGetsNone identifyRecoversServoParameters)
+                 identifyRecoversServoParameters)
+gs_add_test_run(test_diagnose_baseline PROGRAM test_diagnose ARGS baselineExampleGetsNone
+                LABELS nosan TIMEOUT 1500 NEEDS_SHARED)
 gs_add_test_run(test_diagnose_latency PROGRAM test_diagnose ARGS hiddenLatencyIsNamed
                 LABELS long TIMEOUT 900)
 gs_add_test(test_diagnose_channels SOURCES test_diagnose_channels.cpp LIBS gs_ident TIMEOUT 900

@@ -22,8 +22,9 @@ namespace gs::dataset_test {
 
 using namespace gs::ident;
 
+// The backlash example ships in resources/; the baseline example exists only in ../shared.
 inline const std::string kBaseline = GS_SHARED_DIR "/data/baseline-example";
-inline const std::string kBacklash = GS_SHARED_DIR "/data/backlash-example";
+inline const std::string kBacklash = GS_EXAMPLES_DIR "/backlash-example";
 
 inline std::string refHeader() {
     std::string s = "t";

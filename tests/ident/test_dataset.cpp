@@ -1,4 +1,5 @@
-// Measurement data sets: the two shared examples, a save/load round trip and saving.
+// Measurement data sets: the two examples, a save/load round trip and saving. The baseline
+// example exists only in ../shared: its functions run as test_dataset_shared.
 #include "common/atomic_file.h"
 #include "common/json_util.h"
 #include "dataset_test_support.h"
@@ -82,7 +83,7 @@ private slots:
     }
 
     void acceptsPathToDatasetJson() {
-        const Dataset ds = loadDataset(kBaseline + "/dataset.json");
+        const Dataset ds = loadDataset(kBacklash + "/dataset.json");
         QCOMPARE(ds.experiments.size(), size_t(25));
         QCOMPARE(ds.find("exp3")->table.rows(), size_t(201));
     }

@@ -26,7 +26,7 @@ class TestDiagnose : public QObject {
     ident::DiagnoseResult backlashResult;
 
 private slots:
-    void initTestCase() { backlash = ident::loadDataset(GS_SHARED_DIR "/data/backlash-example"); }
+    void initTestCase() { backlash = ident::loadDataset(GS_EXAMPLES_DIR "/backlash-example"); }
 
     void backlashExampleNamesBacklash() {
         backlashResult = ident::diagnose(sim::defaultModel(), backlash); // every candidate

@@ -1,6 +1,7 @@
-// Replay and scoring against the shared baseline data (a separate simulator, the spec's
-// defaults, no hidden effect): frames, signs, leg numbering, leg-state IK and the replay
-// itself must reproduce it to within the measurement noise.
+// Replay and scoring. Against the shared baseline data (a separate simulator, the spec's
+// defaults, no hidden effect; run as test_replay_shared where ../shared exists): frames,
+// signs, leg numbering, leg-state IK and the replay itself must reproduce it to within the
+// measurement noise. The rest runs on synthesized data as test_replay.
 #include "ident/compare.h"
 #include "ident/standard_experiments.h"
 #include "ident/synthesize.h"
@@ -13,16 +14,19 @@ using namespace gs;
 
 class TestReplay : public QObject {
     Q_OBJECT
-    ident::Dataset baseline;
     sim::SimModel model;
 
-private slots:
-    void initTestCase() {
-        baseline = ident::loadDataset(GS_SHARED_DIR "/data/baseline-example");
-        model = sim::defaultModel();
+    static const ident::Dataset& sharedBaseline() {
+        static const ident::Dataset data =
+            ident::loadDataset(GS_SHARED_DIR "/data/baseline-example");
+        return data;
     }
 
+private slots:
+    void initTestCase() { model = sim::defaultModel(); }
+
     void standardExperimentsMatchTheSharedData() {
+        const ident::Dataset& baseline = sharedBaseline();
         const auto plans = ident::standardExperiments(model.robot);
         QCOMPARE(plans.size(), baseline.experiments.size());
         for (size_t i = 0; i < plans.size(); ++i) {
@@ -52,6 +56,7 @@ private slots:
     }
 
     void baselineReplaysWithinNoise() {
+        const ident::Dataset& baseline = sharedBaseline();
         const ident::ComparisonResult c = ident::compareModel(model, baseline);
         QCOMPARE(c.experiments.size(), size_t(25));
         for (const auto& s : c.experiments) {

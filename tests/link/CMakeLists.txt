@@ -64,7 +64,11 @@ gs_add_test(test_link_transport
 target_include_directories(test_link_transport PRIVATE ${PROJECT_SOURCE_DIR}/app/robotd
                            ${PROJECT_SOURCE_DIR}/app/cli)
 gs_add_test(test_robot_record SOURCES test_robot_record.cpp robotd_process.cpp
-            LIBS gs_link_transport gs_dataset Qt6::Network TIMEOUT 180)
+            LIBS gs_link_transport gs_dataset Qt6::Network TIMEOUT 180
+            ARGS linkDropKeepsRowsMarksIncomplete)
+# Compares what the virtual robot records with the shared baseline example.
+gs_add_test_run(test_robot_record_shared PROGRAM test_robot_record TIMEOUT 180 NEEDS_SHARED
+                ARGS recordsExp1AndExp5)
 target_compile_definitions(test_robot_record PRIVATE ${GS_LINK_TOOL_DEFS})
 add_dependencies(test_robot_record gaitstudio-robotd gaitstudio-cli)
 gs_add_test(test_link_streaming_long SOURCES test_link_streaming_long.cpp robotd_process.cpp

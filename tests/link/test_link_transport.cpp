@@ -339,9 +339,7 @@ private slots:
     }
 
     void paperPlanMatchesSharedExample() {
-        const std::string folder = GS_SHARED_DIR "/data/baseline-example";
-        if (!QFile::exists(QString::fromStdString(folder + "/dataset.json")))
-            QSKIP("shared example data set not found");
+        const std::string folder = GS_EXAMPLES_DIR "/backlash-example";
         const gs::ident::Dataset example = gs::ident::loadDataset(folder);
         const auto plan = gs::cli::paperExperiments(gs::robot::loadDefaultRobot());
         QCOMPARE(plan.size(), example.experiments.size());

@@ -19,7 +19,7 @@ using namespace gs::widgets;
 class TestExperimentReplay : public QObject {
     Q_OBJECT
 
-    static QString example() { return QString(GS_SHARED_DIR) + "/data/backlash-example"; }
+    static QString example() { return QString(GS_EXAMPLES_DIR) + "/backlash-example"; }
 
     static QImage rendered(ExperimentReplayView& view) {
         auto* image = dynamic_cast<RobotImageView*>(view.robotView()->view());
@@ -44,8 +44,6 @@ class TestExperimentReplay : public QObject {
 
 private slots:
     void ghostToggleChangesTheImage() {
-        if (!QFileInfo::exists(example() + "/dataset.json"))
-            QSKIP("shared example data sets not found");
         const ident::Dataset data = ident::loadDataset(example().toStdString());
         const ident::Experiment* e = data.find("exp5"); // a floor gait: trunk pose measured
         QVERIFY(e);
@@ -71,8 +69,6 @@ private slots:
     }
 
     void ghostIsPosedFromTheMeasurements() {
-        if (!QFileInfo::exists(example() + "/dataset.json"))
-            QSKIP("shared example data sets not found");
         const ident::Dataset data = ident::loadDataset(example().toStdString());
         const sim::SimModel model = sim::defaultModel();
         const auto rowAt = [](const std::vector<double>& t, double frame_s) {
@@ -125,8 +121,6 @@ private slots:
     }
 
     void workbenchHasTheReplayTab() {
-        if (!QFileInfo::exists(example() + "/dataset.json"))
-            QSKIP("shared example data sets not found");
         RealityGapPanel panel;
         panel.resize(1200, 700);
         panel.show();

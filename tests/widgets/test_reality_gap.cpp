@@ -21,12 +21,10 @@ using namespace gs::widgets;
 class TestRealityGap : public QObject {
     Q_OBJECT
 
-    static QString example(const char* name) { return QString(GS_SHARED_DIR) + "/data/" + name; }
+    static QString example(const char* name) { return QString(GS_EXAMPLES_DIR) + "/" + name; }
 
 private slots:
     void compareShowsErrorsPerExperimentAndChannel() {
-        if (!QFileInfo::exists(example("backlash-example") + "/dataset.json"))
-            QSKIP("shared example data sets not found");
         RealityGapPanel panel;
         panel.resize(1200, 700);
         panel.show();
@@ -63,8 +61,6 @@ private slots:
     }
 
     void addEffectReidentifiesWithTheErrorFalling() {
-        if (!QFileInfo::exists(example("backlash-example") + "/dataset.json"))
-            QSKIP("shared example data sets not found");
         RealityGapPanel panel;
         panel.show();
         QVERIFY(panel.openDataset(example("backlash-example"), nullptr, false));
