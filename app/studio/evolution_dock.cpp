@@ -2,8 +2,8 @@
 
 #include "evo/stages.h"
 #include "project_document.h"
-#include "widgets/experiment_wizard.h"
-#include "widgets/fitness_chart.h"
+#include "widgets/evolution/experiment_wizard.h"
+#include "widgets/evolution/fitness_chart.h"
 
 #include <QAction>
 #include <QHBoxLayout>

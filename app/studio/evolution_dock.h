@@ -2,7 +2,7 @@
 // The Evolution panel: the fitness chart of the project's runs (and of a running plan), a
 // toolbar to start the experiment wizard or cancel, and the hand-over of the wizard's results
 // into the project (one record per run, the picked gait as a new project gait).
-#include "widgets/evolution_runner.h"
+#include "widgets/evolution/evolution_runner.h"
 
 #include <QWidget>
 

@@ -4,7 +4,7 @@
 #include "project_actions.h"
 #include "project_document.h"
 #include "screenshot.h"
-#include "widgets/robot_view_panel.h"
+#include "widgets/view3d/robot_view_panel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -4,17 +4,17 @@
 #include "project_actions.h"
 #include "project_document.h"
 #include "sim/parameters.h"
-#include "widgets/evolution_runner.h"
-#include "widgets/fitness_chart.h"
-#include "widgets/gait_edit_model.h"
-#include "widgets/gait_editor_panel.h"
-#include "widgets/gait_list_panel.h"
-#include "widgets/live_simulator.h"
-#include "widgets/playback_controller.h"
-#include "widgets/reality_gap_panel.h"
-#include "widgets/reality_gap_runner.h"
-#include "widgets/robot_connection_panel.h"
-#include "widgets/robot_view_panel.h"
+#include "widgets/evolution/evolution_runner.h"
+#include "widgets/evolution/fitness_chart.h"
+#include "widgets/gait/gait_edit_model.h"
+#include "widgets/gait/gait_editor_panel.h"
+#include "widgets/gait/gait_list_panel.h"
+#include "widgets/gait/live_simulator.h"
+#include "widgets/reality_gap/reality_gap_panel.h"
+#include "widgets/reality_gap/reality_gap_runner.h"
+#include "widgets/robot_link/robot_connection_panel.h"
+#include "widgets/view3d/playback_controller.h"
+#include "widgets/view3d/robot_view_panel.h"
 
 #include <QAction>
 #include <QApplication>
@@ -97,7 +97,7 @@ MainWindow::MainWindow(ProjectDocument* document, QSettings* settings, widgets::
         document_->setGait(document_->project().currentGait, g);
     });
     connect(gait_, &widgets::GaitEditorPanel::recordingReady, this,
-            [this](widgets::RecordingPtr rec) {
+            [this](render::RecordingPtr rec) {
                 robot_->setRecording(rec);
                 robot_->playback()->play();
                 shownRecording_ = true;

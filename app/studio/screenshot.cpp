@@ -1,12 +1,12 @@
 #include "screenshot.h"
 
 #include "main_window.h"
-#include "widgets/gait_editor_panel.h"
-#include "widgets/live_simulator.h"
-#include "widgets/playback_controller.h"
-#include "widgets/reality_gap_panel.h"
-#include "widgets/reality_gap_runner.h"
-#include "widgets/robot_view_panel.h"
+#include "widgets/gait/gait_editor_panel.h"
+#include "widgets/gait/live_simulator.h"
+#include "widgets/reality_gap/reality_gap_panel.h"
+#include "widgets/reality_gap/reality_gap_runner.h"
+#include "widgets/view3d/playback_controller.h"
+#include "widgets/view3d/robot_view_panel.h"
 
 #include <QApplication>
 #include <QDeadlineTimer>

@@ -1,7 +1,7 @@
 // During an evolution at full speed the GUI's event loop never stalls for more than 50 ms:
 // a 10 ms QTimer measures the gaps while the chart takes the runner's points.
-#include "widgets/evolution_runner.h"
-#include "widgets/fitness_chart.h"
+#include "widgets/evolution/evolution_runner.h"
+#include "widgets/evolution/fitness_chart.h"
 
 #include <QElapsedTimer>
 #include <QSignalSpy>

@@ -3,11 +3,11 @@
 // ghost over the simulated robot, switched by "Show measured ghost" (offscreen image view).
 #include "ident/replay.h"
 #include "render/robot_scene.h"
-#include "widgets/experiment_replay_view.h"
-#include "widgets/experiment_table.h"
-#include "widgets/playback_controller.h"
-#include "widgets/reality_gap_panel.h"
-#include "widgets/robot_image_view.h"
+#include "widgets/reality_gap/experiment_replay_view.h"
+#include "widgets/reality_gap/experiment_table.h"
+#include "widgets/reality_gap/reality_gap_panel.h"
+#include "widgets/view3d/playback_controller.h"
+#include "widgets/view3d/robot_image_view.h"
 
 #include <QCheckBox>
 #include <QTabWidget>
@@ -89,7 +89,7 @@ private slots:
         view.setExperiment(model.robot, *stand, nullptr);
         QVERIFY(view.measured() && view.measured()->frames.size() > 10);
         for (size_t i = 0; i < view.measured()->frames.size(); i += 7) {
-            const PlaybackFrame& f = view.measured()->frames[i];
+            const render::PlaybackFrame& f = view.measured()->frames[i];
             const size_t row = rowAt(stand->table.t_s, f.t_s);
             const sim::BodyBox& trunk = f.boxes.front();
             QCOMPARE(trunk.position_m.z(), model.robot.standHeight_m);
@@ -109,7 +109,7 @@ private slots:
         view.setExperiment(model.robot, *floor, nullptr);
         const double deg = M_PI / 180.0;
         for (size_t i = 0; i < view.measured()->frames.size(); i += 7) {
-            const PlaybackFrame& f = view.measured()->frames[i];
+            const render::PlaybackFrame& f = view.measured()->frames[i];
             const size_t row = rowAt(floor->table.t_s, f.t_s);
             const auto& c = [&](const char* name) { return floor->table.column(name)[row]; };
             const sim::BodyBox& trunk = f.boxes.front();

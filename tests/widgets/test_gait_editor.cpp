@@ -1,11 +1,11 @@
 // The gait editor as a user drives it: clicks, drags, number keys and arrows, column
 // copy/paste/insert/delete, rules and cycle length, undo/redo, and live re-simulation.
 #include "widget_test_util.h"
-#include "widgets/gait_diagram_editor.h"
-#include "widgets/gait_edit_model.h"
-#include "widgets/gait_editor_panel.h"
-#include "widgets/gait_feedback_bar.h"
-#include "widgets/live_simulator.h"
+#include "widgets/gait/gait_diagram_editor.h"
+#include "widgets/gait/gait_edit_model.h"
+#include "widgets/gait/gait_editor_panel.h"
+#include "widgets/gait/gait_feedback_bar.h"
+#include "widgets/gait/live_simulator.h"
 
 #include <QCheckBox>
 #include <QElapsedTimer>

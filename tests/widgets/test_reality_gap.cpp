@@ -4,11 +4,11 @@
 #include "ident/diagnose.h"
 #include "sim/parameters.h"
 #include "widget_test_util.h"
-#include "widgets/channel_chart.h"
-#include "widgets/error_heat_map.h"
-#include "widgets/experiment_table.h"
-#include "widgets/identification_view.h"
-#include "widgets/reality_gap_panel.h"
+#include "widgets/reality_gap/channel_chart.h"
+#include "widgets/reality_gap/error_heat_map.h"
+#include "widgets/reality_gap/experiment_table.h"
+#include "widgets/reality_gap/identification_view.h"
+#include "widgets/reality_gap/reality_gap_panel.h"
 
 #include <QSignalSpy>
 #include <QTableWidget>

@@ -8,14 +8,14 @@
 #include "robotd_process.h"
 #include "safety/safety_report.h"
 #include "widget_test_util.h"
-#include "widgets/jog_control.h"
-#include "widgets/joint_feedback_table.h"
-#include "widgets/link_status_view.h"
-#include "widgets/robot_address_bar.h"
-#include "widgets/robot_connection_panel.h"
-#include "widgets/robot_gait_controls.h"
-#include "widgets/robot_recording_box.h"
-#include "widgets/safety_gate.h"
+#include "widgets/robot_link/jog_control.h"
+#include "widgets/robot_link/joint_feedback_table.h"
+#include "widgets/robot_link/link_status_view.h"
+#include "widgets/robot_link/robot_address_bar.h"
+#include "widgets/robot_link/robot_connection_panel.h"
+#include "widgets/robot_link/robot_gait_controls.h"
+#include "widgets/robot_link/robot_recording_box.h"
+#include "widgets/robot_link/safety_gate.h"
 
 #include <QComboBox>
 #include <QDir>

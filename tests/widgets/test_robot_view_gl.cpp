@@ -2,11 +2,11 @@
 // scene renderer through QOpenGLContext::getProcAddress, draws the robot and the floor, and
 // its framebuffer is grabbed and probed. Skips cleanly without a display or GL 3.3.
 #include "evaluation/gait_evaluator.h"
+#include "render/robot_recording.h"
+#include "render/robot_scene.h"
 #include "widget_test_util.h"
-#include "widgets/recording.h"
-#include "widgets/robot_image_view.h"
-#include "widgets/robot_view.h"
-#include "widgets/scene_builder.h"
+#include "widgets/view3d/robot_image_view.h"
+#include "widgets/view3d/robot_view.h"
 
 #include <QGuiApplication>
 #include <QtTest>
@@ -23,11 +23,12 @@ private slots:
         if (platform == "offscreen" || platform == "minimal")
             QSKIP("QOpenGLWidget needs a window system (run under xvfb-run -a)");
         evaluation::GaitEvaluator evaluator(sim::defaultModel());
-        const Recording rec = recordGait(evaluator, test::handTripod(), 0.6, 0.02);
+        const render::Recording rec = render::recordGait(evaluator, test::handTripod(), 0.6, 0.02);
         RobotView view;
         view.resize(400, 300);
-        view.setScene(buildScene(rec, 20, SceneOptions{}, view.orbitCamera().camera()),
-                      rec.frames[20].centreOfMass_m);
+        view.setScene(
+            render::buildScene(rec, 20, render::SceneOptions{}, view.orbitCamera().camera()),
+            rec.frames[20].centreOfMass_m);
         view.show();
         QVERIFY(QTest::qWaitForWindowExposed(&view));
         const QImage image = view.grabFramebuffer();

@@ -3,13 +3,13 @@
 // tests/widgets/golden/ (tolerance in widget_test_util.h). GS_UPDATE_GOLDEN=1 regenerates
 // them; a failed comparison writes NAME.actual.png and NAME.diff.png to the build folder.
 #include "evaluation/gait_evaluator.h"
+#include "render/robot_recording.h"
+#include "render/robot_scene.h"
 #include "widget_test_util.h"
-#include "widgets/fitness_chart.h"
-#include "widgets/gait_diagram_editor.h"
-#include "widgets/gait_edit_model.h"
-#include "widgets/recording.h"
-#include "widgets/robot_image_view.h"
-#include "widgets/scene_builder.h"
+#include "widgets/evolution/fitness_chart.h"
+#include "widgets/gait/gait_diagram_editor.h"
+#include "widgets/gait/gait_edit_model.h"
+#include "widgets/view3d/robot_image_view.h"
 
 #include <QtTest>
 
@@ -77,13 +77,14 @@ private slots:
 
     void robotViewThroughOsMesa() {
         evaluation::GaitEvaluator evaluator(sim::defaultModel());
-        const Recording rec = recordGait(evaluator, test::handTripod(), 1.2, 0.02);
+        const render::Recording rec = render::recordGait(evaluator, test::handTripod(), 1.2, 0.02);
         QVERIFY(rec.frames.size() >= 60);
         RobotImageView view;
         view.resize(480, 360);
         const int frame = 50;
-        view.setScene(buildScene(rec, frame, SceneOptions{}, view.orbitCamera().camera()),
-                      rec.frames[frame].centreOfMass_m);
+        view.setScene(
+            render::buildScene(rec, frame, render::SceneOptions{}, view.orbitCamera().camera()),
+            rec.frames[frame].centreOfMass_m);
         const QImage image = view.renderImage();
         if (image.isNull())
             QSKIP(qPrintable("no headless GL here: " + view.renderError()));

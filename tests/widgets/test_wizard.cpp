@@ -6,10 +6,10 @@
 #include "main_window.h"
 #include "project_document.h"
 #include "widget_test_util.h"
-#include "widgets/experiment_wizard.h"
-#include "widgets/fitness_chart.h"
-#include "widgets/robot_view_panel.h"
-#include "widgets/wizard_pages.h"
+#include "widgets/evolution/experiment_wizard.h"
+#include "widgets/evolution/fitness_chart.h"
+#include "widgets/evolution/wizard_pages.h"
+#include "widgets/view3d/robot_view_panel.h"
 
 #include <QLabel>
 #include <QListWidget>

@@ -1,0 +1,49 @@
+#include "widgets/evolution/experiment_wizard.h"
+
+#include "evo/stages.h"
+#include "widgets/evolution/wizard_pages.h"
+
+namespace gs::widgets {
+
+ExperimentWizard::ExperimentWizard(EvolutionRunner* runner, ExperimentPlan plan, QWidget* parent)
+    : QWizard(parent), runner_(runner), plan_(std::move(plan)) {
+    setWindowTitle(tr("New evolution experiment"));
+    setWizardStyle(QWizard::ModernStyle);
+    setOption(QWizard::NoBackButtonOnLastPage, true);
+    setOption(QWizard::HaveCustomButton1, true);
+    setPage(StagePageId, new StagePage(this));
+    setPage(SettingsPageId, new SettingsPage(this));
+    setPage(RunPageId, new RunPage(this));
+    setPage(ResultsPageId, new ResultsPage(this));
+    setStartId(StagePageId);
+    resize(860, 640);
+}
+
+void ExperimentWizard::reject() {
+    if (runner_->isRunning())
+        runner_->cancel();
+    QWizard::reject();
+}
+
+void ExperimentWizard::accept() {
+    if (picked_ && *picked_ < int(outcomes().size()))
+        emit gaitPicked(outcomes()[*picked_]);
+    QWizard::accept();
+}
+
+void ExperimentWizard::continueWithNextStage() {
+    if (picked_ && *picked_ < int(outcomes().size())) {
+        plan_.seedGaits = {outcomes()[*picked_].result.best};
+        emit gaitPicked(outcomes()[*picked_]);
+    }
+    const auto& presets = evo::stagePresets();
+    for (size_t i = 0; i + 1 < presets.size(); ++i)
+        if (presets[i].name == plan_.stage) {
+            plan_.stage = presets[i + 1].name;
+            break;
+        }
+    picked_.reset();
+    restart();
+}
+
+} // namespace gs::widgets

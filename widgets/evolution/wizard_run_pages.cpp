@@ -1,0 +1,170 @@
+// RunPage and ResultsPage: the plan carried out by the runner, then the best of each run.
+#include "evo/stages.h"
+#include "widgets/evolution/experiment_wizard.h"
+#include "widgets/evolution/fitness_chart.h"
+#include "widgets/evolution/wizard_pages.h"
+#include "widgets/gait/gait_diagram_view.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace gs::widgets {
+
+RunPage::RunPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard_(wizard) {
+    setTitle(tr("Evolving"));
+    chart_ = new FitnessChart(this);
+    chart_->setObjectName("wizardChart");
+    chart_->setShowMeanBand(true);
+    progress_ = new QProgressBar(this);
+    progress_->setRange(0, 1000);
+    status_ = new QLabel(this);
+    cancel_ = new QPushButton(tr("Cancel run"), this);
+    cancel_->setObjectName("cancelRun");
+    cancel_->setToolTip(tr("Stops at the next batch; finished runs are kept"));
+    auto* row = new QHBoxLayout;
+    row->addWidget(progress_, 1);
+    row->addWidget(cancel_);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(chart_, 1);
+    layout->addLayout(row);
+    layout->addWidget(status_);
+    EvolutionRunner* runner = wizard_->runner();
+    connect(cancel_, &QPushButton::clicked, runner, &EvolutionRunner::cancel);
+    connect(runner, &EvolutionRunner::runStarted, this, [this](int, const QString& label) {
+        chart_->addRun(label);
+        status_->setText(tr("Running %1\u2026").arg(label));
+    });
+    connect(runner, &EvolutionRunner::progress, this,
+            [this](int run, const std::vector<evo::HistoryPoint>& points, double fraction) {
+                chart_->appendPoints(run, points);
+                progress_->setValue(int(fraction * 1000));
+                const evo::HistoryPoint& last = points.back();
+                status_->setText(tr("Run %1: iteration %2, %3 evaluations, best %4 m/s, Cp = %5")
+                                     .arg(run + 1)
+                                     .arg(last.iteration)
+                                     .arg(last.evaluations)
+                                     .arg(last.bestSpeed_mps, 0, 'f', 3)
+                                     .arg(last.populationSize));
+            });
+    connect(runner, &EvolutionRunner::runFinished, this, [this](const RunOutcome& o) {
+        if (o.run < chart_->runCount())
+            chart_->setRunHistory(o.run, o.result.history);
+    });
+    connect(runner, &EvolutionRunner::finished, this, [this](bool cancelled) {
+        done_ = true;
+        progress_->setValue(1000);
+        cancel_->setEnabled(false);
+        status_->setText(cancelled
+                             ? tr("Cancelled; %1 run(s) finished.").arg(wizard_->outcomes().size())
+                             : tr("All runs finished."));
+        chart_->replotNow();
+        emit completeChanged();
+    });
+}
+
+void RunPage::initializePage() {
+    const ExperimentPlan& plan = wizard_->plan();
+    const evo::StagePreset& preset = evo::stagePreset(plan.stage);
+    setSubTitle(tr("Stage %1, Mp = %2, %3 runs of %4 evaluations")
+                    .arg(QString::fromStdString(plan.stage))
+                    .arg(plan.maxPopulation)
+                    .arg(plan.runs)
+                    .arg(plan.maxEvaluations));
+    chart_->clear();
+    chart_->setMaxPopulation(plan.maxPopulation);
+    chart_->setPaperSpeed(preset.paperSpeed_mps);
+    done_ = false;
+    cancel_->setEnabled(true);
+    progress_->setValue(0);
+    wizard_->runner()->start(plan);
+}
+
+void RunPage::cleanupPage() {
+    wizard_->runner()->cancel();
+}
+
+bool RunPage::isComplete() const {
+    return done_ && !wizard_->outcomes().empty();
+}
+
+ResultsPage::ResultsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard_(wizard) {
+    setTitle(tr("Results"));
+    setSubTitle(tr("The best gait of each run. Pick one: it joins the project and can seed the "
+                   "next stage."));
+    table_ = new QTableWidget(0, 5, this);
+    table_->setObjectName("resultsTable");
+    table_->setHorizontalHeaderLabels(
+        {tr("Run"), tr("Speed (m/s)"), tr("Feasible"), tr("Evaluations"), tr("Stopped by")});
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setSelectionMode(QAbstractItemView::SingleSelection);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->verticalHeader()->hide();
+    diagram_ = new GaitDiagramView(this);
+    summary_ = new QLabel(this);
+    nextStage_ = new QPushButton(tr("Continue with the next stage"), this);
+    nextStage_->setToolTip(tr("Start the next stage seeded with the picked gait"));
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(table_, 1);
+    layout->addWidget(diagram_, 2);
+    auto* row = new QHBoxLayout;
+    row->addWidget(summary_, 1);
+    row->addWidget(nextStage_);
+    layout->addLayout(row);
+    connect(table_, &QTableWidget::currentCellChanged, this,
+            [this](int r, int, int, int) { showRun(r); });
+    connect(nextStage_, &QPushButton::clicked, wizard_, &ExperimentWizard::continueWithNextStage);
+}
+
+void ResultsPage::initializePage() {
+    const auto& outcomes = wizard_->outcomes();
+    table_->setRowCount(int(outcomes.size()));
+    int best = 0;
+    for (int i = 0; i < int(outcomes.size()); ++i) {
+        const evo::EvolutionResult& r = outcomes[i].result;
+        const QStringList cells = {
+            outcomes[i].label,
+            outcomes[i].error.isEmpty() ? QString::number(r.bestFitness.speed_mps, 'f', 3)
+                                        : tr("error"),
+            r.bestFitness.feasible ? tr("yes") : tr("no"), QString::number(r.evaluations),
+            outcomes[i].error.isEmpty() ? evo::stopReasonName(r.stopReason) : outcomes[i].error};
+        for (int c = 0; c < cells.size(); ++c)
+            table_->setItem(i, c, new QTableWidgetItem(cells[c]));
+        if (r.bestFitness.fitness > outcomes[best].result.bestFitness.fitness)
+            best = i;
+    }
+    table_->resizeColumnsToContents();
+    if (!outcomes.empty())
+        table_->selectRow(best);
+    const auto& presets = evo::stagePresets();
+    nextStage_->setEnabled(!outcomes.empty() && wizard_->plan().stage != presets.back().name);
+}
+
+void ResultsPage::showRun(int row) {
+    const auto& outcomes = wizard_->outcomes();
+    if (row < 0 || row >= int(outcomes.size())) {
+        diagram_->clear();
+        return;
+    }
+    wizard_->setPickedRun(row);
+    const evo::EvolutionResult& r = outcomes[row].result;
+    diagram_->setGait(r.best);
+    summary_->setText(tr("%1: %2 m/s over %3 m, %4")
+                          .arg(outcomes[row].label)
+                          .arg(r.bestFitness.speed_mps, 0, 'f', 3)
+                          .arg(r.bestFitness.distance_m, 0, 'f', 3)
+                          .arg(r.bestFitness.feasible
+                                   ? tr("feasible")
+                                   : QString::fromStdString(r.bestFitness.reason)));
+}
+
+bool ResultsPage::validatePage() {
+    return wizard_->pickedRun().has_value();
+}
+
+} // namespace gs::widgets

@@ -1,0 +1,253 @@
+#include "widgets/reality_gap/reality_gap_panel.h"
+
+#include "sim/parameters.h"
+#include "widgets/reality_gap/channel_chart.h"
+#include "widgets/reality_gap/diagnosis_view.h"
+#include "widgets/reality_gap/error_heat_map.h"
+#include "widgets/reality_gap/experiment_replay_view.h"
+#include "widgets/reality_gap/experiment_table.h"
+#include "widgets/reality_gap/identification_view.h"
+
+#include <QCheckBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QThread>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace gs::widgets {
+
+RealityGapPanel::RealityGapPanel(QWidget* parent)
+    : QWidget(parent), runner_(new RealityGapRunner(this)), model_(sim::defaultModel()) {
+    runner_->setThreads(std::max(1, QThread::idealThreadCount()));
+    table_ = new ExperimentTable(this);
+    chart_ = new ChannelChart(this);
+    heat_ = new ErrorHeatMap;
+    diagnosis_ = new DiagnosisView(this);
+    identification_ = new IdentificationView(this);
+    replay3d_ = new ExperimentReplayView(defaultViewBackend(), this);
+    auto* heatScroll = new QScrollArea(this);
+    heatScroll->setWidget(heat_);
+    heatScroll->setWidgetResizable(false);
+    auto* left = new QSplitter(Qt::Vertical, this);
+    left->addWidget(table_);
+    left->addWidget(heatScroll);
+    tabs_ = new QTabWidget(this);
+    tabs_->addTab(chart_, tr("Measured vs simulated"));
+    tabs_->addTab(diagnosis_, tr("Diagnosis"));
+    tabs_->addTab(identification_, tr("Identification"));
+    tabs_->addTab(replay3d_, tr("3D replay"));
+    auto* split = new QSplitter(Qt::Horizontal, this);
+    split->addWidget(left);
+    split->addWidget(tabs_);
+    split->setStretchFactor(1, 2);
+    split->setSizes({560, 900});
+    left->setSizes({260, 240});
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(makeToolbar());
+    layout->addWidget(split, 1);
+
+    connect(table_, &ExperimentTable::experimentSelected, this, [this](const QString& id) {
+        if (data_)
+            chart_->show(*data_, comparison_.get(), id, chart_->channel());
+        showReplay(id);
+    });
+    connect(heat_, &ErrorHeatMap::cellClicked, this, [this](const QString& e, const QString& c) {
+        table_->selectExperiment(e);
+        if (data_)
+            chart_->show(*data_, comparison_.get(), e, c);
+        showReplay(e);
+        tabs_->setCurrentWidget(chart_);
+    });
+    connect(diagnosis_, &DiagnosisView::addEffect, this, &RealityGapPanel::addEffect);
+    connect(runner_, &RealityGapRunner::compared, this, &RealityGapPanel::showComparison);
+    connect(runner_, &RealityGapRunner::diagnosed, this,
+            [this](std::shared_ptr<const ident::DiagnoseResult> r) {
+                diagnosis_->setResult(r);
+                tabs_->setCurrentWidget(diagnosis_);
+                status_->setText(tr("Diagnosis: %1").arg(QString::fromStdString(r->verdict)));
+            });
+    connect(runner_, &RealityGapRunner::errorPoint, identification_,
+            &IdentificationView::addErrorPoint);
+    connect(runner_, &RealityGapRunner::identified, this,
+            [this](std::shared_ptr<const ident::IdentifyResult> r) {
+                identification_->setResult(r);
+                if (!r->cancelled && r->errorAfter <= r->errorBefore) {
+                    model_ = r->model;
+                    emit modelIdentified(model_, r);
+                    compare(); // the lists and charts follow the new model
+                }
+            });
+    connect(runner_, &RealityGapRunner::progress, this, [this](const QString& s, double f) {
+        progress_->setValue(int(f * 1000));
+        status_->setText(s);
+    });
+    connect(runner_, &RealityGapRunner::failed, this, [this](const QString& m) {
+        status_->setText(tr("Failed: %1").arg(m));
+        emit message(m);
+    });
+    connect(runner_, &RealityGapRunner::busyChanged, this, [this](bool busy) {
+        for (QToolButton* b : {compare_, diagnose_, identify_})
+            b->setEnabled(!busy && data_);
+        cancel_->setEnabled(busy);
+        progress_->setVisible(busy);
+    });
+}
+
+QWidget* RealityGapPanel::makeToolbar() {
+    auto* bar = new QWidget(this);
+    auto* row = new QHBoxLayout(bar);
+    row->setContentsMargins(6, 2, 6, 2);
+    auto button = [bar, row](const QString& text, const QString& tip) {
+        auto* b = new QToolButton(bar);
+        b->setText(text);
+        b->setToolTip(tip);
+        b->setAutoRaise(true);
+        row->addWidget(b);
+        return b;
+    };
+    QToolButton* open =
+        button(tr("Open data set\u2026"), tr("A measurement folder (dataset.json)"));
+    compare_ = button(tr("Compare"), tr("Replay every experiment in the model and score it"));
+    diagnose_ = button(tr("Diagnose"), tr("Rank the effects the model may be missing"));
+    allChannels_ = new QCheckBox(tr("Every channel"), bar);
+    allChannels_->setToolTip(
+        tr("Diagnose: fit and judge the floor effects (payload, floor, friction, weak servo) on "
+           "every measured channel in units of the sensor noise, not only on the scored ones"));
+    allChannels_->setChecked(true);
+    row->addWidget(allChannels_);
+    identify_ = button(tr("Identify"), tr("Fit the model's free parameters to the data set"));
+    cancel_ = button(tr("Cancel"), tr("Stop the running job"));
+    title_ = new QLabel(tr("No data set"), bar);
+    status_ = new QLabel(bar);
+    status_->setObjectName("realityStatus");
+    progress_ = new QProgressBar(bar);
+    progress_->setRange(0, 1000);
+    progress_->setMaximumWidth(160);
+    progress_->setVisible(false);
+    row->addWidget(title_, 1);
+    row->addWidget(status_);
+    row->addWidget(progress_);
+    for (QToolButton* b : {compare_, diagnose_, identify_, cancel_})
+        b->setEnabled(false);
+    connect(open, &QToolButton::clicked, this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Open data set"));
+        QString error;
+        if (!dir.isEmpty() && !openDataset(dir, &error))
+            QMessageBox::warning(this, tr("Cannot open data set"), error);
+    });
+    connect(compare_, &QToolButton::clicked, this, &RealityGapPanel::compare);
+    connect(diagnose_, &QToolButton::clicked, this, &RealityGapPanel::diagnose);
+    connect(identify_, &QToolButton::clicked, this, &RealityGapPanel::identify);
+    connect(cancel_, &QToolButton::clicked, runner_, &RealityGapRunner::cancel);
+    return bar;
+}
+
+void RealityGapPanel::setModel(const sim::SimModel& model) {
+    model_ = model;
+}
+
+bool RealityGapPanel::openDataset(const QString& path, QString* error, bool compareNow) {
+    try {
+        data_ = std::make_shared<const ident::Dataset>(ident::loadDataset(path.toStdString()));
+    } catch (const std::exception& e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        emit message(tr("Cannot open data set: %1").arg(e.what()));
+        return false;
+    }
+    path_ = QFileInfo(path).absoluteFilePath();
+    comparison_.reset();
+    title_->setText(tr("<b>%1</b> \u2014 %2 experiments")
+                        .arg(QFileInfo(QString::fromStdString(data_->folder)).fileName())
+                        .arg(data_->experiments.size()));
+    title_->setToolTip(QString::fromStdString(data_->description));
+    table_->setData(*data_, nullptr);
+    heat_->setResult(nullptr);
+    replay3d_->clear();
+    for (const std::string& w : data_->warnings)
+        emit message(QString::fromStdString(w));
+    for (QToolButton* b : {compare_, diagnose_, identify_})
+        b->setEnabled(!runner_->isBusy());
+    emit datasetOpened(path_);
+    if (compareNow)
+        compare();
+    return true;
+}
+
+void RealityGapPanel::compare() {
+    if (data_ && runner_->compare(model_, data_))
+        status_->setText(tr("Comparing\u2026"));
+}
+
+void RealityGapPanel::diagnose() {
+    if (data_ && runner_->diagnose(model_, data_, allChannels_->isChecked()))
+        status_->setText(tr("Diagnosing\u2026"));
+}
+
+void RealityGapPanel::addEffect(const ident::CandidateResult& candidate) {
+    if (!data_ || runner_->isBusy())
+        return;
+    sim::SimModel start = candidate.model;
+    sim::setEffectEnabled(start, candidate.effect, true);
+    ident::IdentifyOptions options;
+    options.maxEvaluations = 40;
+    identification_->start(tr("Adding <b>%1</b> and identifying again\u2026")
+                               .arg(QString::fromStdString(candidate.effect)));
+    tabs_->setCurrentWidget(identification_);
+    runner_->identify(start, data_, options);
+}
+
+void RealityGapPanel::identify() {
+    if (!data_ || runner_->isBusy())
+        return;
+    identification_->start(tr("Identifying the model's free parameters\u2026"));
+    tabs_->setCurrentWidget(identification_);
+    runner_->identify(model_, data_, ident::IdentifyOptions{});
+}
+
+void RealityGapPanel::showComparison(std::shared_ptr<const ident::ComparisonResult> result) {
+    comparison_ = std::move(result);
+    table_->setData(*data_, comparison_.get());
+    heat_->setResult(comparison_.get());
+    heat_->adjustSize();
+    status_->setText(tr("Total error %1 (held out %2)%3")
+                         .arg(comparison_->totalError, 0, 'g', 4)
+                         .arg(comparison_->heldOutError, 0, 'g', 4)
+                         .arg(comparison_->cancelled ? tr(", cancelled") : QString()));
+    for (const std::string& w : comparison_->warnings)
+        emit message(QString::fromStdString(w));
+    if (table_->rowCount() > 0 && table_->currentRow() < 0)
+        table_->selectRow(0);
+    else if (table_->currentRow() >= 0) {
+        const QString id = table_->experimentAt(table_->currentRow());
+        chart_->show(*data_, comparison_.get(), id, chart_->channel());
+        showReplay(id);
+    }
+}
+
+void RealityGapPanel::showReplay(const QString& experimentId) {
+    const ident::Experiment* e = data_ ? data_->find(experimentId.toStdString()) : nullptr;
+    if (!e) {
+        replay3d_->clear();
+        return;
+    }
+    const ident::ExperimentReplay* replay = nullptr;
+    if (comparison_) {
+        for (const ident::ExperimentReplay& r : comparison_->replays) {
+            if (r.id == e->id)
+                replay = &r;
+        }
+    }
+    replay3d_->setExperiment(model_.robot, *e, replay);
+}
+
+} // namespace gs::widgets

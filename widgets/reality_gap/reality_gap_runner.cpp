@@ -1,0 +1,92 @@
+#include "widgets/reality_gap/reality_gap_runner.h"
+
+#include <QDateTime>
+
+namespace gs::widgets {
+
+RealityGapRunner::RealityGapRunner(QObject* parent) : QObject(parent) {
+    pool_.setMaxThreadCount(1);
+}
+
+RealityGapRunner::~RealityGapRunner() {
+    cancel_ = true;
+    pool_.waitForDone();
+}
+
+bool RealityGapRunner::postProgress(const QString& stage, double fraction) {
+    const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    if (now - lastPost_ms_.load() >= 80 || fraction >= 1.0) { // at most ~12 updates a second
+        lastPost_ms_ = now;
+        QMetaObject::invokeMethod(this,
+                                  [this, stage, fraction] { emit progress(stage, fraction); });
+    }
+    return !cancel_.load();
+}
+
+template <class Job> bool RealityGapRunner::launch(Job job) {
+    if (busy_)
+        return false;
+    busy_ = true;
+    cancel_ = false;
+    emit busyChanged(true);
+    pool_.start([this, job]() mutable {
+        QString error;
+        try {
+            job();
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+        }
+        QMetaObject::invokeMethod(this, [this, error] {
+            busy_ = false;
+            if (!error.isEmpty())
+                emit failed(error);
+            emit busyChanged(false);
+        });
+    });
+    return true;
+}
+
+bool RealityGapRunner::compare(const sim::SimModel& model, DatasetPtr data) {
+    return launch([this, model, data] {
+        ident::CompareOptions options;
+        options.threads = threads_;
+        options.progress = [this](double f) { return postProgress(tr("Comparing"), f); };
+        auto result = std::make_shared<const ident::ComparisonResult>(
+            ident::compareModel(model, *data, options));
+        QMetaObject::invokeMethod(this, [this, result] { emit compared(result); });
+    });
+}
+
+bool RealityGapRunner::diagnose(const sim::SimModel& model, DatasetPtr data, bool allChannels) {
+    return launch([this, model, data, allChannels] {
+        ident::DiagnoseOptions options;
+        options.threads = threads_;
+        options.allChannels = allChannels;
+        options.progress = [this](const std::string& stage, double f) {
+            return postProgress(QString::fromStdString(stage), f);
+        };
+        auto result =
+            std::make_shared<const ident::DiagnoseResult>(ident::diagnose(model, *data, options));
+        QMetaObject::invokeMethod(this, [this, result] { emit diagnosed(result); });
+    });
+}
+
+bool RealityGapRunner::identify(const sim::SimModel& model, DatasetPtr data,
+                                ident::IdentifyOptions options) {
+    return launch([this, model, data, options]() mutable {
+        options.threads = threads_;
+        const int budget = std::max(1, options.maxEvaluations + options.refineIterations * 4);
+        options.progress = [this, budget](const ident::SearchProgress& p) {
+            const int n = p.evaluations;
+            const double e = p.bestError;
+            QMetaObject::invokeMethod(this, [this, n, e] { emit errorPoint(n, e); });
+            return postProgress(tr("Identifying (%1)").arg(QString::fromStdString(p.stage)),
+                                std::min(0.99, double(n) / budget));
+        };
+        auto result =
+            std::make_shared<const ident::IdentifyResult>(ident::identify(model, *data, options));
+        QMetaObject::invokeMethod(this, [this, result] { emit identified(result); });
+    });
+}
+
+} // namespace gs::widgets
