@@ -85,6 +85,13 @@ MainWindow::MainWindow(ProjectDocument* document, QSettings* settings, widgets::
     connect(document_, &ProjectDocument::projectReplaced, this, &MainWindow::projectReplaced);
     connect(document_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(document_, &ProjectDocument::pathChanged, this, &MainWindow::updateTitle);
+    // An autosave failure stays in the status bar until the next autosave succeeds.
+    connect(document_, &ProjectDocument::autosaveFailed, this, [this](const QString& message) {
+        log(message);
+        statusBar()->showMessage(message);
+    });
+    connect(document_, &ProjectDocument::autosaveRecovered, this,
+            [this] { log(tr("Autosave works again")); });
     connect(document_, &ProjectDocument::gaitsChanged, this, [this] {
         const Project& p = document_->project();
         gaits_->setGaits(p.gaits, p.currentGait);

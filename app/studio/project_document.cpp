@@ -155,8 +155,15 @@ void ProjectDocument::autosaveNow() {
                             projectToText(project_, QFileInfo(path_).absolutePath().toStdString()));
         if (settings_)
             settings_->setValue(kOriginKey, path_);
-    } catch (const std::exception&) {
-        // An autosave that cannot be written is retried at the next interval.
+        if (!autosaveError_.isEmpty()) {
+            autosaveError_.clear();
+            emit autosaveRecovered();
+        }
+    } catch (const std::exception& e) {
+        // Retried at the next interval; the user hears of it now (the previous autosave copy,
+        // if any, is unchanged).
+        autosaveError_ = tr("Autosave failed: %1").arg(QString::fromStdString(e.what()));
+        emit autosaveFailed(autosaveError_);
     }
 }
 

@@ -47,8 +47,12 @@ public:
     /// Loads the autosave copy as an unsaved project (keeps its original path if known).
     void recover(const QString& autosavePath);
     void setAutosaveInterval(int ms) { autosave_.setInterval(ms); }
+    /// Writes the autosave copy if the project is modified. A failure emits autosaveFailed()
+    /// (and is retried at the next interval); the next success emits autosaveRecovered().
     void autosaveNow();
     QString autosavePath() const;
+    /// Why the last autosave failed ("" after a success).
+    QString autosaveError() const { return autosaveError_; }
 
 signals:
     void projectReplaced(); ///< new, open or recover: everything changed
@@ -58,6 +62,9 @@ signals:
     void datasetsChanged();
     void modifiedChanged(bool modified);
     void pathChanged(const QString& path);
+    /// The autosave copy could not be written: `message` names the file and the reason.
+    void autosaveFailed(const QString& message);
+    void autosaveRecovered();
 
 private:
     void replace(Project project, const QString& path);
@@ -70,6 +77,7 @@ private:
     QSettings* settings_;
     QString autosaveDir_;
     QTimer autosave_;
+    QString autosaveError_;
 };
 
 } // namespace gs::studio

@@ -1,5 +1,6 @@
 #include "ident/dataset_recorder.h"
 #include "common/atomic_file.h"
+#include "common/io_fault.h"
 #include "ident/dataset_json.h"
 #include "ident/dataset_text.h"
 
@@ -120,42 +121,45 @@ ExperimentRecorder::ExperimentRecorder(RecordingSpec spec) : spec_(std::move(spe
 }
 
 ExperimentRecorder::~ExperimentRecorder() {
-    closeFile();
+    (void)closeFile(); // an unfinished recording stays marked incomplete anyway
 }
 
 void ExperimentRecorder::writeAll(const std::string& text) {
-    const char* p = text.data();
-    size_t left = text.size();
-    while (left > 0) {
-        const ssize_t n = ::write(fd_, p, left);
-        if (n < 0) {
-            if (errno == EINTR)
-                continue;
-            throw std::runtime_error(csvPath_ + ": write failed (" + std::strerror(errno) + ")");
-        }
-        p += n;
-        left -= static_cast<size_t>(n);
+    if (!io::writeAll(fd_, text.data(), text.size())) {
+        // The file may end in a part of this row now: no later row may follow it (the reader
+        // takes a cut last row of an incomplete experiment as the end of the recording).
+        failed_ = true;
+        throw std::runtime_error(csvPath_ + ": write failed (" + std::strerror(errno) + ")");
     }
 }
 
 void ExperimentRecorder::sync() {
-    if (fd_ >= 0)
-        ::fdatasync(fd_);
     unsynced_ = 0;
+    if (fd_ >= 0 && io::fdatasync(fd_) != 0) {
+        failed_ = true;
+        throw std::runtime_error(csvPath_ + ": flushing to disk failed (" + std::strerror(errno) +
+                                 ")");
+    }
 }
 
-void ExperimentRecorder::closeFile() {
+std::string ExperimentRecorder::closeFile() {
     if (fd_ < 0)
-        return;
-    ::fdatasync(fd_);
-    ::close(fd_);
+        return {};
+    std::string error;
+    if (io::fdatasync(fd_) != 0)
+        error = csvPath_ + ": flushing to disk failed (" + std::strerror(errno) + ")";
+    if (io::close(fd_) != 0 && error.empty())
+        error = csvPath_ + ": closing failed (" + std::strerror(errno) + ")";
     fd_ = -1;
+    return error;
 }
 
 void ExperimentRecorder::appendRow(double t_s, const robot::JointArray& refs_deg,
                                    const std::vector<double>& measured) {
     if (finished_)
         throw std::logic_error(csvPath_ + ": appendRow after finish()");
+    if (failed_)
+        throw std::runtime_error(csvPath_ + ": an earlier write failed; no more rows are taken");
     auto bad = [&](const std::string& message) {
         throw std::invalid_argument(csvPath_ + ": row " + std::to_string(rows_ + 1) + ": " +
                                     message);
@@ -192,14 +196,21 @@ void ExperimentRecorder::finish(bool complete) {
     if (finished_)
         throw std::logic_error(csvPath_ + ": finish() called twice");
     finished_ = true;
-    closeFile();
+    const std::string closeError = closeFile();
+    // A CSV that did not reach the disk whole stays marked incomplete, and the caller hears it.
+    if (!closeError.empty() || failed_)
+        complete = false;
     detail::OrderedJson doc = fs::exists(jsonPath_)
                                   ? detail::readDatasetDocument(jsonPath_)
                                   : detail::newDatasetDocument(spec_.robot, spec_.description);
     Experiment entry = spec_.experiment;
     entry.incomplete = !complete;
     detail::putExperimentEntry(doc, entry);
+    // On failure dataset.json keeps the entry written at the start ("incomplete": true), so
+    // the rows already in the CSV stay loadable.
     writeFileAtomically(jsonPath_, detail::datasetDocumentText(doc));
+    if (!closeError.empty())
+        throw std::runtime_error(closeError + "; the experiment stays marked incomplete");
 }
 
 } // namespace gs::ident

@@ -41,12 +41,16 @@ public:
     /// Writes one row. `measured` holds one value per RecordingSpec::measuredColumns, NaN for
     /// "not measured here". Throws std::invalid_argument (t not strictly increasing at the
     /// file's 1 us resolution, a non-finite t or reference, an infinite measurement, a wrong
-    /// count) and std::logic_error after finish(); nothing is written then.
+    /// count) and std::logic_error after finish(); nothing is written then. A failed write or
+    /// sync (full disk) throws std::runtime_error naming the file; every later row is refused.
     void appendRow(double t_s, const robot::JointArray& refs_deg,
                    const std::vector<double>& measured);
 
     /// Syncs and closes the CSV, then rewrites the entry in dataset.json atomically, with
-    /// "incomplete": true unless `complete`. Calling it twice is a std::logic_error.
+    /// "incomplete": true unless `complete` (and unless a write, sync or close of the CSV
+    /// failed). Throws std::runtime_error naming the file when the CSV could not be synced or
+    /// closed or dataset.json not rewritten: the entry then stays marked incomplete and the
+    /// rows already written stay loadable. Calling it twice is a std::logic_error.
     void finish(bool complete);
 
     size_t rows() const { return rows_; }
@@ -57,7 +61,7 @@ public:
 private:
     void writeAll(const std::string& text);
     void sync();
-    void closeFile();
+    std::string closeFile(); ///< "" or what failed
 
     RecordingSpec spec_;
     std::vector<size_t> order_; // file position -> index into `measured`
@@ -67,6 +71,7 @@ private:
     size_t rows_ = 0;
     size_t unsynced_ = 0;
     bool finished_ = false;
+    bool failed_ = false; // a write or sync failed: the file may end in a cut row
     bool hasLastT_ = false;
     double lastT_ = 0; // as printed (rounded to 1 us)
 };

@@ -81,3 +81,8 @@ target_compile_definitions(test_robot_diagnose PRIVATE ${GS_LINK_TOOL_DEFS})
 # (seen: verdict none, no residual channel white). It runs alone.
 set_tests_properties(test_robot_diagnose PROPERTIES RUN_SERIAL ON)
 add_dependencies(test_robot_diagnose gaitstudio-robotd gaitstudio-cli)
+# Recording onto a disk that fills up (injected write failures): STOP first, rows kept.
+gs_add_test(test_record_full_disk SOURCES test_record_full_disk.cpp robotd_process.cpp
+            LIBS gs_link_recording gs_link_transport gs_dataset Qt6::Network TIMEOUT 120)
+target_compile_definitions(test_record_full_disk PRIVATE ${GS_LINK_TOOL_DEFS})
+add_dependencies(test_record_full_disk gaitstudio-robotd)

@@ -1,9 +1,17 @@
 // The project file: save, reopen and compare; broken files leave the open project untouched
 // and name what is wrong; autosave and crash recovery.
+#include "common/io_fault.h"
+#include "main_window.h"
 #include "project_actions.h"
 #include "project_document.h"
 #include "widget_test_util.h"
+#include "widgets/robot_view_panel.h"
 
+#include <QStatusBar>
+#include <cerrno>
+#include <cstring>
+
+#include <QDir>
 #include <QFile>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -183,6 +191,45 @@ private slots:
         next.recover(found);
         QVERIFY(next.project() == edited);
         QVERIFY(next.isModified());
+    }
+
+    // A full disk during autosave: the previous autosave copy stays whole and the main window
+    // says so in its status bar (it used to be swallowed silently).
+    void autosaveFailureIsShown() {
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
+        ProjectDocument doc(&settings, dir.filePath("autosave"));
+        MainWindow window(&doc, &settings, widgets::ViewBackend::Headless);
+        gait::Gait g = doc.project().gaits[0];
+        g.states[1][1] = 2;
+        doc.setGait(0, g);
+        doc.autosaveNow();
+        QFile f(doc.autosavePath());
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray before = f.readAll();
+        f.close();
+        QVERIFY(!before.isEmpty());
+
+        g.states[2][1] = 3;
+        doc.setGait(0, g);
+        QSignalSpy failed(&doc, &ProjectDocument::autosaveFailed);
+        io::failNthCall(1, ENOSPC, io::Op::Write);
+        doc.autosaveNow();
+        io::clearFailure();
+        QCOMPARE(failed.count(), 1);
+        const QString shown = window.statusBar()->currentMessage();
+        QVERIFY2(shown.contains(doc.autosavePath()), qPrintable(shown));
+        QVERIFY2(shown.contains(QString::fromUtf8(std::strerror(ENOSPC))), qPrintable(shown));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), before); // the old copy is intact
+        f.close();
+        QCOMPARE(QDir(dir.filePath("autosave")).entryList(QDir::Files),
+                 QStringList{"autosave.gaitstudio"});
+
+        QSignalSpy recovered(&doc, &ProjectDocument::autosaveRecovered);
+        doc.autosaveNow();
+        QCOMPARE(recovered.count(), 1);
+        QVERIFY(doc.autosaveError().isEmpty());
     }
 };
 

@@ -218,19 +218,28 @@ void ExperimentRecording::end(const std::string& message) {
         disconnect(c);
     streamConnections_.clear();
     phase_ = Phase::Done;
+    // The robot first: whatever the disk does next (a full disk fails the rewrite of
+    // dataset.json too), STOP is on its way before it.
+    const bool stopping = client_.isConnected();
+    if (stopping)
+        sendCommand(client_.stop(), Phase::Done); // finished() once it is acknowledged
     outcome_.message = message;
     if (recorder_) {
         outcome_.rows = recorder_->rows();
         outcome_.complete = message.empty();
-        recorder_->finish(outcome_.complete);
+        // This runs in Qt slots: nothing may escape (it would end the program).
+        try {
+            recorder_->finish(outcome_.complete);
+        } catch (const std::exception& e) {
+            outcome_.complete = false;
+            outcome_.message += (message.empty() ? "" : "; ") + std::string(e.what());
+        }
     }
     if (!outcome_.complete)
         outcome_.message +=
             "; " + std::to_string(outcome_.rows) + " rows kept, experiment marked incomplete";
-    if (client_.isConnected()) {
-        sendCommand(client_.stop(), Phase::Done); // finished() once it is acknowledged
+    if (stopping)
         return;
-    }
     finished_ = true;
     Q_EMIT finished();
 }

@@ -1,0 +1,2 @@
+# --- common (gs_common) ---
+gs_add_test(test_atomic_file SOURCES test_atomic_file.cpp LIBS gs_common)
