@@ -290,6 +290,13 @@ ComparisonResult compareModel(const sim::SimModel& model, const Dataset& data,
             result.heldOutError += s.error;
         for (const auto& w : result.replays[i].warnings)
             result.warnings.push_back(w);
+        if (s.blewUp && !result.replays[i].blewUp)
+            result.warnings.push_back(e.id + ": the simulation gave no finite value for a "
+                                             "measured sample of a scored channel");
+        if (s.skippedSamples > 0)
+            result.warnings.push_back(e.id + ": " + std::to_string(s.skippedSamples) +
+                                      " samples of the scored channels are not measured (NaN)"
+                                      " and were skipped");
         for (auto& w : findWorstWindows(e, result.replays[i], s, model, opt.window_s, 3))
             windows.emplace_back(std::max(e.weight, 1.0) * s.error * w.shareOfExperiment, w);
         for (auto& t : residualTests(e, result.replays[i], opt.maxLag))
@@ -316,7 +323,8 @@ Json comparisonToJson(const ComparisonResult& r) {
                                {"weighted_error", s.weighted},
                                {"rms_distance", s.rmsDistance},
                                {"rms", rms},
-                               {"diverged", s.blewUp}});
+                               {"diverged", s.blewUp},
+                               {"unmeasured_samples", s.skippedSamples}});
     }
     Json windows = Json::array();
     for (const auto& w : r.worstWindows)

@@ -1,4 +1,5 @@
 #include "ident/replay.h"
+#include "sim/ode_thread.h"
 #include "sim/recorder.h"
 
 #include <algorithm>
@@ -101,12 +102,22 @@ void runRows(sim::Simulator& sim, const Experiment& e, const sim::LegMask& legs,
         }
         if (sim.blewUp()) {
             out.blewUp = true;
-            out.warnings.push_back(e.id + ": the simulation became unstable at t = " +
-                                   std::to_string(table.t_s[i]) + " s");
+            out.warnings.push_back(
+                e.id + ": the simulation became unstable at t = " + std::to_string(table.t_s[i]) +
+                " s" + (sim.odeError().empty() ? "" : " (" + sim.odeError() + ")"));
             return;
         }
         const sim::TraceSample s = recorder.sample(table.refs_deg[i]);
         appendChannels(s, sim.setup(), legs, out.simulated);
+        // NaN in the simulation is a failed replay (a large error), never a skipped sample:
+        // only the measurement's NaN means "not measured".
+        for (const auto& [name, values] : out.simulated)
+            if (values.size() == i + 1 && !std::isfinite(values.back())) {
+                out.blewUp = true;
+                out.warnings.push_back(e.id + ": the simulation produced a non-finite " + name +
+                                       " at t = " + std::to_string(table.t_s[i]) + " s");
+                return;
+            }
         if (firstPass) {
             out.t_s.push_back(table.t_s[i]);
             out.context.qdot_deg_s.emplace_back();
@@ -128,11 +139,23 @@ ExperimentReplay ReplaySession::replay(const Experiment& e) {
     out.id = e.id;
     if (e.table.rows() == 0)
         return out;
+    // A fatal ODE error while building a world fails this replay only (sim/ode_thread.h).
+    auto failed = [&](const sim::OdeError& error) {
+        out.blewUp = true;
+        out.warnings.push_back(e.id + ": the simulation could not start (" + error.what() + ")");
+    };
     if (e.setup == Setup::Floor) {
-        if (!floor_)
-            floor_ = std::make_unique<sim::Simulator>(model_, sim::Setup::Floor);
+        try {
+            if (!floor_)
+                floor_ = std::make_unique<sim::Simulator>(model_, sim::Setup::Floor);
+        } catch (const sim::OdeError& error) {
+            failed(error);
+            return out;
+        }
         floor_->reset();
         runRows(*floor_, e, sim::kAllLegs, out, true);
+        if (!floor_->odeError().empty())
+            floor_.reset(); // never reused after an ODE error
         return out;
     }
     // On the stand the trunk is clamped and the legs do not interact: each needed leg runs
@@ -144,8 +167,14 @@ ExperimentReplay ReplaySession::replay(const Experiment& e) {
             continue;
         sim::LegMask one{};
         one[leg] = true;
-        sim::Simulator sim(model_, sim::Setup::Stand, 0.5, one);
-        runRows(sim, e, one, out, first);
+        std::unique_ptr<sim::Simulator> sim;
+        try {
+            sim = std::make_unique<sim::Simulator>(model_, sim::Setup::Stand, 0.5, one);
+        } catch (const sim::OdeError& error) {
+            failed(error);
+            return out;
+        }
+        runRows(*sim, e, one, out, first);
         first = false;
     }
     return out;

@@ -27,6 +27,21 @@ ExperimentScore scoreExperiment(const Experiment& e, const ExperimentReplay& r) 
     s.weight = e.weight;
     s.blewUp = r.blewUp;
     const size_t n = e.table.rows();
+    // Keep the two NaNs apart: one in the measurement is a sample not measured (skipped and
+    // counted), one in the simulation where the measurement has a value is a failed replay.
+    for (const auto& ch : e.channels) {
+        if (!e.table.has(ch))
+            continue;
+        const auto& meas = e.table.column(ch);
+        const auto sim = r.simulated.find(ch);
+        for (size_t i = 0; i < n && i < meas.size(); ++i) {
+            if (!std::isfinite(meas[i]))
+                ++s.skippedSamples;
+            else if (sim == r.simulated.end() || i >= sim->second.size() ||
+                     !std::isfinite(sim->second[i]))
+                s.blewUp = true;
+        }
+    }
 
     // per-sample distance of the scored channels (eq. 7 sums it; end_position takes the last)
     std::vector<std::vector<double>> scored;
@@ -61,7 +76,7 @@ ExperimentScore scoreExperiment(const Experiment& e, const ExperimentReplay& r) 
             }
     }
     s.rmsDistance = counted ? std::sqrt(sumSq / counted) : 0;
-    if (r.blewUp || !std::isfinite(s.error))
+    if (s.blewUp || !std::isfinite(s.error))
         s.error = kBlowUpError;
     s.weighted = s.weight * s.error;
 

@@ -27,7 +27,11 @@ struct ExperimentScore {
     double rmsDistance = 0; // RMS of the per-sample distance of the scored channels (m)
     std::vector<ChannelError> channels; // every measured column that was simulated
     std::vector<double> distance;       // per-sample distance of the scored channels
+    /// The replay failed: the simulation diverged or gave a non-finite value where the
+    /// measurement has one (error = kBlowUpError).
     bool blewUp = false;
+    /// Samples of the scored channels the measurement leaves NaN ("not measured"): skipped.
+    int skippedSamples = 0;
 };
 
 /// Paper eq. 7 for one experiment, and per-channel RMS over every measured channel.

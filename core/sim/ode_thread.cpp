@@ -1,6 +1,7 @@
 #include "sim/ode_thread.h"
 
 #include <cstdarg>
+#include <cstdio>
 #include <mutex>
 #include <ode/ode.h>
 
@@ -11,6 +12,22 @@ namespace {
 // tries a stiff corner of a parameter range; the step still completes and a run that really
 // blows up is caught by Simulator::blewUp(). Keep them out of the user's terminal.
 void quietOdeMessage(int, const char*, va_list) {}
+
+[[noreturn]] void raise(const char* kind, int num, const char* msg, va_list ap) {
+    char text[512];
+    std::vsnprintf(text, sizeof text, msg ? msg : "", ap);
+    throw OdeError(std::string("ODE ") + kind + " " + std::to_string(num) + ": " + text);
+}
+
+// dError / dDebug call these and abort when they return: they never return (see the header).
+void odeErrorHandler(int num, const char* msg, va_list ap) {
+    raise("error", num, msg, ap);
+}
+void odeDebugHandler(int num, const char* msg, va_list ap) {
+    raise("internal error", num, msg, ap);
+}
+
+thread_local bool threadReady = false;
 } // namespace
 
 void ensureOdeReadyForThisThread() {
@@ -18,12 +35,21 @@ void ensureOdeReadyForThisThread() {
     std::call_once(once, [] {
         dInitODE2(0);
         dSetMessageHandler(quietOdeMessage);
+        dSetErrorHandler(odeErrorHandler);
+        dSetDebugHandler(odeDebugHandler);
     });
-    thread_local bool ready = false;
-    if (!ready) {
+    if (!threadReady) {
         dAllocateODEDataForThread(dAllocateMaskAll);
-        ready = true;
+        threadReady = true;
     }
+}
+
+void resetOdeThreadData() {
+    if (!threadReady)
+        return;
+    dCleanupODEAllDataForThread();
+    threadReady = false;
+    ensureOdeReadyForThisThread();
 }
 
 } // namespace gs::sim

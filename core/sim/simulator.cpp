@@ -1,3 +1,4 @@
+#include "sim/ode_thread.h"
 #include "sim/simulator_impl.h"
 
 namespace gs::sim {
@@ -7,8 +8,14 @@ using namespace detail;
 Simulator::Simulator(const SimModel& model, Setup setup, double settle_s, const LegMask& legs)
     : impl_(std::make_unique<Impl>(model, setup, settle_s, legs)) {
     validateRobot(model.robot);
-    impl_->build();
-    impl_->settle();
+    try {
+        impl_->build();
+        impl_->settle();
+    } catch (const OdeError& e) {
+        impl_->odeError = e.what(); // the interrupted world is not torn down
+        resetOdeThreadData();
+        throw;
+    }
     impl_->startClock();
 }
 
@@ -30,9 +37,16 @@ void Simulator::step() {
     // The clock advances first so that the sensors read inside rawStep (with backlash, for
     // the gear update) carry this step's time and need not be read a second time.
     s.time = static_cast<double>(++s.stepCount) * s.h;
-    s.rawStep();
-    if (s.stepCount % kSelfCollisionEvery == 0)
-        s.checkSelfCollision();
+    try {
+        s.rawStep();
+        if (s.stepCount % kSelfCollisionEvery == 0)
+            s.checkSelfCollision();
+    } catch (const OdeError& e) { // one failed simulation, not an aborted process
+        s.blewUp = true;
+        s.odeError = e.what();
+        resetOdeThreadData();
+        return;
+    }
     if (!s.hasAnyBacklash)
         s.readSensors();
 }
@@ -54,6 +68,9 @@ Setup Simulator::setup() const {
 }
 bool Simulator::blewUp() const {
     return impl_->blewUp;
+}
+const std::string& Simulator::odeError() const {
+    return impl_->odeError;
 }
 bool Simulator::selfCollision() const {
     return impl_->selfCollision;

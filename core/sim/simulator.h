@@ -49,6 +49,9 @@ public:
     Setup setup() const;
     /// True once the state became non-finite or absurd; the run should stop and be judged unfit.
     bool blewUp() const;
+    /// ODE's message when a fatal ODE error ended the simulation ("" otherwise); blewUp() is
+    /// then true and step() does nothing (sim/ode_thread.h).
+    const std::string& odeError() const;
     /// Self-collision between links of neighbouring legs (checked every 10 steps).
     bool selfCollision() const;
 

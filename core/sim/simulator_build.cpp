@@ -4,6 +4,7 @@
 #include "sim/simulator_impl.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gs::sim {
 
@@ -31,6 +32,11 @@ Eigen::Matrix3d segmentFrame(const Eigen::Vector3d& along, const Eigen::Vector3d
 } // namespace
 
 Simulator::Impl::~Impl() {
+    // A world a fatal ODE error interrupted may be half updated (its threading job list, its
+    // contact group): tearing it down could fail ODE's checks again, inside a destructor. It
+    // is left allocated instead, a few kilobytes per such failure (sim/ode_thread.h).
+    if (!odeError.empty())
+        return;
     if (contacts)
         dJointGroupDestroy(contacts);
     for (auto& l : links)
@@ -51,9 +57,21 @@ void Simulator::Impl::build() {
     ensureOdeReadyForThisThread();
     const robot::RobotDescription& r = model.robot;
     const BaseParameters& p = model.base;
-    if (!(p.trunkMass_kg > 0 && p.coxaMass_kg > 0 && p.femurMass_kg > 0 && p.tibiaMass_kg > 0 &&
-          p.servoGain_per_s > 0 && p.omegaMax_rad_s > 0))
-        throwInputError(model.sourceFile, "base", "masses, k and omega_max must be positive");
+    // Refused here rather than by ODE's mass check (dError/dDebug; sim/ode_thread.h).
+    for (double v : {p.trunkMass_kg, p.coxaMass_kg, p.femurMass_kg, p.tibiaMass_kg,
+                     p.servoGain_per_s, p.omegaMax_rad_s})
+        if (!(v > 0 && std::isfinite(v)))
+            throwInputError(model.sourceFile, "base",
+                            "masses, k and omega_max must be positive and finite",
+                            std::to_string(v));
+    if (model.effects.payload.enabled && !(std::isfinite(model.effects.payload.mass_kg) &&
+                                           std::isfinite(model.effects.payload.offsetX_m) &&
+                                           std::isfinite(model.effects.payload.offsetY_m) &&
+                                           std::isfinite(model.effects.payload.offsetZ_m)))
+        throwInputError(model.sourceFile, "effects.payload", "mass and offsets must be finite");
+    if (!(std::isfinite(model.solver.erp) && std::isfinite(model.solver.cfm) && std::isfinite(h) &&
+          h > 0))
+        throwInputError(model.sourceFile, "solver", "erp, cfm and the step must be finite");
     world = dWorldCreate();
     threading = dThreadingAllocateSelfThreadedImplementation();
     dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),

@@ -103,6 +103,7 @@ struct Simulator::Impl {
     double time = 0;
     long stepCount = 0;
     bool blewUp = false;
+    std::string odeError; // a fatal ODE error ended the simulation
     bool selfCollision = false;
     bool stepped = false; // sensors read inside rawStep (backlash gear update)
     double startHeading = 0;

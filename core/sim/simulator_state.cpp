@@ -1,6 +1,8 @@
 #include "robot/kinematics.h"
 #include "sim/simulator_impl.h"
 
+#include <cmath>
+
 namespace gs::sim {
 
 using namespace detail;
@@ -72,6 +74,20 @@ void Simulator::Impl::readSensors() {
     }
     if (!pos.allFinite() || pos.norm() > 100 || sensors.trunkVel_m_s.norm() > 50)
         blewUp = true;
+    // On the stand the trunk is kinematic and never moves: a leg that diverges shows only in
+    // its own bodies and joints, so every one of them is checked.
+    for (dBodyID b : allBodies) {
+        const Eigen::Vector3d p = toEigen(dBodyGetPosition(b));
+        const Eigen::Vector3d v = toEigen(dBodyGetLinearVel(b));
+        const Eigen::Vector3d w = toEigen(dBodyGetAngularVel(b));
+        if (!p.allFinite() || !v.allFinite() || !w.allFinite() || p.norm() > 100 || v.norm() > 50 ||
+            w.norm() > 1e4)
+            blewUp = true;
+    }
+    for (int j = 0; j < robot::kJoints; ++j)
+        if (!std::isfinite(sensors.q_rad[j]) || !std::isfinite(sensors.qdot_rad_s[j]) ||
+            !std::isfinite(sensors.torque_nm[j]))
+            blewUp = true;
 }
 
 void Simulator::Impl::settle() {
