@@ -1,1 +1,3 @@
+# --- common (gs_common) ---
 gs_add_test(test_task_pool SOURCES test_task_pool.cpp LIBS gs_common)
+gs_add_test(test_atomic_file SOURCES test_atomic_file.cpp LIBS gs_common)
