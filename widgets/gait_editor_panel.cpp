@@ -119,7 +119,8 @@ QWidget* GaitEditorPanel::makeControls() {
 
 void GaitEditorPanel::applyRules() {
     gait::Gait g = model_->gait();
-    setRules(g, {periodic_->isChecked(), contra_->isChecked(), ipsi_->isChecked()});
+    setRules(g, {periodic_->isChecked(), contra_->isChecked(), ipsi_->isChecked(),
+                 g.rules.ipsilateralRightOnly && ipsi_->isChecked()});
     model_->edit(tr("Rules: %1").arg(QString::fromStdString(gait::rulesText(g.rules))), g);
 }
 

@@ -94,7 +94,8 @@ Json configToJson(const EvolutionConfig& c) {
                 {"rules",
                  {{"periodic", c.rules.periodic},
                   {"contralateral", c.rules.contralateral},
-                  {"ipsilateral", c.rules.ipsilateral}}},
+                  {"ipsilateral", c.rules.ipsilateral},
+                  {"ipsilateral_right_only", c.rules.ipsilateralRightOnly}}},
                 {"max_population", c.maxPopulation},
                 {"max_iterations", c.maxIterations},
                 {"max_evaluations", c.maxEvaluations},
@@ -121,6 +122,7 @@ EvolutionConfig configFromJson(const JsonReader& r) {
     c.rules.periodic = rules.boolean("periodic", false);
     c.rules.contralateral = rules.boolean("contralateral", false);
     c.rules.ipsilateral = rules.boolean("ipsilateral", false);
+    c.rules.ipsilateralRightOnly = rules.boolean("ipsilateral_right_only", false);
     c.maxPopulation = r.integer("max_population");
     c.maxIterations = int64FromJson(r.at("max_iterations"));
     c.maxEvaluations = int64FromJson(r.at("max_evaluations"));

@@ -45,11 +45,20 @@ int Gait::columnAt(int64_t step) const {
     return static_cast<int>(step % p);
 }
 
-int continuousSourceColumn(int period, bool shifted, int column) {
+ContinuousSource continuousSource(int period, bool shifted, int column) {
     if (!shifted)
-        return column;
+        return {column, column};
+    auto wrap = [period](int c) { return (c % period + period) % period; };
     const int delay = period / 2;
-    return ((column - delay) % period + period) % period;
+    // Odd period: half a stride falls between two columns; play the mean of both.
+    return {wrap(column - delay), wrap(column - delay - period % 2)};
+}
+
+double ContinuousSource::value(const std::vector<robot::JointArray>& refs, int joint) const {
+    const double a = refs[static_cast<size_t>(first)][static_cast<size_t>(joint)];
+    if (first == second)
+        return a;
+    return 0.5 * (a + refs[static_cast<size_t>(second)][static_cast<size_t>(joint)]);
 }
 
 int Gait::stateAt(int leg, int64_t step) const {
@@ -61,9 +70,8 @@ int Gait::stateAt(int leg, int64_t step) const {
 double Gait::refAt_deg(int joint, int64_t step) const {
     const int leg = joint / robot::kJointsPerLeg;
     const LegDerivation d = legDerivation(rules, leg);
-    const int column = continuousSourceColumn(period(), d.shifted, columnAt(step));
-    const int rootJoint = robot::jointIndex(d.root, joint % robot::kJointsPerLeg);
-    return refs_deg[static_cast<size_t>(column)][static_cast<size_t>(rootJoint)];
+    const ContinuousSource source = continuousSource(period(), d.shifted, columnAt(step));
+    return source.value(refs_deg, robot::jointIndex(d.root, joint % robot::kJointsPerLeg));
 }
 
 StepGrid Gait::expand(int count) const {
@@ -137,12 +145,11 @@ void Gait::applyRules() {
         } else {
             const int p = period();
             for (int c = 0; c < static_cast<int>(refs_deg.size()); ++c) {
-                const int src = continuousSourceColumn(p, d.shifted, c % p);
+                const ContinuousSource source = continuousSource(p, d.shifted, c % p);
                 for (int j = 0; j < robot::kJointsPerLeg; ++j)
                     refs_deg[static_cast<size_t>(c)]
                             [static_cast<size_t>(robot::jointIndex(leg, j))] =
-                                refs_deg[static_cast<size_t>(src)]
-                                        [static_cast<size_t>(robot::jointIndex(d.root, j))];
+                                source.value(refs_deg, robot::jointIndex(d.root, j));
             }
         }
     }

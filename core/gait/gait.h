@@ -12,9 +12,12 @@
 //    bring them back) but never played; step t plays column t mod L;
 //  - a non-periodic gait repeats its whole grid: step t plays column t mod steps (so simulating
 //    longer than Ts = steps·Tp, e.g. 3.2 s for a 1.6 s gait, walks on rather than freezing).
-// Continuous "180° shift": a shifted leg plays its root's references delayed by H = floor(P/2)
-// steps, P = period() (L when periodic, steps otherwise): ref[t] = root[(t − H) mod P]. Two
-// shifts cancel (leg 3 = leg 1 under the ipsilateral rule), as the discrete shift does.
+// Continuous "180° shift": a shifted leg plays its root's references delayed by half of the
+// root's stride P = period() (L when periodic, steps otherwise): ref[t] = root[(t − P/2) mod P]
+// for an even P; for an odd P half a stride falls between two columns and the leg plays the
+// mean of root[(t − ⌊P/2⌋) mod P] and root[(t − ⌊P/2⌋ − 1) mod P]. Two shifts cancel (leg 3 =
+// leg 1 under the ipsilateral rule), as the discrete shift does. (Stage 6c evolves the stride
+// as the cycle-length gene, so that the shift is always half of leg 1's own stride.)
 #include "gait/rules.h"
 #include "robot/leg_states.h"
 
@@ -97,7 +100,14 @@ struct Gait {
     bool operator==(const Gait&) const = default;
 };
 
-/// Where a cell of a continuous derived leg takes its root's value: the column of the root.
-int continuousSourceColumn(int period, bool shifted, int column);
+/// Where a cell of a continuous derived leg takes its root's value: the mean of two columns of
+/// the root (the same column twice unless the leg is shifted and the period is odd).
+struct ContinuousSource {
+    int first = 0;
+    int second = 0;
+    /// The value of root joint `joint` (0..17) played through this source.
+    double value(const std::vector<robot::JointArray>& refs, int joint) const;
+};
+ContinuousSource continuousSource(int period, bool shifted, int column);
 
 } // namespace gs::gait

@@ -31,10 +31,14 @@ void readRules(const JsonReader& doc, Gait& g) {
     if (!doc.has("rules"))
         return;
     const JsonReader r = doc.at("rules");
-    rejectUnknownKeys(r, {"periodic", "cycle_length", "contralateral", "ipsilateral"});
+    rejectUnknownKeys(
+        r, {"periodic", "cycle_length", "contralateral", "ipsilateral", "ipsilateral_right_only"});
     g.rules.periodic = r.boolean("periodic", false);
     g.rules.contralateral = r.boolean("contralateral", false);
     g.rules.ipsilateral = r.boolean("ipsilateral", false);
+    g.rules.ipsilateralRightOnly = r.boolean("ipsilateral_right_only", false);
+    if (g.rules.ipsilateralRightOnly && !g.rules.ipsilateral)
+        r.fail("ipsilateral_right_only", "needs \"ipsilateral\": true", "true");
     if (g.rules.periodic) {
         g.cycleLength = r.integer("cycle_length");
         if (g.cycleLength < 2 || g.cycleLength > g.steps)
@@ -167,6 +171,8 @@ Json gaitToJson(const Gait& g) {
         rules["cycle_length"] = g.cycleLength;
     rules["contralateral"] = g.rules.contralateral;
     rules["ipsilateral"] = g.rules.ipsilateral;
+    if (g.rules.ipsilateralRightOnly)
+        rules["ipsilateral_right_only"] = true;
     doc["rules"] = rules;
     if (g.encoding == Encoding::Discrete) {
         Json legs = Json::array();

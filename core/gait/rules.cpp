@@ -10,7 +10,7 @@ LegDerivation directSource(const GaitRules& rules, int leg) {
     if (rules.contralateral && leg >= 3) {
         d.source = leg - 3;
         d.rule = "contralateral";
-    } else if (rules.ipsilateral && leg % 3 != 0) {
+    } else if (rules.ipsilateral && leg % 3 != 0 && !(rules.ipsilateralRightOnly && leg >= 3)) {
         d.source = leg - 1;
         d.rule = "ipsilateral";
     }
@@ -54,7 +54,7 @@ std::string rulesText(const GaitRules& rules) {
     };
     add(rules.periodic, "periodic");
     add(rules.contralateral, "contralateral");
-    add(rules.ipsilateral, "ipsilateral");
+    add(rules.ipsilateral, rules.ipsilateralRightOnly ? "ipsilateral-right" : "ipsilateral");
     return out.empty() ? "none" : out;
 }
 

@@ -12,6 +12,9 @@ struct GaitRules {
     bool periodic = false;      // the cycle-length gene L: the gait repeats its first L columns
     bool contralateral = false; // leg 4 = shift(leg 1), 5 = shift(2), 6 = shift(3)
     bool ipsilateral = false;   // leg 2 = shift(leg 1), 3 = shift(2); 5 = shift(4), 6 = shift(5)
+    /// The ipsilateral rule on the right side (legs 1..3) only; the left legs 4..6 stay free
+    /// (paper, section 5.5: simulation 5 evolves leg 1 and the three left legs).
+    bool ipsilateralRightOnly = false;
 
     bool operator==(const GaitRules&) const = default;
 };
@@ -24,16 +27,17 @@ struct LegDerivation {
     bool shifted = false;       // odd number of 180° shifts between root and this leg
 };
 
-/// The direct rule wins in this order: contralateral (legs 4..6 from 1..3), then ipsilateral.
+/// The direct rule wins in this order: contralateral (legs 4..6 from 1..3), then ipsilateral
+/// (on the left side only when !ipsilateralRightOnly).
 /// With both rules only leg 1 is free: {1,3,5} equal leg 1, {2,4,6} its shift (strict tripod).
 LegDerivation legDerivation(const GaitRules& rules, int leg);
 inline bool isFreeLeg(const GaitRules& rules, int leg) {
     return legDerivation(rules, leg).source < 0;
 }
-/// The free legs in increasing order (1, 2, 3 or 6 legs).
+/// The free legs in increasing order (1, 2, 3, 4 or 6 legs).
 std::vector<int> freeLegs(const GaitRules& rules);
 
-/// "periodic+contralateral", "none", ...: for messages and names.
+/// "periodic+contralateral", "ipsilateral-right", "none", ...: for messages and names.
 std::string rulesText(const GaitRules& rules);
 
 } // namespace gs::gait

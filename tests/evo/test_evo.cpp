@@ -119,13 +119,17 @@ private slots:
             QVERIFY(!stagePreset(name).description.empty());
         }
         QVERIFY(stagePreset("1").encoding == gait::Encoding::Continuous);
-        QVERIFY(!stagePreset("1").paperSpeed_mps);
+        QCOMPARE(*stagePreset("1").paperSpeed_mps, 0.125);
+        QCOMPARE(*stagePreset("6c").paperSpeed_mps, 0.099);
         QVERIFY((stagePreset("3").rules == gait::GaitRules{true, false, false}));
-        QVERIFY((stagePreset("4").rules == gait::GaitRules{false, true, false}));
-        QVERIFY((stagePreset("5").rules == gait::GaitRules{true, false, true}));
+        // paper 5.4/5.5: stages 4 and 5 keep the cyclic property; 5 derives the right side only
+        QVERIFY((stagePreset("4").rules == gait::GaitRules{true, true, false}));
+        QVERIFY((stagePreset("5").rules == gait::GaitRules{true, false, true, true}));
+        QCOMPARE(gait::freeLegs(stagePreset("5").rules).size(), size_t(4));
         QVERIFY((stagePreset("6").rules == gait::GaitRules{false, true, true}));
         QVERIFY(stagePreset("6c").encoding == gait::Encoding::Continuous);
-        QVERIFY((stagePreset("6c").rules == stagePreset("6").rules));
+        // 6c: the stride of leg 1 is the cycle-length gene, the shift half of it
+        QVERIFY((stagePreset("6c").rules == gait::GaitRules{true, true, true}));
         QCOMPARE(configForStage("5").stage, std::string("5"));
         try {
             stagePreset("7");

@@ -41,6 +41,8 @@ std::vector<GaitRules> allRules() {
     std::vector<GaitRules> out;
     for (int m = 0; m < 8; ++m)
         out.push_back({(m & 1) != 0, (m & 2) != 0, (m & 4) != 0});
+    out.push_back({true, false, true, true}); // stage 5: ipsilateral on the right side only
+    out.push_back({false, true, true, true});
     return out;
 }
 
@@ -87,6 +89,59 @@ private slots:
         QVERIFY(!d.shifted);
         QCOMPARE(std::string(d.rule), std::string("contralateral"));
         QCOMPARE(rulesText({true, false, true}), std::string("periodic+ipsilateral"));
+        // stage 5 (paper, section 5.5): right side by the rule, the three left legs free
+        QCOMPARE(freeLegs({true, false, true, true}), (std::vector<int>{0, 3, 4, 5}));
+        QCOMPARE(legDerivation({true, false, true, true}, 2).root, 0);
+        QVERIFY(!legDerivation({true, false, true, true}, 2).shifted);
+        QVERIFY(legDerivation({true, false, true, true}, 1).shifted);
+        QCOMPARE(rulesText({true, false, true, true}), std::string("periodic+ipsilateral-right"));
+        // with the contralateral rule too the left side is derived anyway: strict tripod
+        QCOMPARE(freeLegs({false, true, true, true}), (std::vector<int>{0}));
+    }
+
+    void rightOnlyIpsilateralKeepsTheLeftFree() {
+        Rng rng(18);
+        const GaitRules rules{true, false, true, true};
+        Gait g = randomDiscrete(rng, rules);
+        for (int t = 0; t < 40; ++t) {
+            QCOMPARE(g.stateAt(1, t), robot::phaseShift(g.stateAt(0, t)));
+            QCOMPARE(g.stateAt(2, t), g.stateAt(0, t));
+        }
+        // the left legs are genes: changing one changes only that leg
+        Genotype gen = toGenotype(g);
+        QCOMPARE(gen.legs, (std::vector<int>{0, 3, 4, 5}));
+        gen.states[2] = (gen.states[2] + 1) % 6; // leg 5, column 0
+        const Gait changed = toGait(gen);
+        QVERIFY(changed.stateAt(4, 0) != g.stateAt(4, 0));
+        QCOMPARE(changed.stateAt(3, 0), g.stateAt(3, 0));
+        QCOMPARE(changed.stateAt(5, 0), g.stateAt(5, 0));
+        validateGait(changed, "stage5");
+        // the flag round-trips through the file and is not written when false
+        const Json doc = gaitToJson(changed);
+        QCOMPARE(doc["rules"]["ipsilateral_right_only"].get<bool>(), true);
+        QVERIFY(gaitFromJson(doc, "stage5.json") == changed);
+        QVERIFY(!gaitToJson(handTripod())["rules"].contains("ipsilateral_right_only"));
+    }
+
+    void continuousShiftOfAnOddStrideIsHalfwayBetweenColumns() {
+        Rng rng(19);
+        Gait g = randomContinuous(rng, {true, true, true});
+        g.cycleLength = 5; // half a stride is 2.5 control steps
+        g.applyRules();
+        for (int t = 0; t < 20; ++t)
+            for (int j = 0; j < 3; ++j) {
+                const double expected =
+                    0.5 * (g.refAt_deg(j, t + 5 - 2) + g.refAt_deg(j, t + 5 - 3));
+                QCOMPARE(g.refAt_deg(3 + j, t), expected); // leg 2: leg 1 delayed 2.5 steps
+                QCOMPARE(g.refAt_deg(9 + j, t), expected); // leg 4 too
+                QCOMPARE(g.refAt_deg(6 + j, t), g.refAt_deg(j, t)); // leg 3 = leg 1
+            }
+        validateGait(g, "odd stride");
+        // an even stride is an exact delay by half of it, whatever the grid's length
+        g.cycleLength = 4;
+        g.applyRules();
+        for (int t = 0; t < 20; ++t)
+            QCOMPARE(g.refAt_deg(3, t + 2), g.refAt_deg(0, t));
     }
 
     void derivedLegsAreShifts() {
