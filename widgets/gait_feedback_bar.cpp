@@ -37,9 +37,9 @@ void GaitFeedbackBar::showBusy() {
 
 void GaitFeedbackBar::showResult(const LiveEvaluation& r) {
     const auto& e = r.evaluation;
-    speed_->setText(tr("%1 m/s").arg(e.run.speed_mps, 0, 'f', 3));
+    speed_->setText(tr("%1 m/s").arg(e.speed_mps, 0, 'f', 3));
     speed_->setToolTip(tr("Forward distance %1 m over Ts = %2 s")
-                           .arg(e.run.distance_m, 0, 'f', 3)
+                           .arg(e.distance_m, 0, 'f', 3)
                            .arg(r.cycleTime_s, 0, 'f', 1));
     feasible_->setText(e.feasible ? tr("\u2714 feasible") : tr("\u2716 infeasible"));
     feasible_->setStyleSheet(e.feasible ? "color: #1a7f37; font-weight: bold;"
@@ -50,8 +50,8 @@ void GaitFeedbackBar::showResult(const LiveEvaluation& r) {
     warnings_->setText(
         lines.isEmpty() ? tr("no warnings \u2014 min. %1 legs in support, max. torque %2 N\u00b7m"
                              " (%3 ms)")
-                              .arg(e.run.minSupportLegs)
-                              .arg(e.run.maxTorque_nm, 0, 'f', 2)
+                              .arg(e.minSupportLegs)
+                              .arg(e.maxTorque_nm, 0, 'f', 2)
                               .arg(r.elapsed_ms, 0, 'f', 0)
                         : lines.join("; "));
     warnings_->setStyleSheet(lines.isEmpty() ? "color: #555;" : "color: #b26a00;");

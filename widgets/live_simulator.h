@@ -19,7 +19,7 @@ namespace gs::widgets {
 
 struct LiveEvaluation {
     uint64_t generation = 0;
-    evaluation::GaitEvaluation evaluation;
+    sim::RunResult evaluation; // judged, fitness set
     double cycleTime_s = 1.6;
     double elapsed_ms = 0; // from the request to the judgement
 };

@@ -44,7 +44,7 @@ double evaluationsPerSecond(const sim::SimModel& model, const gait::Gait& gait, 
     for (int t = 0; t < threads; ++t)
         pool.emplace_back([&, t] {
             for (int i = 0; i < perThread; ++i)
-                speeds[t] = evaluators[t]->evaluate(gait).run.speed_mps;
+                speeds[t] = evaluators[t]->evaluate(gait).speed_mps;
         });
     for (auto& th : pool)
         th.join();

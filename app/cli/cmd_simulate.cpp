@@ -49,10 +49,9 @@ int runSimulate(const SimulateArgs& a) {
     const gait::Gait gait = gait::loadGait(a.gaitPath, model.robot.range_deg);
     const auto t0 = std::chrono::steady_clock::now();
     evaluation::GaitEvaluator evaluator(model);
-    const evaluation::GaitEvaluation e = evaluator.evaluate(gait, a.time_s);
+    const sim::RunResult r = evaluator.evaluate(gait, a.time_s);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const sim::RunResult& r = e.run;
     Json out = {
         {"gait", gait.name},
         {"model", model.name},
@@ -64,11 +63,11 @@ int runSimulate(const SimulateArgs& a) {
         {"speed_mps", r.speed_mps},
         {"fell", r.fell},
         {"min_support_legs", r.minSupportLegs},
-        {"grid_min_support_legs", e.gridMinSupportLegs},
+        {"grid_min_support_legs", r.gridMinSupportLegs},
         {"max_torque_nm", r.maxTorque_nm},
         {"self_collision", r.selfCollision},
-        {"feasible", e.feasible},
-        {"reasons", e.reasons},
+        {"feasible", r.feasible},
+        {"reasons", r.reasons},
         {"wall_s", wall},
     };
     std::ostringstream h;
@@ -78,8 +77,8 @@ int runSimulate(const SimulateArgs& a) {
       << r.lateral_m << " m, yaw " << r.yaw_deg << " deg\n"
       << "  fewest legs on the ground " << r.minSupportLegs << ", peak torque " << r.maxTorque_nm
       << " N m\n"
-      << "  " << (e.feasible ? "feasible" : "NOT feasible") << "\n";
-    for (const auto& why : e.reasons)
+      << "  " << (r.feasible ? "feasible" : "NOT feasible") << "\n";
+    for (const auto& why : r.reasons)
         h << "    - " << why << "\n";
     emit(a.json, out, h.str());
     return kExitOk;

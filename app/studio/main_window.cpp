@@ -108,7 +108,7 @@ MainWindow::MainWindow(ProjectDocument* document, QSettings* settings, widgets::
                 robot_->setCaption(
                     tr("<b>%1</b> \u2014 %2 m/s, %3")
                         .arg(QString::fromStdString(gait_->gait().name).toHtmlEscaped())
-                        .arg(e.run.speed_mps, 0, 'f', 3)
+                        .arg(e.speed_mps, 0, 'f', 3)
                         .arg(e.feasible ? tr("feasible") : tr("infeasible")));
                 for (const std::string& reason : e.reasons)
                     log(tr("%1: %2").arg(QString::fromStdString(gait_->gait().name),

@@ -4,36 +4,39 @@
 
 namespace gs::evo {
 
-SimFitness::SimFitness(sim::SimModel model, double duration_s)
-    : model_(std::move(model)), duration_s_(duration_s) {}
+SimFitness::SimFitness(sim::SimModel model, double duration_s, FitnessMode mode)
+    : model_(std::move(model)), duration_s_(duration_s), mode_(mode) {}
 
-FitnessResult toFitnessResult(const evaluation::GaitEvaluation& e) {
+FitnessResult toFitnessResult(const sim::RunResult& run) {
     FitnessResult r;
-    r.fitness = e.fitness;
-    r.speed_mps = e.run.speed_mps;
-    r.distance_m = e.run.distance_m;
-    r.feasible = e.feasible;
-    r.fell = e.run.fell;
-    r.minSupportLegs = e.run.minSupportLegs;
-    r.maxTorque_nm = e.run.maxTorque_nm;
-    for (size_t i = 0; i < e.reasons.size(); ++i)
-        r.reason += (i ? "; " : "") + e.reasons[i];
+    r.fitness = run.fitness;
+    r.speed_mps = run.speed_mps;
+    r.distance_m = run.distance_m;
+    r.feasible = run.feasible;
+    r.fell = run.fell;
+    r.minSupportLegs = run.minSupportLegs;
+    r.maxTorque_nm = run.maxTorque_nm;
+    for (size_t i = 0; i < run.reasons.size(); ++i)
+        r.reason += (i ? "; " : "") + run.reasons[i];
     return r;
 }
 
 FitnessResult SimFitness::evaluate(const gait::Gait& phenotype) {
     if (!evaluator_)
-        evaluator_ = std::make_unique<evaluation::GaitEvaluator>(model_);
+        evaluator_ = std::make_unique<evaluation::GaitEvaluator>(model_, mode_);
     return toFitnessResult(evaluator_->evaluate(phenotype, duration_s_));
 }
 
-FitnessFactory simFitnessFactory(const sim::SimModel& model, double duration_s) {
-    return [model, duration_s] { return std::make_unique<SimFitness>(model, duration_s); };
+FitnessFactory simFitnessFactory(const sim::SimModel& model, double duration_s, FitnessMode mode) {
+    return
+        [model, duration_s, mode] { return std::make_unique<SimFitness>(model, duration_s, mode); };
 }
 
-std::string fitnessKey(const sim::SimModel& model, double duration_s) {
+std::string fitnessKey(const sim::SimModel& model, double duration_s, FitnessMode mode) {
     std::ostringstream s;
     s << sim::modelKey(model) << "/Ts=" << duration_s;
+    if (mode == FitnessMode::Paper)
+        s << "/F=paper";
     return s.str();
 }
 

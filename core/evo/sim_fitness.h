@@ -1,6 +1,6 @@
 #pragma once
 // The simulator-based fitness of the paper: walk the gait for Ts on the floor and take
-// F = y(Ts)/Ts when it is feasible (see evaluation/gait_evaluator.h for the penalty).
+// F = y(Ts)/Ts (evaluation::FitnessMode says what an infeasible gait gets).
 #include "evaluation/gait_evaluator.h"
 #include "evo/fitness.h"
 
@@ -8,24 +8,31 @@
 
 namespace gs::evo {
 
+using evaluation::FitnessMode;
+
 class SimFitness : public FitnessFunction {
 public:
-    SimFitness(sim::SimModel model, double duration_s);
+    SimFitness(sim::SimModel model, double duration_s, FitnessMode mode);
     FitnessResult evaluate(const gait::Gait& phenotype) override;
 
 private:
     sim::SimModel model_;
     double duration_s_;
+    FitnessMode mode_;
     // Built on first use, on the worker thread that simulates (ODE's per-thread data).
     std::unique_ptr<evaluation::GaitEvaluator> evaluator_;
 };
 
-FitnessFactory simFitnessFactory(const sim::SimModel& model, double duration_s);
+FitnessFactory simFitnessFactory(const sim::SimModel& model, double duration_s,
+                                 FitnessMode mode = FitnessMode::Feasible);
 
-/// The cache and checkpoint key of a fitness: the model and the simulated time.
-std::string fitnessKey(const sim::SimModel& model, double duration_s);
+/// The cache and checkpoint key of a fitness: the model, the simulated time and (for the
+/// paper's fitness) the mode. The feasibility-penalised key is the one of earlier versions, so
+/// that their checkpoints resume with --fitness feasible.
+std::string fitnessKey(const sim::SimModel& model, double duration_s,
+                       FitnessMode mode = FitnessMode::Feasible);
 
-/// Converts a gait evaluation into the EA's result value.
-FitnessResult toFitnessResult(const evaluation::GaitEvaluation& e);
+/// The EA's compact copy of a judged run.
+FitnessResult toFitnessResult(const sim::RunResult& run);
 
 } // namespace gs::evo

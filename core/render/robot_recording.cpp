@@ -53,9 +53,7 @@ Recording recordGait(evaluation::GaitEvaluator& evaluator, const gait::Gait& gai
     Recording rec;
     rec.period_s = framePeriod_s;
     sim::Simulator& sim = evaluator.simulator();
-    sim::RunOptions options;
-    options.duration_s = duration_s;
-    options.samplePeriod_s = framePeriod_s;
+    sim::RunOptions options = evaluation::runOptionsFor(gait, duration_s, framePeriod_s);
     options.progress = [&](double) {
         rec.frames.push_back(captureFrame(sim));
         return !keepGoing || keepGoing();

@@ -54,8 +54,7 @@ struct RunWatch {
                 peakTorque_nm[j] = std::abs(s.torque_nm[j]);
                 peakTorqueAt_s[j] = t;
             }
-        const double cosTilt = std::cos(limits.maxTilt_deg * M_PI / 180.0);
-        if (fellAt_s < 0 && (s.trunkTouchesFloor || s.trunkRot(2, 2) < cosTilt))
+        if (fellAt_s < 0 && sim::hasFallen(s, limits))
             fellAt_s = t;
         if (collisionAt_s < 0 && sim.selfCollision())
             collisionAt_s = t;
@@ -122,12 +121,11 @@ void judgeRun(const sim::RunResult& run, const RunWatch& watch, const sim::SimMo
             out.push_back(f);
         }
     }
-    if (run.minSupportLegs < o.limits.minSupportLegs)
+    const std::string support =
+        sim::supportShortfall(run.minSupportLegs, o.limits, sim::SupportSource::Ground);
+    if (!support.empty())
         out.push_back(robotFinding(Severity::Error, checks::kSupport, -1, tp, run.minSupportLegs,
-                                   o.limits.minSupportLegs, "legs",
-                                   "only " + std::to_string(run.minSupportLegs) +
-                                       " legs are on the ground in some control step (at least " +
-                                       std::to_string(o.limits.minSupportLegs) + " needed)"));
+                                   o.limits.minSupportLegs, "legs", support));
     if (std::isfinite(watch.minMargin_m) && watch.minMargin_m < 0) {
         const bool sustained = watch.longestUnstable_s > o.unstableGrace_s + 1e-9;
         out.push_back(robotFinding(
@@ -173,12 +171,12 @@ SafetyReport checkGait(const gait::Gait& gait, const sim::SimModel& model, const
     ReferenceCheck refs = checkReferences(steps, model.robot, limits);
     report.findings = std::move(refs.findings);
     report.maxJointSpeed_deg_s = refs.maxJointSpeed_deg_s;
-    if (gait.minSupportLegs() >= 0 && gait.minSupportLegs() < o.limits.minSupportLegs)
-        report.findings.push_back(
-            robotFinding(Severity::Error, checks::kSupport, -1, tp, gait.minSupportLegs(),
-                         o.limits.minSupportLegs, "legs",
-                         "the gait grid has a control step with only " +
-                             std::to_string(gait.minSupportLegs()) + " legs in support"));
+    const std::string gridSupport =
+        sim::supportShortfall(gait.minSupportLegs(), o.limits, sim::SupportSource::GaitGrid);
+    if (!gridSupport.empty())
+        report.findings.push_back(robotFinding(Severity::Error, checks::kSupport, -1, tp,
+                                               gait.minSupportLegs(), o.limits.minSupportLegs,
+                                               "legs", gridSupport));
 
     sim::Simulator sim(model, sim::Setup::Floor);
     RunWatch watch;

@@ -1,93 +1,93 @@
 #include "sim/run.h"
 
+#include "common/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace gs::sim {
 
-RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const RunOptions& opt) {
-    sim.reset();
-    RunResult r;
-    const SimModel& model = sim.model();
-    const double h = sim.step_s();
-    const double tp = model.robot.controlPeriod_s;
-    const long totalSteps = std::lround(opt.duration_s / h);
-    const long stepsPerControl = std::max(1L, std::lround(tp / h));
-    const long stepsPerSample =
-        opt.samplePeriod_s > 0 ? std::max(1L, std::lround(opt.samplePeriod_s / h)) : 0;
-    const double cosTilt = std::cos(opt.limits.maxTilt_deg * M_PI / 180.0);
+bool hasFallen(const SensorFrame& s, const FeasibilityLimits& limits) {
+    return s.trunkTouchesFloor || s.trunkRot(2, 2) < std::cos(limits.maxTilt_deg * M_PI / 180.0);
+}
 
-    TraceRecorder recorder(sim);
-    robot::JointArray refs = schedule(0);
-    sim.setReferences(refs);
-    if (stepsPerSample > 0)
-        r.trace.push_back(recorder.sample(refs));
+std::string supportShortfall(int legs, const FeasibilityLimits& limits, SupportSource source) {
+    if (legs < 0 || legs >= limits.minSupportLegs)
+        return {};
+    const std::string need = " (at least " + std::to_string(limits.minSupportLegs) + " needed)";
+    if (source == SupportSource::GaitGrid)
+        return "the gait grid has a control step with only " + std::to_string(legs) +
+               " legs in support" + need;
+    return "only " + std::to_string(legs) + " legs on the ground in some control step" + need;
+}
 
-    robot::JointArray saturatedFor{};
+namespace {
+
+robot::JointArray torqueLimits(const SimModel& model) {
     robot::JointArray torqueLimit;
     for (int j = 0; j < robot::kJoints; ++j) {
         torqueLimit[j] = model.robot.servo.torque_limit_nm;
         if (model.effects.weakServo.enabled && model.effects.weakServo.joint == j)
             torqueLimit[j] = model.effects.weakServo.torqueLimit_nm;
     }
-    std::array<int, robot::kLegs> contactSteps{};
-    const bool floor = sim.setup() == Setup::Floor;
+    return torqueLimit;
+}
 
-    for (long i = 0; i < totalSteps; ++i) {
-        if (i > 0 && i % stepsPerControl == 0) {
-            if (floor) {
-                int support = 0;
-                for (int c : contactSteps)
-                    support += c >= opt.limits.supportShare * stepsPerControl;
-                r.minSupportLegs = std::min(r.minSupportLegs, support);
-            }
-            contactSteps.fill(0);
-            refs = schedule(static_cast<int>(i / stepsPerControl));
-            sim.setReferences(refs);
-            if (!stepsPerSample && opt.progress && !opt.progress(sim.time_s())) {
-                r.cancelled = true;
-                break;
-            }
-        }
-        sim.step();
-        ++r.steps;
-        if (sim.blewUp()) {
-            r.blewUp = true;
-            break;
-        }
-        const SensorFrame& s = sim.sensors();
-        if (stepsPerSample > 0) {
-            recorder.afterStep();
-            if ((i + 1) % stepsPerSample == 0) {
-                r.trace.push_back(recorder.sample(refs));
-                if (opt.progress && !opt.progress(sim.time_s())) {
-                    r.cancelled = true;
-                    break;
-                }
-            }
-        }
+/// What runSchedule watches step by step: falls, torque saturation and the legs in support
+/// of each control step.
+class RunMonitor {
+public:
+    RunMonitor(const SimModel& model, const FeasibilityLimits& limits, double h, bool floor)
+        : limits_(limits), h_(h), floor_(floor), torqueLimit_(torqueLimits(model)) {}
+
+    void afterStep(const SensorFrame& s, RunResult& r) {
+        ++stepsInControl_;
         for (int leg = 0; leg < robot::kLegs; ++leg)
-            contactSteps[leg] += s.foot_world_m[leg].z() < opt.limits.groundClearance_m;
-        if (floor && (s.trunkTouchesFloor || s.trunkRot(2, 2) < cosTilt))
+            contactSteps_[leg] += s.foot_world_m[leg].z() < limits_.groundClearance_m;
+        if (floor_ && hasFallen(s, limits_))
             r.fell = true;
         for (int j = 0; j < robot::kJoints; ++j) {
             const double tau = std::abs(s.torque_nm[j]);
             r.maxTorque_nm = std::max(r.maxTorque_nm, tau);
-            if (tau >= opt.limits.torqueSaturationFraction * torqueLimit[j]) {
-                saturatedFor[j] += h;
-                if (saturatedFor[j] > r.longestSaturation_s) {
-                    r.longestSaturation_s = saturatedFor[j];
+            if (tau >= limits_.torqueSaturationFraction * torqueLimit_[j]) {
+                saturatedFor_[j] += h_;
+                if (saturatedFor_[j] > r.longestSaturation_s) {
+                    r.longestSaturation_s = saturatedFor_[j];
                     r.saturatedJoint = j;
                 }
             } else {
-                saturatedFor[j] = 0;
+                saturatedFor_[j] = 0;
             }
         }
     }
+
+    /// Counts the legs that supported the control step just played (also the last one, and
+    /// a last step cut short by the duration: the share is of the steps it had).
+    void closeControlStep(RunResult& r) {
+        if (floor_ && stepsInControl_ > 0) {
+            int support = 0;
+            for (int c : contactSteps_)
+                support += c >= limits_.supportShare * static_cast<double>(stepsInControl_);
+            r.minSupportLegs = std::min(r.minSupportLegs, support);
+        }
+        contactSteps_.fill(0);
+        stepsInControl_ = 0;
+    }
+
+private:
+    const FeasibilityLimits& limits_;
+    double h_;
+    bool floor_;
+    robot::JointArray torqueLimit_;
+    robot::JointArray saturatedFor_{};
+    std::array<int, robot::kLegs> contactSteps_{};
+    long stepsInControl_ = 0;
+};
+
+void judge(Simulator& sim, const RunOptions& opt, bool floor, RunResult& r) {
     if (!floor)
         r.minSupportLegs = 0;
-
     const SensorFrame& end = sim.sensors();
     r.distance_m = end.trunkPos_m.y();
     r.lateral_m = end.trunkPos_m.x();
@@ -110,10 +110,73 @@ RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const R
           << " stayed at its torque limit for " << r.longestSaturation_s << " s";
         reason(s.str());
     }
-    if (floor && r.minSupportLegs < opt.limits.minSupportLegs)
-        reason("only " + std::to_string(r.minSupportLegs) +
-               " legs on the ground in some control step");
+    if (floor) {
+        const std::string support =
+            supportShortfall(r.minSupportLegs, opt.limits, SupportSource::Ground);
+        if (!support.empty())
+            reason(support);
+    }
+    r.gridMinSupportLegs = opt.gridMinSupportLegs;
+    const std::string grid =
+        supportShortfall(r.gridMinSupportLegs, opt.limits, SupportSource::GaitGrid);
+    if (!grid.empty())
+        reason(grid);
     r.feasible = r.reasons.empty() && !r.cancelled;
+}
+
+} // namespace
+
+RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const RunOptions& opt) {
+    if (!std::isfinite(opt.duration_s) || opt.duration_s <= 0)
+        throwInputError("", "duration", "the simulated time must be a positive number of seconds",
+                        std::to_string(opt.duration_s));
+    sim.reset();
+    RunResult r;
+    const double h = sim.step_s();
+    const long totalSteps = std::max(1L, std::lround(opt.duration_s / h));
+    const long stepsPerControl = std::max(1L, std::lround(sim.model().robot.controlPeriod_s / h));
+    const long stepsPerSample =
+        opt.samplePeriod_s > 0 ? std::max(1L, std::lround(opt.samplePeriod_s / h)) : 0;
+    const bool floor = sim.setup() == Setup::Floor;
+
+    TraceRecorder recorder(sim);
+    robot::JointArray refs = schedule(0);
+    sim.setReferences(refs);
+    if (stepsPerSample > 0)
+        r.trace.push_back(recorder.sample(refs));
+    RunMonitor monitor(sim.model(), opt.limits, h, floor);
+
+    for (long i = 0; i < totalSteps; ++i) {
+        if (i > 0 && i % stepsPerControl == 0) {
+            monitor.closeControlStep(r);
+            refs = schedule(static_cast<int>(i / stepsPerControl));
+            sim.setReferences(refs);
+            if (!stepsPerSample && opt.progress && !opt.progress(sim.time_s())) {
+                r.cancelled = true;
+                break;
+            }
+        }
+        sim.step();
+        ++r.steps;
+        if (sim.blewUp()) {
+            r.blewUp = true;
+            break;
+        }
+        if (stepsPerSample > 0) {
+            recorder.afterStep();
+            if ((i + 1) % stepsPerSample == 0) {
+                r.trace.push_back(recorder.sample(refs));
+                if (opt.progress && !opt.progress(sim.time_s())) {
+                    r.cancelled = true;
+                    break;
+                }
+            }
+        }
+        monitor.afterStep(sim.sensors(), r);
+    }
+    if (!r.cancelled && !r.blewUp)
+        monitor.closeControlStep(r); // the last control step is judged too
+    judge(sim, opt, floor, r);
     return r;
 }
 

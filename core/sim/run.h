@@ -1,6 +1,8 @@
 #pragma once
 // Runs the simulator through a schedule of references held for one control period each, and
 // judges the run the way the paper's learner needs: distance, speed and feasibility.
+// RunResult is the one result type of a gait run (the simulator, the gait evaluator, the
+// studio); the EA keeps a compact copy of it per phenotype (evo::FitnessResult).
 #include "sim/recorder.h"
 
 #include <functional>
@@ -24,10 +26,25 @@ struct FeasibilityLimits {
     double supportShare = 0.5;
 };
 
+/// The fall test (runSchedule, the safety check): the trunk touches the floor or its roll or
+/// pitch exceeds limits.maxTilt_deg.
+bool hasFallen(const SensorFrame& sensors, const FeasibilityLimits& limits);
+
+enum class SupportSource {
+    Ground,   // feet measured on the ground in a simulation
+    GaitGrid, // legs in a support state in the gait's grid (discrete gaits)
+};
+/// The message for a run or gait grid with fewer than limits.minSupportLegs legs in support
+/// in some control step; empty when `legs` is enough (or unknown, < 0).
+std::string supportShortfall(int legs, const FeasibilityLimits& limits, SupportSource source);
+
 struct RunOptions {
     double duration_s = 1.6;     // Ts
     double samplePeriod_s = 0.0; // > 0: record a trace at this period
     FeasibilityLimits limits;
+    /// The fewest legs in support over the gait grid's control steps (discrete gaits), judged
+    /// with the run; -1: no grid (continuous gaits, raw schedules).
+    int gridMinSupportLegs = -1;
     /// Called every sample (or every control step without a trace); false cancels.
     std::function<bool(double t_s)> progress;
 };
@@ -43,16 +60,23 @@ struct RunResult {
     bool torqueSaturatedLong = false;
     int saturatedJoint = -1; // the joint that stayed at its torque limit longest
     double longestSaturation_s = 0;
-    int minSupportLegs = 6; // fewest legs on the ground over the control steps
+    int minSupportLegs = 6;      // fewest legs on the ground over the control steps
+    int gridMinSupportLegs = -1; // RunOptions::gridMinSupportLegs
     double maxTorque_nm = 0;
+    /// Decided here only (judged once for every user: the EA, the studio, the safety check):
+    /// no reason below and not cancelled.
     bool feasible = true;
     bool cancelled = false;
     std::vector<std::string> reasons; // why it is not feasible, one line each
-    std::vector<TraceSample> trace;   // when samplePeriod_s > 0
+    /// What selection sees (evaluation::fitnessOf); set by the gait evaluator, 0 otherwise.
+    double fitness = 0;
+    std::vector<TraceSample> trace; // when samplePeriod_s > 0
     long steps = 0;
 };
 
 /// Resets the simulator to its settled state and runs `schedule` for options.duration_s.
+/// Every control step is judged for support, the last one included. Throws gs::InputError
+/// (key "duration") when options.duration_s is not a positive number.
 RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const RunOptions& options);
 
 } // namespace gs::sim

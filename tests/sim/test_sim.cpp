@@ -127,6 +127,47 @@ private slots:
         QCOMPARE(r.minSupportLegs, 6);
     }
 
+    void theLastControlStepIsJudgedToo() {
+        const sim::SimModel model = sim::defaultModel();
+        const auto table = robot::makeLegStateTable(model.robot);
+        for (int lifted : {7, 15}) { // a middle control step, and the last of 16
+            sim::Simulator s(model, sim::Setup::Floor);
+            sim::RunOptions o; // 1.6 s: control steps 0..15
+            o.limits.minSupportLegs = 4; // so that lifting one tripod is a shortfall
+            auto r = sim::runSchedule(
+                s,
+                [&](int i) {
+                    // legs 1, 3, 5 swing up in one control step only
+                    return i == lifted ? robot::referencesForStates(table, {3, 0, 3, 0, 3, 0})
+                                       : zero();
+                },
+                o);
+            QVERIFY2(r.minSupportLegs <= 3, qPrintable(QString("lifted in step %1: %2 legs")
+                                                           .arg(lifted)
+                                                           .arg(r.minSupportLegs)));
+            QVERIFY(!r.feasible);
+            bool named = false;
+            for (const std::string& why : r.reasons)
+                named = named || why.find("legs on the ground") != std::string::npos;
+            QVERIFY(named);
+        }
+    }
+
+    void zeroOrNegativeDurationIsRefused() {
+        sim::Simulator s(sim::defaultModel(), sim::Setup::Floor);
+        for (double d : {0.0, -1.0, std::nan("")}) {
+            sim::RunOptions o;
+            o.duration_s = d;
+            try {
+                sim::runSchedule(
+                    s, [](int) { return zero(); }, o);
+                QFAIL("no error");
+            } catch (const InputError& e) {
+                QVERIFY(std::string(e.what()).find("duration") != std::string::npos);
+            }
+        }
+    }
+
     void lyingDownIsAFall() {
         sim::Simulator s(sim::defaultModel(), sim::Setup::Floor);
         sim::RunOptions o;
