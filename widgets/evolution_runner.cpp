@@ -45,7 +45,8 @@ void EvolutionRunner::cancel() {
 
 void EvolutionRunner::work(ExperimentPlan plan, std::shared_ptr<Shared> shared) {
     const std::vector<evo::EvolutionConfig> configs = configsFor(plan);
-    const evo::FitnessFactory factory = evo::simFitnessFactory(plan.model, plan.cycleTime_s);
+    const evo::FitnessFactory factory =
+        evo::simFitnessFactory(plan.model, plan.cycleTime_s, plan.fitness);
     const std::string key = fitnessModelKey(plan);
     const size_t runs = configs.size();
     for (size_t i = 0; i < runs && !cancel_; ++i) {
@@ -62,7 +63,7 @@ void EvolutionRunner::work(ExperimentPlan plan, std::shared_ptr<Shared> shared) 
             outcome->result = evolution.run([&](const evo::EvolutionProgress& p) {
                 Event e{Event::Point, int(i), {}, nullptr};
                 e.point.iteration = p.iterations;
-                e.point.evaluations = p.evaluations;
+                e.point.evaluations = p.simulations; // new work, as in the history
                 e.point.bestFitness = p.best.fitness;
                 e.point.meanFitness = p.meanFitness;
                 e.point.populationSize = p.populationSize;

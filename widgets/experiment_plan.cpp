@@ -1,9 +1,4 @@
 #include "experiment_plan.h"
-#include "evo/sim_fitness.h"
-
-#include "evo/stages.h"
-
-#include <cstdio>
 
 namespace gs::widgets {
 
@@ -17,24 +12,23 @@ std::vector<uint64_t> ExperimentPlan::seeds() const {
 std::vector<evo::EvolutionConfig> configsFor(const ExperimentPlan& plan) {
     std::vector<evo::EvolutionConfig> out;
     for (uint64_t seed : plan.seeds()) {
-        evo::EvolutionConfig c = evo::configForStage(plan.stage);
-        c.maxPopulation = plan.maxPopulation;
-        c.cycleTime_s = plan.cycleTime_s;
-        c.controlPeriod_s = plan.model.robot.controlPeriod_s;
-        c.maxEvaluations = plan.maxEvaluations;
-        c.maxIterations = 0;
-        c.seed = seed;
-        c.threads = plan.threads;
-        for (const gait::Gait& g : plan.seedGaits)
-            if (g.encoding == c.encoding && g.steps == c.steps())
-                c.seedGaits.push_back(g);
-        out.push_back(std::move(c));
+        evo::StageRunSettings s;
+        s.stage = plan.stage;
+        s.seed = seed;
+        s.maxPopulation = plan.maxPopulation;
+        s.maxIterations = 0;
+        s.maxEvaluations = plan.maxEvaluations;
+        s.patience = plan.patience;
+        s.cycleTime_s = plan.cycleTime_s;
+        s.threads = plan.threads;
+        s.seedGaits = plan.seedGaits;
+        out.push_back(evo::stageRunConfig(s, plan.model));
     }
     return out;
 }
 
 std::string fitnessModelKey(const ExperimentPlan& plan) {
-    return evo::fitnessKey(plan.model, plan.cycleTime_s);
+    return evo::fitnessKey(plan.model, plan.cycleTime_s, plan.fitness);
 }
 
 } // namespace gs::widgets

@@ -1,7 +1,11 @@
 #include "experiment_wizard.h"
 
+#include "evo/stage_run.h"
 #include "evo/stages.h"
+#include "gait/phenotype_key.h"
 #include "wizard_pages.h"
+
+#include <set>
 
 namespace gs::widgets {
 
@@ -32,9 +36,20 @@ void ExperimentWizard::accept() {
 }
 
 void ExperimentWizard::continueWithNextStage() {
+    plan_.seedGaits.clear();
     if (picked_ && *picked_ < int(outcomes().size())) {
         plan_.seedGaits = {outcomes()[*picked_].result.best};
         emit gaitPicked(outcomes()[*picked_]);
+    }
+    if (plan_.coach) { // every run's best gaits, the picked one first
+        std::set<std::string> seen;
+        for (const gait::Gait& g : plan_.seedGaits)
+            seen.insert(gait::phenotypeKey(g));
+        for (const RunOutcome& o : outcomes())
+            if (o.error.isEmpty())
+                for (gait::Gait& g : evo::coachPick(o.result))
+                    if (seen.insert(gait::phenotypeKey(g)).second)
+                        plan_.seedGaits.push_back(std::move(g));
     }
     const auto& presets = evo::stagePresets();
     for (size_t i = 0; i + 1 < presets.size(); ++i)

@@ -28,7 +28,8 @@ public:
     /// The run whose best gait the coach picked (results page), if any.
     std::optional<int> pickedRun() const { return picked_; }
     void setPickedRun(std::optional<int> run) { picked_ = run; }
-    /// Starts again at the stage page with the picked gait as seed and the next stage chosen.
+    /// Starts again at the stage page with the next stage chosen, seeded with the picked gait
+    /// and, with plan().coach (the default), the best gaits of every run of this stage.
     void continueWithNextStage();
 
     void reject() override; ///< cancels a running plan first

@@ -1,4 +1,5 @@
 #include "fitness_chart.h"
+#include "evo/seed_stats.h"
 #include "font_util.h"
 
 #include <qcustomplot.h>
@@ -41,34 +42,22 @@ void styleAxis(QCPAxis* axis) {
 MeanBand meanOverRuns(const std::vector<std::vector<evo::HistoryPoint>>& runs, int samples) {
     MeanBand band;
     int64_t last = 0;
-    for (const auto& r : runs)
+    std::vector<const std::vector<evo::HistoryPoint>*> histories;
+    for (const auto& r : runs) {
+        histories.push_back(&r);
         if (!r.empty())
             last = std::max(last, r.back().iteration);
+    }
     if (runs.empty() || last <= 0 || samples < 2)
         return band;
     for (int s = 0; s < samples; ++s) {
         const double x = double(last) * s / (samples - 1);
-        std::vector<double> values;
-        for (const auto& r : runs) {
-            auto it = std::upper_bound(r.begin(), r.end(), x, [](double v, const auto& p) {
-                return v < double(p.iteration);
-            });
-            if (it != r.begin() && std::isfinite(std::prev(it)->bestFitness))
-                values.push_back(std::prev(it)->bestFitness);
-        }
-        if (values.empty())
+        const evo::SeedStats st = evo::bestOverSeedsAt(histories, x, evo::HistoryAxis::Iterations);
+        if (st.runs == 0)
             continue;
-        double mean = 0;
-        for (double v : values)
-            mean += v;
-        mean /= double(values.size());
-        double var = 0;
-        for (double v : values)
-            var += (v - mean) * (v - mean);
-        const double sd = values.size() > 1 ? std::sqrt(var / double(values.size() - 1)) : 0.0;
         band.iteration.push_back(x);
-        band.mean.push_back(mean);
-        band.sd.push_back(sd);
+        band.mean.push_back(st.mean);
+        band.sd.push_back(st.sd);
     }
     return band;
 }

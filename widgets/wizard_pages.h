@@ -88,6 +88,7 @@ private:
     GaitDiagramView* diagram_;
     QLabel* summary_;
     QPushButton* nextStage_;
+    QCheckBox* coach_; // hand this stage's best gaits to the next (ExperimentPlan::coach)
 };
 
 } // namespace gs::widgets

@@ -5,6 +5,7 @@
 #include "gait_diagram_view.h"
 #include "wizard_pages.h"
 
+#include <QCheckBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -109,11 +110,17 @@ ResultsPage::ResultsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard
     summary_ = new QLabel(this);
     nextStage_ = new QPushButton(tr("Continue with the next stage"), this);
     nextStage_->setToolTip(tr("Start the next stage seeded with the picked gait"));
+    coach_ = new QCheckBox(tr("Coach: hand the best gaits of every run to the next stage"), this);
+    coach_->setObjectName("coach");
+    coach_->setToolTip(tr("Paper, section 4.3: each stage starts from what the previous one "
+                          "learned. Off: only the picked gait seeds the next stage."));
+    connect(coach_, &QCheckBox::toggled, this, [this](bool on) { wizard_->plan().coach = on; });
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(table_, 1);
     layout->addWidget(diagram_, 2);
     auto* row = new QHBoxLayout;
     row->addWidget(summary_, 1);
+    row->addWidget(coach_);
     row->addWidget(nextStage_);
     layout->addLayout(row);
     connect(table_, &QTableWidget::currentCellChanged, this,
@@ -143,6 +150,7 @@ void ResultsPage::initializePage() {
         table_->selectRow(best);
     const auto& presets = evo::stagePresets();
     nextStage_->setEnabled(!outcomes.empty() && wizard_->plan().stage != presets.back().name);
+    coach_->setChecked(wizard_->plan().coach);
 }
 
 void ResultsPage::showRun(int row) {

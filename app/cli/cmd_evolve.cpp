@@ -5,12 +5,15 @@
 #include "evo/evo_json.h"
 #include "evo/evolution.h"
 #include "evo/sim_fitness.h"
+#include "evo/stage_run.h"
 #include "evo/stages.h"
 #include "evolve_runs.h"
 #include "gait/gait_file.h"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #ifdef GS_CLI_HAS_MPI
@@ -26,17 +29,19 @@ struct EvolveArgs {
     uint64_t seed = 1;
     int maxPopulation = 200;
     int64_t maxIterations = 0;
-    int64_t maxEvaluations = 3000;
-    int64_t patience = 0;
+    int64_t maxEvaluations = 10000;
+    int64_t patience = evo::kPaperPatience;
     int threads = 0;
     double time_s = 1.6;
+    std::string fitness = "paper";
     std::string modelPath, seedFrom, out, history, checkpoint;
     int checkpointEvery = 200;
     bool json = false;
-    // several runs in one call, and MPI
+    // several runs in one call, the coach, and MPI
     std::string seeds, stages, summary;
     int64_t summaryStep = 0;
     bool summaryByIterations = false;
+    bool noCoach = false;
     bool mpi = false;
     double mpiTimeout_s = 60;
 };
@@ -48,6 +53,12 @@ struct RunContext {
     const evo::FitnessFactory& factory;
     std::shared_ptr<evo::BatchEvaluator> backend; // null: threads
     bool several = false;                         // file names get -stageS-seedN
+};
+
+// The coach's pick from an earlier stage of the same seed.
+struct CoachGaits {
+    std::string fromStage;
+    std::vector<gait::Gait> gaits;
 };
 
 struct RunOutput {
@@ -69,8 +80,140 @@ std::string historyCsv(const evo::EvolutionResult& r) {
     return s.str();
 }
 
+std::unique_ptr<evo::Evolution> makeRun(const EvolveArgs& a, const RunContext& ctx,
+                                        const CoachGaits& coach, std::vector<std::string>& notes) {
+    if (!a.checkpoint.empty() && std::filesystem::exists(a.checkpoint)) {
+        auto run = std::make_unique<evo::Evolution>(
+            evo::Evolution::resume(a.checkpoint, ctx.factory, ctx.key));
+        run->setLimits(a.maxIterations, a.maxEvaluations, a.patience);
+        std::fprintf(stderr, "resuming from %s\n", a.checkpoint.c_str());
+        return run;
+    }
+    if (a.stage.empty())
+        throwInputError("", "--stage", "required (1..6 or 6c) unless resuming a checkpoint");
+    evo::StageRunSettings s;
+    s.stage = a.stage;
+    s.seed = a.seed;
+    s.maxPopulation = a.maxPopulation;
+    s.maxIterations = a.maxIterations;
+    s.maxEvaluations = a.maxEvaluations;
+    s.patience = a.patience;
+    s.cycleTime_s = a.time_s;
+    s.threads = a.threads;
+    s.seedGaits = coach.gaits;
+    evo::EvolutionConfig config = evo::stageRunConfig(s, ctx.model, &notes);
+    // --seed-from is checked by validateConfig (a gait that does not fit is an error)
+    if (!a.seedFrom.empty())
+        config.seedGaits.insert(config.seedGaits.begin(),
+                                gait::loadGait(a.seedFrom, ctx.model.robot.range_deg));
+    return std::make_unique<evo::Evolution>(config, ctx.factory, ctx.key);
+}
+
+// Runs to a stop condition with a progress line and periodic checkpoints. False: the MPI job
+// is being torn down (the state of the last complete batch is saved when it can be).
+bool runWithProgress(evo::Evolution& run, const EvolveArgs& a, evo::EvolutionResult& r) {
+    int64_t lastCheckpoint = 0;
+    auto progress = [&](const evo::EvolutionProgress& p) {
+        std::ostringstream s;
+        s.precision(4);
+        s << "evolve: " << p.simulations << " new evaluations (" << p.evaluations
+          << " requests), iteration " << p.iterations << ", population " << p.populationSize << "/"
+          << p.maxPopulation << ", best " << p.best.speed_mps << " m/s"
+          << (p.best.feasible ? "" : " (infeasible)");
+        progressLine(s.str());
+        if (!a.checkpoint.empty() && p.evaluations - lastCheckpoint >= a.checkpointEvery) {
+            run.saveCheckpoint(a.checkpoint);
+            lastCheckpoint = p.evaluations;
+        }
+        return !interrupted();
+    };
+#ifndef GS_CLI_HAS_MPI
+    r = run.run(progress);
+#else
+    try {
+        r = run.run(progress);
+    } catch (const mpi::FarmAborted& e) {
+        // The MPI job is being torn down (mpirun's SIGTERM after a rank died, or Ctrl-C): the
+        // state of the last complete batch is what a resumed run continues from.
+        endProgress();
+        if (!a.checkpoint.empty())
+            run.saveCheckpoint(a.checkpoint);
+        std::fprintf(stderr, "evolve: %s; %s\n", e.what(),
+                     a.checkpoint.empty()
+                         ? "no --checkpoint given: state not saved"
+                         : ("checkpoint of the last complete batch written to " + a.checkpoint +
+                            " (run the same command again to resume; start mpirun with "
+                            "--enable-recovery to survive a dead rank)")
+                               .c_str());
+        return false;
+    }
+#endif
+    endProgress();
+    return true;
+}
+
+// The fastest feasible gait of the final population (sorted by fitness), or null.
+Json bestFeasibleSpeed(const evo::EvolutionResult& r) {
+    double best = -1e9;
+    bool any = false;
+    for (const evo::ScoredGait& s : r.finalPopulation)
+        if (s.fitness.feasible && (!any || s.fitness.speed_mps > best)) {
+            best = s.fitness.speed_mps;
+            any = true;
+        }
+    return any ? Json(best) : Json(nullptr);
+}
+
+Json runJson(const evo::Evolution& run, const evo::EvolutionResult& r, const EvolveArgs& a,
+             const RunContext& ctx, const CoachGaits& coach, double wall) {
+    const evo::EvolutionConfig& c = run.config();
+    return Json{
+        {"stage", c.stage},
+        {"seed", c.seed},
+        {"model", ctx.model.name},
+        {"fitness_mode", a.fitness},
+        {"best_speed_mps", r.bestFitness.speed_mps},
+        {"best_fitness", r.bestFitness.fitness},
+        {"best_feasible_speed_mps", bestFeasibleSpeed(r)},
+        {"evaluations_used", r.simulations},
+        {"evaluations", r.evaluations},
+        {"simulations", r.simulations},
+        {"cache_answers", r.evaluations - r.simulations},
+        {"iterations", r.iterations},
+        {"patience", c.patience},
+        {"max_evaluations", c.maxEvaluations},
+        {"population_final", static_cast<int64_t>(r.finalPopulation.size())},
+        {"max_population", c.maxPopulation},
+        {"population_share", static_cast<double>(r.finalPopulation.size()) / c.maxPopulation},
+        {"feasible_share", evo::feasibleShare(r)},
+        {"coach_from_stage", coach.gaits.empty() ? Json(nullptr) : Json(coach.fromStage)},
+        {"seed_gaits", static_cast<int64_t>(c.seedGaits.size())},
+        {"wall_s", wall},
+        {"feasible", r.bestFitness.feasible},
+        {"reason", r.bestFitness.reason},
+        {"stop_reason", evo::stopReasonName(r.stopReason)},
+        {"interrupted", interrupted()},
+        {"gait", gait::gaitToJson(r.best)},
+        {"warnings", r.warnings},
+    };
+}
+
+std::string runText(const evo::Evolution& run, const evo::EvolutionResult& r, double wall) {
+    std::ostringstream h;
+    h.precision(4);
+    h << "stage " << run.config().stage << ", seed " << run.config().seed << ": best "
+      << r.bestFitness.speed_mps << " m/s ("
+      << (r.bestFitness.feasible ? "feasible" : "NOT feasible") << ") after " << r.simulations
+      << " new evaluations (" << r.evaluations - r.simulations << " answered by the cache), "
+      << r.iterations << " iterations (" << evo::stopReasonName(r.stopReason) << "), population "
+      << r.finalPopulation.size() << "/" << run.config().maxPopulation << ", "
+      << std::lround(100 * evo::feasibleShare(r)) << " % of it feasible, " << wall << " s\n"
+      << gait::gaitToText(r.best);
+    return h.str();
+}
+
 RunOutput runOne(const EvolveArgs& args, const RunContext& ctx, const std::string& stage,
-                 uint64_t seed) {
+                 uint64_t seed, const CoachGaits& coach = {}) {
     EvolveArgs a = args;
     a.stage = stage;
     a.seed = seed;
@@ -79,74 +222,19 @@ RunOutput runOne(const EvolveArgs& args, const RunContext& ctx, const std::strin
         a.history = perRunPath(args.history, stage, seed);
         a.checkpoint = perRunPath(args.checkpoint, stage, seed);
     }
-    const sim::SimModel& model = ctx.model;
-    const std::string& key = ctx.key;
-    const evo::FitnessFactory& factory = ctx.factory;
-    const bool resuming = !a.checkpoint.empty() && std::filesystem::exists(a.checkpoint);
-    std::unique_ptr<evo::Evolution> run;
-    if (resuming) {
-        run = std::make_unique<evo::Evolution>(evo::Evolution::resume(a.checkpoint, factory, key));
-        run->setLimits(a.maxIterations, a.maxEvaluations, a.patience);
-        std::fprintf(stderr, "resuming from %s\n", a.checkpoint.c_str());
-    } else {
-        if (a.stage.empty())
-            throwInputError("", "--stage", "required (1..6 or 6c) unless resuming a checkpoint");
-        evo::EvolutionConfig config = evo::configForStage(a.stage);
-        config.seed = a.seed;
-        config.maxPopulation = a.maxPopulation;
-        config.maxIterations = a.maxIterations;
-        config.maxEvaluations = a.maxEvaluations;
-        config.patience = a.patience;
-        config.cycleTime_s = a.time_s;
-        config.controlPeriod_s = model.robot.controlPeriod_s;
-        config.jointRanges_deg = model.robot.range_deg;
-        if (!a.seedFrom.empty())
-            config.seedGaits.push_back(gait::loadGait(a.seedFrom, model.robot.range_deg));
-        run = std::make_unique<evo::Evolution>(config, factory, key);
-    }
+    std::vector<std::string> notes;
+    std::unique_ptr<evo::Evolution> run = makeRun(a, ctx, coach, notes);
+    for (const std::string& note : notes)
+        std::fprintf(stderr, "evolve: %s\n", note.c_str());
     run->setThreads(a.threads);
     run->setBatchEvaluator(ctx.backend);
     const auto t0 = std::chrono::steady_clock::now();
-    int64_t lastCheckpoint = 0;
-    auto progress = [&](const evo::EvolutionProgress& p) {
-        std::ostringstream s;
-        s.precision(4);
-        s << "evolve: " << p.evaluations << " evaluations (" << p.simulations
-          << " simulated), iteration " << p.iterations << ", population " << p.populationSize << "/"
-          << p.maxPopulation << ", best " << p.best.speed_mps << " m/s"
-          << (p.best.feasible ? "" : " (infeasible)");
-        progressLine(s.str());
-        if (!a.checkpoint.empty() && p.evaluations - lastCheckpoint >= a.checkpointEvery) {
-            run->saveCheckpoint(a.checkpoint);
-            lastCheckpoint = p.evaluations;
-        }
-        return !interrupted();
-    };
     evo::EvolutionResult r;
-#ifndef GS_CLI_HAS_MPI
-    r = run->run(progress);
-#else
-    try {
-        r = run->run(progress);
-    } catch (const mpi::FarmAborted& e) {
-        // The MPI job is being torn down (mpirun's SIGTERM after a rank died, or Ctrl-C): the
-        // state of the last complete batch is what a resumed run continues from.
-        endProgress();
-        if (!a.checkpoint.empty())
-            run->saveCheckpoint(a.checkpoint);
-        std::fprintf(stderr, "evolve: %s; %s\n", e.what(),
-                     a.checkpoint.empty()
-                         ? "no --checkpoint given: state not saved"
-                         : ("checkpoint of the last complete batch written to " + a.checkpoint +
-                            " (run the same command again to resume; start mpirun with "
-                            "--enable-recovery to survive a dead rank)")
-                               .c_str());
+    if (!runWithProgress(*run, a, r)) {
         RunOutput failed;
         failed.code = kExitFailure;
         return failed;
     }
-#endif
-    endProgress();
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!a.checkpoint.empty())
@@ -160,42 +248,24 @@ RunOutput runOne(const EvolveArgs& args, const RunContext& ctx, const std::strin
         gait::saveGait(r.best, a.out);
     if (!a.history.empty())
         writeFileAtomically(a.history, historyCsv(r));
-    Json out = {
-        {"stage", run->config().stage},
-        {"seed", run->config().seed},
-        {"best_speed_mps", r.bestFitness.speed_mps},
-        {"best_fitness", r.bestFitness.fitness},
-        {"evaluations", r.evaluations},
-        {"simulations", r.simulations},
-        {"iterations", r.iterations},
-        {"population_final", static_cast<int64_t>(r.finalPopulation.size())},
-        {"max_population", run->config().maxPopulation},
-        {"population_share",
-         static_cast<double>(r.finalPopulation.size()) / run->config().maxPopulation},
-        {"wall_s", wall},
-        {"feasible", r.bestFitness.feasible},
-        {"reason", r.bestFitness.reason},
-        {"stop_reason", evo::stopReasonName(r.stopReason)},
-        {"interrupted", interrupted()},
-        {"gait", gait::gaitToJson(r.best)},
-        {"warnings", r.warnings},
-    };
-    std::ostringstream h;
-    h.precision(4);
-    h << "stage " << run->config().stage << ", seed " << run->config().seed << ": best "
-      << r.bestFitness.speed_mps << " m/s ("
-      << (r.bestFitness.feasible ? "feasible" : "NOT feasible") << ") after " << r.evaluations
-      << " evaluations (" << r.simulations << " simulated), " << r.iterations
-      << " iterations, population " << r.finalPopulation.size() << "/"
-      << run->config().maxPopulation << ", " << wall << " s\n"
-      << gait::gaitToText(r.best);
     RunOutput o;
-    o.json = std::move(out);
-    o.human = h.str();
+    o.json = runJson(*run, r, a, ctx, coach, wall);
+    o.human = runText(*run, r, wall);
     o.stage = run->config().stage;
     o.seed = run->config().seed;
-    o.result = r;
+    o.result = std::move(r);
     return o;
+}
+
+// The coach's pick for `stage` from the latest earlier stage of the same seed whose gaits fit
+// (same encoding: stage 6c learns from stage 1, the discrete stages from each other).
+CoachGaits coachFor(const std::vector<std::pair<std::string, std::vector<gait::Gait>>>& earlier,
+                    const std::string& stage) {
+    const gait::Encoding encoding = evo::stagePreset(stage).encoding;
+    for (auto it = earlier.rbegin(); it != earlier.rend(); ++it)
+        if (evo::stagePreset(it->first).encoding == encoding)
+            return {it->first, it->second};
+    return {};
 }
 
 int runAll(const EvolveArgs& a, const RunContext& ctx) {
@@ -222,13 +292,17 @@ int runAll(const EvolveArgs& a, const RunContext& ctx) {
     Json runs = Json::array();
     std::string human;
     std::vector<FinishedRun> finished;
+    // per seed: the stages run so far and the coach's pick of each
+    std::map<uint64_t, std::vector<std::pair<std::string, std::vector<gait::Gait>>>> learned;
     for (const std::string& stage : stages) {
         if (interrupted())
             break;
         for (uint64_t seed : seeds) {
-            RunOutput o = runOne(a, c, stage, seed);
+            const CoachGaits coach = a.noCoach ? CoachGaits{} : coachFor(learned[seed], stage);
+            RunOutput o = runOne(a, c, stage, seed, coach);
             if (o.code != kExitOk)
                 return o.code;
+            learned[seed].emplace_back(o.stage, evo::coachPick(o.result));
             runs.push_back(std::move(o.json));
             human += o.human + "\n";
             finished.push_back({o.stage, o.seed, std::move(o.result)});
@@ -250,8 +324,9 @@ int runEvolve(const EvolveArgs& a) {
     installInterruptHandler();
     const sim::SimModel model =
         a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
-    const std::string key = evo::fitnessKey(model, a.time_s);
-    const auto factory = evo::simFitnessFactory(model, a.time_s);
+    const evo::FitnessMode mode = evaluation::fitnessModeFromName(a.fitness, "--fitness");
+    const std::string key = evo::fitnessKey(model, a.time_s, mode);
+    const auto factory = evo::simFitnessFactory(model, a.time_s, mode);
     RunContext ctx{model, key, factory, nullptr, false};
     if (!a.mpi)
         return runAll(a, ctx);
@@ -294,13 +369,23 @@ void addEvolveCommand(CLI::App& app, std::function<int()>& selected) {
     sub->add_option("--max-iterations", a->maxIterations,
                     "Stop after this many iterations (0: no limit)");
     sub->add_option("--max-evaluations", a->maxEvaluations,
-                    "Stop after this many evaluations (default 3000)");
+                    "Safety cap: stop after this many new evaluations (the cache's answers are "
+                    "no work; default 10000, 0: none)");
     sub->add_option("--patience", a->patience,
-                    "Stop when the best has not improved for this many iterations");
+                    "The paper's stop: when the best has not improved for this many iterations "
+                    "(default 1000, 0: never)");
+    sub->add_option("--fitness", a->fitness,
+                    "paper: eq. 5, distance/time, feasible or not (default); feasible: "
+                    "infeasible gaits get speed - 1 m/s (feasibility is reported either way)");
+    sub->add_flag("--no-coach", a->noCoach,
+                  "With --stages: do not hand each stage's best gaits to the next stage of the "
+                  "same seed (the coach, paper section 4.3, is on by default)");
     sub->add_option("--threads", a->threads,
                     "Worker threads (0: all cores); results do not depend on it");
     sub->add_option("--time", a->time_s, "Ts, simulated seconds per evaluation (default 1.6)");
-    sub->add_option("--model", a->modelPath, "Model file (default: bundled Ragno)");
+    sub->add_option("--model", a->modelPath,
+                    "Model file (default: bundled Ragno), e.g. one written by identify --out "
+                    "(section 7: evolving on the identified model)");
     sub->add_option("--seed-from", a->seedFrom, "Gait to put into the initial population");
     sub->add_option("--out", a->out, "Write the best gait here");
     sub->add_option("--history", a->history, "Write iteration,best,mean,population CSV here");

@@ -1,10 +1,10 @@
 #include "evolve_runs.h"
 
 #include "common/error.h"
+#include "evo/seed_stats.h"
 #include "evo/stages.h"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -99,13 +99,13 @@ std::string perRunPath(const std::string& path, const std::string& stage, uint64
 }
 
 std::string summaryCsv(const std::vector<FinishedRun>& runs, int64_t step, bool byIterations) {
-    auto xOf = [byIterations](const evo::HistoryPoint& h) {
-        return byIterations ? h.iteration : h.evaluations;
-    };
+    const evo::HistoryAxis axis =
+        byIterations ? evo::HistoryAxis::Iterations : evo::HistoryAxis::Evaluations;
     int64_t last = 0;
     for (const FinishedRun& r : runs)
         if (!r.result.history.empty())
-            last = std::max(last, xOf(r.result.history.back()));
+            last =
+                std::max(last, static_cast<int64_t>(evo::historyX(r.result.history.back(), axis)));
     if (step <= 0)
         step = std::max<int64_t>(1, last / 100);
     std::vector<std::string> stages; // in the order of the runs
@@ -119,35 +119,16 @@ std::string summaryCsv(const std::vector<FinishedRun>& runs, int64_t step, bool 
       << ",runs,mean_best_fitness,sd_best_fitness,min_best_fitness,max_best_fitness,"
          "mean_best_speed_mps\n";
     for (const std::string& stage : stages) {
+        std::vector<const std::vector<evo::HistoryPoint>*> histories;
+        for (const FinishedRun& r : runs)
+            if (r.stage == stage)
+                histories.push_back(&r.result.history);
         for (int64_t x = step; x - step < last; x += step) {
-            std::vector<double> fitness, speed;
-            for (const FinishedRun& r : runs) {
-                if (r.stage != stage)
-                    continue;
-                const evo::HistoryPoint* at = nullptr;
-                for (const evo::HistoryPoint& h : r.result.history)
-                    if (xOf(h) <= x)
-                        at = &h;
-                if (at) {
-                    fitness.push_back(at->bestFitness);
-                    speed.push_back(at->bestSpeed_mps);
-                }
-            }
-            if (fitness.empty())
+            const evo::SeedStats st = evo::bestOverSeedsAt(histories, static_cast<double>(x), axis);
+            if (st.runs == 0)
                 continue;
-            const double n = static_cast<double>(fitness.size());
-            double mean = 0, meanSpeed = 0;
-            for (size_t i = 0; i < fitness.size(); ++i) {
-                mean += fitness[i] / n;
-                meanSpeed += speed[i] / n;
-            }
-            double ss = 0;
-            for (double f : fitness)
-                ss += (f - mean) * (f - mean);
-            const double sd = fitness.size() > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
-            s << stage << "," << x << "," << fitness.size() << "," << mean << "," << sd << ","
-              << *std::min_element(fitness.begin(), fitness.end()) << ","
-              << *std::max_element(fitness.begin(), fitness.end()) << "," << meanSpeed << "\n";
+            s << stage << "," << x << "," << st.runs << "," << st.mean << "," << st.sd << ","
+              << st.min << "," << st.max << "," << st.meanSpeed_mps << "\n";
         }
     }
     return s.str();

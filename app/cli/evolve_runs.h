@@ -26,9 +26,10 @@ struct FinishedRun {
 
 /// The summary over seeds, per stage: for x = step, 2·step, … (evaluations, or iterations when
 /// byIterations) the best fitness so far of each run (its last history point at or before x;
-/// runs without one yet are left out) — mean, sample standard deviation, min and max, and
-/// the mean speed of those bests. step 0: a hundredth of the largest x reached (at least 1).
-/// Columns: stage,evaluations|iteration,runs,mean_best_fitness,sd_best_fitness,
+/// runs without one yet are left out; evo::bestOverSeedsAt) — mean, sample standard deviation,
+/// min and max, and the mean speed of those bests. Evaluations are new ones (cache misses). step 0:
+/// a hundredth of the largest x reached (at least 1). Columns:
+/// stage,evaluations|iteration,runs,mean_best_fitness,sd_best_fitness,
 /// min_best_fitness,max_best_fitness,mean_best_speed_mps.
 std::string summaryCsv(const std::vector<FinishedRun>& runs, int64_t step, bool byIterations);
 

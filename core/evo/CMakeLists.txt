@@ -8,6 +8,7 @@ add_library(gs_evo STATIC
     evolution.cpp
     evo_json.cpp
     checkpoint.cpp
+    seed_stats.cpp
 )
 target_include_directories(gs_evo PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(gs_evo PUBLIC gs_gait gs_common Threads::Threads)
@@ -15,6 +16,6 @@ set_target_properties(gs_evo PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The simulator-based fitness (the lead's part) joins this target once it exists.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/sim_fitness.cpp" AND TARGET gs_sim)
-    target_sources(gs_evo PRIVATE sim_fitness.cpp)
+    target_sources(gs_evo PRIVATE sim_fitness.cpp stage_run.cpp)
     target_link_libraries(gs_evo PUBLIC gs_sim gs_evaluation)
 endif()

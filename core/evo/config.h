@@ -18,9 +18,10 @@ struct EvolutionConfig {
     // Stop conditions, checked after each batch (a batch is never cut short by them, so a run
     // stopped at a limit and resumed with a higher one matches an uninterrupted run).
     int64_t maxIterations = 1000000; // 0: no limit
-    int64_t maxEvaluations = 20000;  // fitness requests; 0: no limit
+    int64_t maxEvaluations = 20000;  // new evaluations (requests the cache could not answer);
+                                     // also stops at 10× this many requests; 0: no limit
     int64_t patience = 0;            // stop when the best has not improved for this many
-                                     // iterations; 0: never
+                                     // iterations (the paper's criterion); 0: never
 
     uint64_t seed = 1;
     int threads = 1;   // worker threads; 0: one per hardware thread. Results do not depend on it.

@@ -15,6 +15,7 @@ namespace gs::evo {
 namespace {
 
 constexpr int64_t kListedFailures = 20;
+constexpr int64_t kRequestsPerEvaluation = 10;
 
 int resolveThreads(int threads) {
     if (threads > 0)
@@ -118,7 +119,7 @@ void Evolution::evaluate(std::vector<Individual>& individuals, BatchEvaluator& p
 void Evolution::recordHistory() {
     HistoryPoint h;
     h.iteration = state_.iterations;
-    h.evaluations = state_.evaluations;
+    h.evaluations = state_.simulations; // new work: the cache's answers are not counted
     h.populationSize = static_cast<int>(state_.population.size());
     h.meanFitness = meanFitness(state_.population);
     if (state_.best) {
@@ -270,7 +271,11 @@ void Evolution::runBatch(BatchEvaluator& pool) {
 StopReason Evolution::limitReached() const {
     if (config_.maxIterations > 0 && state_.iterations >= config_.maxIterations)
         return StopReason::MaxIterations;
-    if (config_.maxEvaluations > 0 && state_.evaluations >= config_.maxEvaluations)
+    // The budget is new work: a request the cache answers costs nothing. A run whose offspring
+    // the cache nearly always knows stops after kRequestsPerEvaluation × the budget requests.
+    if (config_.maxEvaluations > 0 &&
+        (state_.simulations >= config_.maxEvaluations ||
+         state_.evaluations >= kRequestsPerEvaluation * config_.maxEvaluations))
         return StopReason::MaxEvaluations;
     if (config_.patience > 0 && state_.iterations - state_.bestIteration >= config_.patience)
         return StopReason::Patience;
@@ -293,7 +298,7 @@ EvolutionProgress Evolution::progress() const {
         p.fractionDone =
             static_cast<double>(state_.iterations) / static_cast<double>(config_.maxIterations);
     if (config_.maxEvaluations > 0)
-        p.fractionDone = std::max(p.fractionDone, static_cast<double>(state_.evaluations) /
+        p.fractionDone = std::max(p.fractionDone, static_cast<double>(state_.simulations) /
                                                       static_cast<double>(config_.maxEvaluations));
     p.fractionDone = std::min(1.0, p.fractionDone);
     return p;

@@ -58,18 +58,18 @@ std::pair<gait::Genotype, gait::Genotype> crossover(const gait::Genotype& first,
     if (first.steps != second.steps || first.columnWidth() != second.columnWidth() ||
         first.encoding != second.encoding)
         throw std::invalid_argument("crossover: parents of different layouts");
-    const int n = first.steps;
+    // Only the columns both children play can make them differ from their parents.
+    const int n = std::min(first.activeColumns(), second.activeColumns());
     std::pair<gait::Genotype, gait::Genotype> children{first, second};
     if (n < 2)
         return children;
-    int a = 1, b = n;
-    if (n > 2) {
-        a = rng.intIn(1, n - 1);
-        const int other = rng.intIn(1, n - 2); // another inner cut point
-        b = other >= a ? other + 1 : other;
-        if (b < a)
-            std::swap(a, b);
-    }
+    // two distinct cut points in 1..n: the segment a..b−1 of the columns 1..n−1
+    int a = rng.intIn(1, n);
+    int b = rng.intIn(1, n - 1);
+    if (b >= a)
+        ++b;
+    if (b < a)
+        std::swap(a, b);
     const size_t w = static_cast<size_t>(first.columnWidth());
     const size_t from = static_cast<size_t>(a) * w, to = static_cast<size_t>(b) * w;
     if (first.encoding == gait::Encoding::Discrete) {

@@ -19,10 +19,13 @@ gait::Genotype randomGenotype(const EvolutionConfig& config, Rng& rng);
 /// value in 2..steps.
 void mutate(gait::Genotype& genotype, const EvolutionConfig& config, Rng& rng);
 
-/// Two-point crossover on whole control-step columns: two distinct cut points between columns,
-/// 1 <= a < b <= steps−1 (one cut, a = 1, b = steps, when steps == 2), and the children exchange
-/// columns a..b−1 — all free legs' genes of a column (18/… continuous values) travel together.
-/// The cycle-length gene stays with column 0: the first child has the first parent's L.
+/// Two-point crossover on whole control-step columns, drawn over the active columns only:
+/// with n = the fewer of the parents' played columns (L when periodic, steps otherwise), two
+/// distinct cut points 1 <= a < b <= n, and the children exchange columns a..b−1 — all free
+/// legs' genes of a column (18/… continuous values) travel together. (Cuts over all `steps`
+/// columns would make most children of short-cycle parents copies of a parent.) Inactive
+/// columns stay with their parent. The cycle-length gene stays with column 0: the first child
+/// has the first parent's L.
 std::pair<gait::Genotype, gait::Genotype> crossover(const gait::Genotype& first,
                                                     const gait::Genotype& second, Rng& rng);
 

@@ -22,7 +22,7 @@ StopReason stopReasonFromName(const std::string& name);
 /// One row of HISTORY.csv, recorded after the initial population and after every batch.
 struct HistoryPoint {
     int64_t iteration = 0;   // iterations completed
-    int64_t evaluations = 0; // fitness requests so far
+    int64_t evaluations = 0; // new evaluations so far (cache misses: the work, the budget)
     double bestFitness = 0;  // best ever
     double meanFitness = 0;  // over the current population (finite values only)
     int populationSize = 0;
@@ -51,10 +51,10 @@ struct EvolutionProgress {
     int populationSize = 0;
     int maxPopulation = 0;
     int64_t maxIterations = 0;  // 0: no limit
-    int64_t maxEvaluations = 0; // 0: no limit
+    int64_t maxEvaluations = 0; // 0: no limit (compared with `simulations`)
     FitnessResult best;
     double meanFitness = 0;
-    /// 0..1, the larger of iterations/maxIterations and evaluations/maxEvaluations.
+    /// 0..1, the larger of iterations/maxIterations and simulations/maxEvaluations.
     double fractionDone = 0;
 };
 /// Called after each batch; returning false cancels the run at that batch boundary.

@@ -1,6 +1,7 @@
 // gaitstudio-cli as a user runs it: JSON output, and bad input answered with a one-line
 // message naming the file, key and value, exit code 2, never a crash.
 #include "../common/cli_run.h"
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -104,6 +105,51 @@ private slots:
     }
 
     void unknownStage() { expectBadInput({"evolve", "--stage", "9"}, {"9"}); }
+
+    void unknownFitness() {
+        expectBadInput({"evolve", "--stage", "6", "--fitness", "fast"}, {"--fitness", "fast"});
+    }
+
+    void evolveOnAnIdentifiedModel() {
+        // section 7: `evolve --stage 6 --model identified.json`
+        const QString m = write(dir, "identified.json",
+                                R"({"format":"gaitstudio-model","version":1,"name":"identified",
+                                    "base":{"k":9.5,"omega_max":4.5}})");
+        const Run r = cli({"evolve", "--stage", "6", "--model", m, "--max-population", "8",
+                           "--max-evaluations", "12", "--time", "0.4", "--threads", "1", "--json"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o["model"].toString(), QString("identified"));
+        QCOMPARE(o["fitness_mode"].toString(), QString("paper"));
+        QCOMPARE(o["patience"].toInt(), 1000);
+        QVERIFY(o["evaluations_used"].toInt() >= 12);
+        QCOMPARE(o["evaluations_used"].toInt(),
+                 o["evaluations"].toInt() - o["cache_answers"].toInt());
+        const double share = o["feasible_share"].toDouble(-1);
+        QVERIFY(share >= 0 && share <= 1);
+    }
+
+    void coachHandsTheBestGaitsOn() {
+        const QStringList base = {"evolve", "--stages",
+                                  "3-4",    "--seeds",
+                                  "2",      "--max-population",
+                                  "8",      "--max-evaluations",
+                                  "10",     "--time",
+                                  "0.4",    "--threads",
+                                  "1",      "--json"};
+        const Run on = cli(base);
+        QVERIFY2(on.code == 0, on.err.constData());
+        const QJsonArray runs = QJsonDocument::fromJson(on.out).object()["runs"].toArray();
+        QCOMPARE(runs.size(), 2);
+        QVERIFY(runs[0].toObject()["coach_from_stage"].isNull());
+        QCOMPARE(runs[1].toObject()["coach_from_stage"].toString(), QString("3"));
+        QVERIFY(runs[1].toObject()["seed_gaits"].toInt() >= 1);
+        const Run off = cli(base + QStringList{"--no-coach"});
+        QVERIFY2(off.code == 0, off.err.constData());
+        const QJsonArray plain = QJsonDocument::fromJson(off.out).object()["runs"].toArray();
+        QVERIFY(plain[1].toObject()["coach_from_stage"].isNull());
+        QCOMPARE(plain[1].toObject()["seed_gaits"].toInt(), 0);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -4,11 +4,14 @@
 #include "common/resources.h"
 #include "evaluation/gait_evaluator.h"
 #include "evo/evolution.h"
+#include "evo/seed_stats.h"
 #include "evo/sim_fitness.h"
+#include "evo/stage_run.h"
 #include "evo/stages.h"
 #include "gait/gait_file.h"
 
 #include <QTest>
+#include <cmath>
 
 using namespace gs;
 
@@ -74,6 +77,76 @@ private slots:
             QVERIFY(std::string(e.what()).find("--fitness") != std::string::npos);
             QVERIFY(std::string(e.what()).find("fast") != std::string::npos);
         }
+    }
+
+    void stagedRunsTakeTheModelsJointRanges() {
+        // the CLI and the studio's wizard build staged runs with this one function
+        sim::SimModel model = sim::defaultModel();
+        model.robot.range_deg[1] = {-20, 35};
+        evo::StageRunSettings s;
+        s.stage = "1"; // continuous: the genes are bounded by the joint ranges
+        s.seed = 4;
+        s.seedGaits = {gait::loadGait(resourcePath("gaits/hand-tripod.json"))}; // discrete
+        std::vector<std::string> skipped;
+        const evo::EvolutionConfig c = evo::stageRunConfig(s, model, &skipped);
+        QCOMPARE(c.jointRanges_deg[1].min_deg, -20.0);
+        QCOMPARE(c.jointRanges_deg[1].max_deg, 35.0);
+        QCOMPARE(c.controlPeriod_s, model.robot.controlPeriod_s);
+        QCOMPARE(c.patience, evo::kPaperPatience);
+        QVERIFY(c.seedGaits.empty());
+        QCOMPARE(skipped.size(), size_t(1));
+        QVERIFY(skipped[0].find("does not fit stage 1") != std::string::npos);
+        s.stage = "6";
+        QCOMPARE(evo::stageRunConfig(s, model).seedGaits.size(), size_t(1));
+        // every continuous gene the EA draws stays inside the model's range
+        evo::EvolutionConfig small = c;
+        small.maxPopulation = 8;
+        small.maxEvaluations = 6;
+        evo::Evolution run(small, evo::simFitnessFactory(model, 0.4), evo::fitnessKey(model, 0.4));
+        for (const evo::ScoredGait& g : run.run().finalPopulation)
+            for (const auto& column : g.gait.refs_deg)
+                for (int leg = 0; leg < 6; ++leg) {
+                    QVERIFY(column[leg * 3 + 1] >= -20.0);
+                    QVERIFY(column[leg * 3 + 1] <= 35.0);
+                }
+    }
+
+    void coachPicksDistinctBestGaitsAndSharesAreCounted() {
+        evo::EvolutionResult r;
+        QVERIFY(evo::coachPick(r).empty()); // not run
+        QCOMPARE(evo::feasibleShare(r), 0.0);
+        const gait::Gait hand = gait::loadGait(resourcePath("gaits/hand-tripod.json"));
+        gait::Gait other = hand;
+        other.states[0][0] = (other.states[0][0] + 1) % 6;
+        r.best = hand;
+        evo::FitnessResult feasible, infeasible;
+        feasible.feasible = true;
+        r.finalPopulation = {{hand, feasible}, {hand, feasible}, {other, infeasible}};
+        const std::vector<gait::Gait> pick = evo::coachPick(r, 5);
+        QCOMPARE(pick.size(), size_t(2)); // the duplicate of the best is dropped
+        QVERIFY(pick[0] == hand);
+        QVERIFY(pick[1] == other);
+        QCOMPARE(evo::coachPick(r, 1).size(), size_t(1));
+        QCOMPARE(evo::feasibleShare(r), 2.0 / 3.0);
+        // mean and sample sd over seeds (the CLI's summary and the studio's chart)
+        std::vector<evo::HistoryPoint> a(2), b(1);
+        a[0].evaluations = 10;
+        a[0].bestFitness = 1;
+        a[1].evaluations = 20;
+        a[1].bestFitness = 3;
+        b[0].evaluations = 15;
+        b[0].bestFitness = 5;
+        const evo::SeedStats at12 =
+            evo::bestOverSeedsAt({&a, &b}, 12, evo::HistoryAxis::Evaluations);
+        QCOMPARE(at12.runs, 1);
+        QCOMPARE(at12.mean, 1.0);
+        const evo::SeedStats at20 =
+            evo::bestOverSeedsAt({&a, &b}, 20, evo::HistoryAxis::Evaluations);
+        QCOMPARE(at20.runs, 2);
+        QCOMPARE(at20.mean, 4.0);
+        QCOMPARE(at20.sd, std::sqrt(2.0));
+        QCOMPARE(at20.min, 3.0);
+        QCOMPARE(at20.max, 5.0);
     }
 
     void shortStage6RunIsAFeasibleTripodOnAnyThreadCount() {

@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <set>
 
 using namespace gs;
 using namespace gs::evo;
@@ -152,8 +153,9 @@ private slots:
     }
 
     void crossoverExchangesWholeColumns() {
-        EvolutionConfig c = configForStage("4"); // three free legs per column
+        EvolutionConfig c = configForStage("4"); // three free legs per column, periodic
         Rng rng(3);
+        std::set<int> cutColumns;
         for (int trial = 0; trial < 200; ++trial) {
             gait::Genotype a = randomGenotype(c, rng), b = randomGenotype(c, rng);
             a.cycleLength = 5;
@@ -170,10 +172,38 @@ private slots:
                     fromB = fromB && x.states[i] == b.states[i] && y.states[i] == a.states[i];
                 }
                 QVERIFY(fromA || fromB);
-                swapped += fromA ? 0 : 1;
+                if (!fromA) {
+                    ++swapped;
+                    cutColumns.insert(col);
+                    // only columns both children play: 1 .. min(L) - 1
+                    QVERIFY2(col >= 1 && col < 5, std::to_string(col).c_str());
+                }
             }
-            QVERIFY(swapped < 16);
+            QVERIFY(swapped >= 1); // never a copy of a parent (random parents differ)
         }
+        QCOMPARE(cutColumns, (std::set<int>{1, 2, 3, 4})); // the last active column too
+    }
+
+    void crossoverOfShortCyclesChangesThePhenotype() {
+        // Periodic stage with L = 2..5: cuts over all 16 columns would mostly fall in unplayed
+        // columns and copy a parent; over the active ones every child of differing parents
+        // differs from its first parent.
+        EvolutionConfig c = configForStage("3");
+        Rng rng(8);
+        int copies = 0;
+        const int trials = 400;
+        for (int trial = 0; trial < trials; ++trial) {
+            gait::Genotype a = randomGenotype(c, rng), b = randomGenotype(c, rng);
+            a.cycleLength = rng.intIn(2, 5);
+            b.cycleLength = rng.intIn(2, 5);
+            const auto children = crossover(a, b, rng);
+            copies +=
+                gait::toGait(children.first).expand(16).states == gait::toGait(a).expand(16).states
+                    ? 1
+                    : 0;
+        }
+        qInfo("children equal to their first parent: %d of %d", copies, trials);
+        QVERIFY(copies < trials / 50);
     }
 
     void mutationChangesOneGene() {
@@ -276,7 +306,10 @@ private slots:
         EvolutionConfig c = smallConfig("6", 3000);
         c.cycleTime_s = 0.4; // 4 steps, 6^4 = 1296 phenotypes
         const EvolutionResult r = runWith(c, 3, matchFactory(4, &calls));
-        QVERIFY(r.evaluations >= 3000);
+        // the budget is new work: 3000 distinct phenotypes do not exist, so the run stops at
+        // ten times the budget in requests
+        QCOMPARE(r.stopReason, StopReason::MaxEvaluations);
+        QVERIFY(r.evaluations >= 30000);
         QCOMPARE(r.simulations, calls.load());
         QVERIFY2(r.simulations < r.evaluations / 2,
                  (std::to_string(r.simulations) + " of " + std::to_string(r.evaluations)).c_str());
@@ -286,6 +319,32 @@ private slots:
         const EvolutionResult r3 = runWith(smallConfig("3", 2000), 2, matchFactory(16, &calls3));
         QCOMPARE(r3.simulations, calls3.load());
         QVERIFY(r3.simulations < r3.evaluations);
+    }
+
+    void budgetAndFiguresCountNewEvaluationsOnly() {
+        std::atomic<int64_t> calls{0};
+        EvolutionConfig c = smallConfig("3", 500);
+        const EvolutionResult r = runWith(c, 2, matchFactory(16, &calls));
+        QCOMPARE(r.stopReason, StopReason::MaxEvaluations);
+        QCOMPARE(r.simulations, calls.load());
+        QVERIFY(r.simulations >= 500 && r.simulations < 500 + 2 * c.batchSize);
+        QVERIFY(r.evaluations > r.simulations); // the cache answered some requests ...
+        QCOMPARE(r.history.back().evaluations, r.simulations); // ... which are no work
+        for (size_t i = 1; i < r.history.size(); ++i)
+            QVERIFY(r.history[i].evaluations >= r.history[i - 1].evaluations);
+    }
+
+    void patienceIsThePaperStop() {
+        EvolutionConfig c = smallConfig("6", 0);
+        c.patience = 300;
+        const EvolutionResult r = runWith(c, 1, matchFactory(16));
+        QCOMPARE(r.stopReason, StopReason::Patience);
+        int64_t lastImprovement = 0;
+        for (size_t i = 1; i < r.history.size(); ++i)
+            if (r.history[i].bestFitness > r.history[i - 1].bestFitness)
+                lastImprovement = r.history[i].iteration;
+        QVERIFY(r.iterations - lastImprovement >= 300 - c.batchSize); // history: per batch
+        QVERIFY(r.iterations - lastImprovement < 300 + 2 * c.batchSize);
     }
 
     void checkpointResumeIsIdentical() {
@@ -304,7 +363,7 @@ private slots:
             half.threads = 1;
             Evolution first(half, f, "analytic-match");
             const EvolutionResult partial = first.run();
-            QVERIFY(partial.evaluations >= 200 && partial.evaluations < 400);
+            QVERIFY(partial.simulations >= 200 && partial.simulations < 400);
             const std::string path = dir.filePath("checkpoint.json").toStdString();
             first.saveCheckpoint(path);
 
