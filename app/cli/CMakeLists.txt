@@ -6,6 +6,7 @@ add_executable(gaitstudio-cli
     bench_reference.cpp
     cmd_evolve.cpp
     cmd_ident.cpp
+    cmd_import_bench.cpp
     cmd_check_gait.cpp
 )
 target_link_libraries(gaitstudio-cli PRIVATE gs_evaluation gs_evo gs_ident gs_safety CLI11::CLI11

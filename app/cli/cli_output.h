@@ -39,5 +39,6 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected);
 void addRenderCommand(CLI::App& app, std::function<int()>& selected);
 void addRobotCommand(CLI::App& app, std::function<int()>& selected);
 void addCheckGaitCommand(CLI::App& app, std::function<int()>& selected);
+void addImportBenchCommand(CLI::App& app, std::function<int()>& selected);
 
 } // namespace gs::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
 #endif
 #ifdef GS_CLI_HAS_IDENT
     gs::cli::addIdentCommands(app, selected);
+    gs::cli::addImportBenchCommand(app, selected);
 #endif
 #ifdef GS_CLI_HAS_RENDER
     gs::cli::addRenderCommand(app, selected);

@@ -7,6 +7,7 @@ add_library(gs_dataset STATIC
     dataset_json.cpp
     dataset_writer.cpp
     dataset_recorder.cpp
+    bench_log.cpp
 )
 target_link_libraries(gs_dataset PUBLIC gs_common)
 set_target_properties(gs_dataset PROPERTIES POSITION_INDEPENDENT_CODE ON)

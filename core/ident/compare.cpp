@@ -249,6 +249,7 @@ std::vector<ExperimentScore> scoreModel(const sim::SimModel& model, const Datase
 
 ComparisonResult compareModel(const sim::SimModel& model, const Dataset& data,
                               const CompareOptions& opt) {
+    requireSimulatedSetups(data);
     const auto t0 = std::chrono::steady_clock::now();
     ComparisonResult result;
     std::vector<const Experiment*> list;

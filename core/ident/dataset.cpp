@@ -5,7 +5,15 @@
 namespace gs::ident {
 
 std::string setupName(Setup setup) {
-    return setup == Setup::Stand ? "stand" : "floor";
+    switch (setup) {
+    case Setup::Stand:
+        return "stand";
+    case Setup::Floor:
+        return "floor";
+    case Setup::Bench:
+        return "bench";
+    }
+    return "stand";
 }
 
 std::string scoreName(Score score) {
@@ -17,6 +25,8 @@ std::optional<Setup> parseSetup(const std::string& text) {
         return Setup::Stand;
     if (text == "floor")
         return Setup::Floor;
+    if (text == "bench")
+        return Setup::Bench;
     return std::nullopt;
 }
 
@@ -39,8 +49,16 @@ const std::vector<std::string>& knownMeasuredChannels() {
         for (const char* name : {"trunk_x", "trunk_y", "trunk_z", "trunk_roll", "trunk_pitch",
                                  "trunk_yaw", "acc_x", "acc_y", "gyro_x", "gyro_y", "gyro_z"})
             out.emplace_back(name);
+        for (const auto& name : benchMeasuredChannels())
+            out.push_back(name);
         return out;
     }();
+    return names;
+}
+
+const std::vector<std::string>& benchMeasuredChannels() {
+    static const std::vector<std::string> names = {kBenchTorqueEnable, kBenchSpeed, kBenchCurrent,
+                                                   kBenchVolts, kBenchTemp};
     return names;
 }
 

@@ -18,20 +18,23 @@ inline constexpr int kDatasetVersion = 1;
 inline constexpr const char* kDatasetFileName = "dataset.json";
 
 /// `stand`: trunk clamped on a stand, feet in the air; `floor`: robot free on a flat floor,
-/// starting in the neutral pose at rest.
-enum class Setup { Stand, Floor };
+/// starting in the neutral pose at rest; `bench`: one servo turning a pendulum (an extension
+/// of the spec, docs/bench-setup.md: the servo is joint 0, columns ref1_1 and q1_1).
+enum class Setup { Stand, Floor, Bench };
 /// `trajectory`: sum over samples of measured-vs-simulated distance of the channels (paper
 /// eq. 7); `end_position`: trunk x-y distance at the last sample.
 enum class Score { Trajectory, EndPosition };
 
-std::string setupName(Setup setup); // "stand", "floor"
+std::string setupName(Setup setup); // "stand", "floor", "bench"
 std::string scoreName(Score score); // "trajectory", "end_position"
 std::optional<Setup> parseSetup(const std::string& text);
 std::optional<Score> parseScore(const std::string& text);
 
 /// The spec's measured columns in canonical order: q1_1..q6_3 (deg), foot1_x..foot6_z (m,
 /// trunk frame), trunk_x|y|z (m, world), trunk_roll|pitch|yaw (deg), acc_x|y (m/s^2),
-/// gyro_x|y|z (deg/s). Saved files list their measured columns in this order.
+/// gyro_x|y|z (deg/s), then the bench columns of docs/bench-setup.md (servo_torque_enable,
+/// servo_speed, servo_current, servo_volts, servo_temp). Saved files list their measured
+/// columns in this order.
 const std::vector<std::string>& knownMeasuredChannels();
 bool isKnownMeasuredColumn(const std::string& name);
 /// Position of a known measured column in knownMeasuredChannels(), or -1.
@@ -40,6 +43,26 @@ int canonicalChannelIndex(const std::string& name);
 std::string refColumnName(int jointIndex);
 /// "q<L>_<J>", the measured angle of the same joint.
 std::string angleColumnName(int jointIndex);
+
+/// The bench setup's own measured columns (docs/bench-setup.md), in canonical order:
+/// torque enable (1 on, 0 off), speed (deg/s), current (A), supply voltage (V), temperature
+/// (deg C). The pendulum angle is q1_1 (deg, 0 = hanging down), the goal position ref1_1.
+inline constexpr const char* kBenchTorqueEnable = "servo_torque_enable";
+inline constexpr const char* kBenchSpeed = "servo_speed";
+inline constexpr const char* kBenchCurrent = "servo_current";
+inline constexpr const char* kBenchVolts = "servo_volts";
+inline constexpr const char* kBenchTemp = "servo_temp";
+const std::vector<std::string>& benchMeasuredChannels();
+
+/// The conditions of a bench experiment (dataset.json key "bench" of a `bench` entry).
+struct BenchConditions {
+    double mass_kg = 0;     // point mass at the arm's end
+    double length_m = 0;    // axis to the point mass
+    double kp = 0;          // the servo's P-gain register
+    double vin_v = 0;       // nominal supply voltage the log names (measured: servo_volts)
+    std::string trajectory; // the log's trajectory name (free text)
+    std::string source;     // the log file it was imported from (free text)
+};
 
 /// One experiment's samples. Row i is (t_s[i], refs_deg[i], measured[name][i] ...).
 struct ExperimentTable {
@@ -64,9 +87,10 @@ struct Experiment {
     std::string path;  // resolved CSV path (filled by loadDataset; used in messages)
     Setup setup = Setup::Stand;
     Score score = Score::Trajectory;
-    std::vector<std::string> channels; // measured columns the score uses
-    double weight = 1.0;               // c_j of paper eq. 8, >= 0
-    bool incomplete = false;           // recording stopped early; written only when true
+    std::vector<std::string> channels;    // measured columns the score uses
+    double weight = 1.0;                  // c_j of paper eq. 8, >= 0
+    bool incomplete = false;              // recording stopped early; written only when true
+    std::optional<BenchConditions> bench; // required for (and only read with) Setup::Bench
     ExperimentTable table;
 };
 

@@ -149,7 +149,7 @@ ExperimentTable parseExperimentCsv(const std::string& textIn, const std::string&
             warn(formatInputError(source, where(headerNo, name),
                                   "unknown column, ignored (measured columns are q<L>_<J>, "
                                   "foot<L>_x|y|z, trunk_x|y|z, trunk_roll|pitch|yaw, acc_x|y, "
-                                  "gyro_x|y|z)"));
+                                  "gyro_x|y|z, servo_* of the bench setup)"));
             continue;
         }
         table.columns.push_back(name);

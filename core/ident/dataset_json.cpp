@@ -51,6 +51,16 @@ OrderedJson experimentEntry(const Experiment& x) {
     e["weight"] = numberJson(x.weight);
     if (x.incomplete)
         e["incomplete"] = true;
+    if (x.setup == Setup::Bench && x.bench) {
+        OrderedJson b = OrderedJson::object();
+        b["mass_kg"] = numberJson(x.bench->mass_kg);
+        b["length_m"] = numberJson(x.bench->length_m);
+        b["kp"] = numberJson(x.bench->kp);
+        b["vin_v"] = numberJson(x.bench->vin_v);
+        b["trajectory"] = x.bench->trajectory;
+        b["source"] = x.bench->source;
+        e["bench"] = b;
+    }
     return e;
 }
 

@@ -25,6 +25,22 @@ std::string joined(const std::vector<std::string>& names) {
     return out.empty() ? "none" : out;
 }
 
+/// The "bench" object of a bench experiment (docs/bench-setup.md).
+BenchConditions readBenchConditions(const JsonReader& b) {
+    if (!b.node().is_object())
+        b.fail("", "expected an object", jsonValueText(b.node()));
+    BenchConditions c;
+    c.mass_kg = b.positiveNumber("mass_kg");
+    c.length_m = b.positiveNumber("length_m");
+    c.kp = b.number("kp");
+    if (c.kp < 0)
+        b.fail("kp", "must be zero or positive", jsonValueText(b.node().at("kp")));
+    c.vin_v = b.positiveNumber("vin_v");
+    c.trajectory = b.string("trajectory", "");
+    c.source = b.string("source", "");
+    return c;
+}
+
 Experiment readExperiment(const JsonReader& e, const fs::path& folder,
                           std::vector<std::string>& warnings) {
     Experiment x;
@@ -40,7 +56,7 @@ Experiment readExperiment(const JsonReader& e, const fs::path& folder,
     if (auto s = parseSetup(setup))
         x.setup = *s;
     else
-        e.fail("setup", "must be \"stand\" or \"floor\"", inQuotes(setup));
+        e.fail("setup", "must be \"stand\", \"floor\" or \"bench\"", inQuotes(setup));
     const std::string score = e.string("score");
     if (auto s = parseScore(score))
         x.score = *s;
@@ -54,7 +70,7 @@ Experiment readExperiment(const JsonReader& e, const fs::path& folder,
         if (!isKnownMeasuredColumn(name))
             c.fail("",
                    "not a measured column name (q<L>_<J>, foot<L>_x|y|z, trunk_x|y|z, "
-                   "trunk_roll|pitch|yaw, acc_x|y, gyro_x|y|z)",
+                   "trunk_roll|pitch|yaw, acc_x|y, gyro_x|y|z, servo_*)",
                    inQuotes(name));
         for (const auto& earlier : x.channels)
             if (earlier == name)
@@ -66,6 +82,8 @@ Experiment readExperiment(const JsonReader& e, const fs::path& folder,
     if (x.weight < 0)
         e.fail("weight", "must be zero or positive", jsonValueText(e.node().at("weight")));
     x.incomplete = e.boolean("incomplete", false);
+    if (x.setup == Setup::Bench)
+        x.bench = readBenchConditions(e.at("bench"));
 
     fs::path csv = fs::path(x.file);
     if (csv.is_relative())

@@ -51,6 +51,8 @@ void checkExperiment(const Experiment& x) {
     if (!std::isfinite(x.weight) || x.weight < 0)
         invalid(x, "weight must be finite and zero or positive (is " +
                        detail::formatValue(x.weight) + ")");
+    if (x.setup == Setup::Bench && !x.bench)
+        invalid(x, "a bench experiment needs its bench conditions (mass, length, kp, vin)");
     const ExperimentTable& t = x.table;
     const size_t n = t.t_s.size();
     if (t.refs_deg.size() != n)

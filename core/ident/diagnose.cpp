@@ -388,6 +388,7 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
 
 DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
                         const DiagnoseOptions& opt) {
+    requireSimulatedSetups(data);
     const auto t0 = std::chrono::steady_clock::now();
     const int threads = opt.threads > 0 ? opt.threads : defaultThreadCount();
     DiagnoseResult out;

@@ -103,6 +103,7 @@ std::vector<TableRow> makeTable(const Dataset& data, const sim::SimModel& before
 
 IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
                         const IdentifyOptions& opt) {
+    requireSimulatedSetups(data);
     const auto t0 = std::chrono::steady_clock::now();
     IdentifyResult r;
     std::vector<std::string> names =

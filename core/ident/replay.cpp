@@ -1,8 +1,10 @@
 #include "ident/replay.h"
+#include "common/error.h"
 #include "sim/recorder.h"
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 
 namespace gs::ident {
@@ -123,9 +125,23 @@ void runRows(sim::Simulator& sim, const Experiment& e, const sim::LegMask& legs,
 
 } // namespace
 
+void requireSimulatedSetups(const Dataset& data) {
+    for (size_t i = 0; i < data.experiments.size(); ++i)
+        if (data.experiments[i].setup == Setup::Bench)
+            throwInputError((std::filesystem::path(data.folder) / kDatasetFileName).string(),
+                            "experiments[" + std::to_string(i) + "].setup",
+                            "the bench setup (a servo on a pendulum) has no simulation model yet: "
+                            "the data set opens, but cannot be compared, identified or diagnosed",
+                            "\"bench\"");
+}
+
 ExperimentReplay ReplaySession::replay(const Experiment& e) {
     ExperimentReplay out;
     out.id = e.id;
+    if (e.setup == Setup::Bench)
+        throwInputError(e.path, "setup",
+                        "the bench setup (a servo on a pendulum) has no simulation model yet",
+                        "\"bench\"");
     if (e.table.rows() == 0)
         return out;
     if (e.setup == Setup::Floor) {

@@ -51,6 +51,11 @@ private:
     std::unique_ptr<sim::Simulator> floor_;
 };
 
+/// Throws gs::InputError naming the first experiment whose setup the model cannot simulate
+/// (the `bench` setup has no simulation model yet: issue 13). Called by compareModel,
+/// identify and diagnose before any replay.
+void requireSimulatedSetups(const Dataset& data);
+
 /// The leg (0-5) of a measured column q<L>_<J> or foot<L>_<axis>; -1 for the others.
 int legOfChannel(const std::string& name);
 

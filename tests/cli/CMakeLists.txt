@@ -12,3 +12,7 @@ gs_add_test(test_cli_render SOURCES test_cli_render.cpp LIBS Qt6::Core gs_render
             ${cli_render_env})
 target_compile_definitions(test_cli_render PRIVATE GS_CLI_PATH="$<TARGET_FILE:gaitstudio-cli>")
 add_dependencies(test_cli_render gaitstudio-cli)
+
+gs_add_test(test_cli_bench SOURCES test_cli_bench.cpp LIBS Qt6::Core TIMEOUT 300)
+target_compile_definitions(test_cli_bench PRIVATE GS_CLI_PATH="$<TARGET_FILE:gaitstudio-cli>")
+add_dependencies(test_cli_bench gaitstudio-cli)

@@ -1,5 +1,5 @@
 # --- measurement data sets (gs_dataset) ---
-foreach(t test_dataset test_dataset_manifest test_dataset_csv test_dataset_recorder)
+foreach(t test_dataset test_dataset_manifest test_dataset_csv test_dataset_recorder test_bench_log)
     gs_add_test(${t} SOURCES ${t}.cpp dataset_test_support.h LIBS gs_dataset)
 endforeach()
 # --- end gs_dataset ---

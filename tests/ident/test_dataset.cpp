@@ -187,9 +187,10 @@ private slots:
     }
 
     void knownChannels() {
-        QCOMPARE(knownMeasuredChannels().size(), size_t(18 + 18 + 11));
+        QCOMPARE(knownMeasuredChannels().size(), size_t(18 + 18 + 11 + 5));
         QCOMPARE(knownMeasuredChannels().front(), std::string("q1_1"));
-        QCOMPARE(knownMeasuredChannels().back(), std::string("gyro_z"));
+        QCOMPARE(knownMeasuredChannels()[46], std::string("gyro_z"));
+        QCOMPARE(knownMeasuredChannels().back(), std::string("servo_temp")); // bench setup
         for (const char* ok : {"q6_3", "foot4_z", "trunk_yaw", "acc_y", "gyro_x", "trunk_z"})
             QVERIFY2(isKnownMeasuredColumn(ok), ok);
         for (const char* no : {"t", "ref1_1", "q7_1", "q1_4", "foot1_w", "acc_z", "Foot1_x", ""})
@@ -200,6 +201,8 @@ private slots:
         QCOMPARE(setupName(Setup::Floor), std::string("floor"));
         QCOMPARE(scoreName(Score::EndPosition), std::string("end_position"));
         QVERIFY(!parseSetup("Stand"));
+        QCOMPARE(setupName(Setup::Bench), std::string("bench"));
+        QCOMPARE(parseSetup("bench"), std::optional<Setup>(Setup::Bench));
     }
 };
 

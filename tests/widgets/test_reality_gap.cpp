@@ -1,6 +1,7 @@
 // The reality-gap workbench over the shared example data sets: open, compare (experiment list
 // with errors, heat map, measured vs simulated with worst windows), a broken data set refused,
 // and an effect added and re-identified while the error chart grows.
+#include "ident/bench_log.h"
 #include "ident/diagnose.h"
 #include "sim/parameters.h"
 #include "widget_test_util.h"
@@ -60,6 +61,44 @@ private slots:
         QVERIFY(!panel.openDataset(dir.path(), &error));
         QVERIFY2(error.contains("setup"), qPrintable(error));
         QCOMPARE(panel.experiments()->rowCount(), experiments);
+    }
+
+    // A bench data set (docs/bench-setup.md) opens: its experiments are listed and its
+    // channels plotted; comparing it tells plainly why it cannot be simulated yet.
+    void opensABenchDataSet() {
+        QTemporaryDir dir;
+        ident::Dataset d;
+        d.robot = "sts3215-bench";
+        for (int k = 0; k < 2; ++k) {
+            ident::BenchLog log;
+            log.file = "log" + std::to_string(k) + ".json";
+            log.mass_kg = 0.535;
+            log.length_m = 0.1;
+            log.kp = 8 + 8 * k;
+            log.vin_v = 15;
+            log.trajectory = "step";
+            for (int i = 0; i < 40; ++i)
+                log.entries.push_back(
+                    {0.005 * i, 0.01 * i, i < 10 ? 0.0 : 0.4, i < 30, 0.1, 130, 12.0, 37.0});
+            d.experiments.push_back(ident::benchExperiment(log, "exp" + std::to_string(k)));
+        }
+        ident::saveDataset(d, dir.path().toStdString());
+        RealityGapPanel panel;
+        panel.resize(1200, 700);
+        panel.show();
+        QString error;
+        QVERIFY2(panel.openDataset(dir.path(), &error, false), qPrintable(error));
+        QCOMPARE(panel.experiments()->rowCount(), 2);
+        panel.experiments()->selectExperiment("exp1");
+        const QStringList channels = panel.channelChart()->channels();
+        QVERIFY2(channels.contains("q1_1") && channels.contains("servo_torque_enable") &&
+                     channels.contains("servo_current"),
+                 qPrintable(channels.join(",")));
+        QSignalSpy failed(panel.runner(), &RealityGapRunner::failed);
+        panel.compare();
+        QVERIFY(failed.wait(60000));
+        const QString why = failed.front().front().toString();
+        QVERIFY2(why.contains("bench setup"), qPrintable(why));
     }
 
     void addEffectReidentifiesWithTheErrorFalling() {

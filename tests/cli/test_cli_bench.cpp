@@ -1,0 +1,143 @@
+// gaitstudio-cli import-bench: pendulum-bench logs to a bench data set (docs/bench-setup.md);
+// bad logs answered with one line naming file, key (entry index) and value, exit code 2.
+#include "../common/cli_run.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+using clitest::cli;
+using clitest::Run;
+
+/// A tiny synthetic bam-layout log: `n` samples at 200 Hz, a goal step, torque off at the end.
+QByteArray syntheticLog(int n, const QString& entryOverride = {}, int overrideAt = -1) {
+    QJsonArray entries;
+    for (int i = 0; i < n; ++i) {
+        QJsonObject e{{"timestamp", 0.005 * i},
+                      {"position", 0.0015339807878856412 * (i % 9)},
+                      {"goal_position", i < 4 ? 0.0 : 0.5},
+                      {"torque_enable", i < n - 3},
+                      {"speed", 0.25 * i},
+                      {"current", 133.5},
+                      {"input_volts", 12.0},
+                      {"temp", 37.0},
+                      {"load", 0.0}};
+        entries.append(e);
+    }
+    QJsonObject log{{"mass", 0.535}, {"length", 0.1},        {"kp", 16},
+                    {"vin", 15.0},   {"trajectory", "step"}, {"entries", entries}};
+    QByteArray text = QJsonDocument(log).toJson(QJsonDocument::Compact);
+    if (overrideAt >= 0) {
+        // Replace entries[overrideAt] by the given JSON text (for malformed cases).
+        QJsonDocument doc = QJsonDocument::fromJson(text);
+        QJsonObject o = doc.object();
+        QJsonArray a = o["entries"].toArray();
+        a[overrideAt] = QJsonObject{{"__marker__", 1}};
+        o["entries"] = a;
+        text = QJsonDocument(o).toJson(QJsonDocument::Compact);
+        text.replace("{\"__marker__\":1}", entryOverride.toUtf8());
+    }
+    return text;
+}
+
+} // namespace
+
+class TestCliBench : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir;
+
+    QString write(const QString& name, const QByteArray& text) {
+        const QString path = dir.filePath(name);
+        QFile f(path);
+        f.open(QIODevice::WriteOnly);
+        f.write(text);
+        return path;
+    }
+
+private slots:
+    void importsAndTheDataSetOpens() {
+        const QString a = write("step_a.json", syntheticLog(12));
+        const QString b = write("step_b.json", syntheticLog(20));
+        const QString out = dir.filePath("bench-ds");
+        const Run r = cli({"import-bench", a, b, "--out", out, "--json"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o["setup"].toString(), QString("bench"));
+        QCOMPARE(o["logs"].toInt(), 2);
+        QCOMPARE(o["rows"].toInt(), 32);
+        QCOMPARE(o["experiments"].toArray()[1].toObject()["id"].toString(), QString("step_b"));
+        QVERIFY(QFile::exists(out + "/dataset.json"));
+        QVERIFY(QFile::exists(out + "/step_a.csv"));
+
+        // compare opens it and says plainly that the bench has no simulation model yet.
+        const Run c = cli({"compare", out, "--json"});
+        QCOMPARE(c.code, 2);
+        const QString err = QString::fromUtf8(c.err).trimmed();
+        QVERIFY2(!err.contains('\n'), qPrintable(err));
+        QVERIFY2(err.contains("bench setup") && err.contains("no simulation model yet") &&
+                     err.contains("experiments[0].setup"),
+                 qPrintable(err));
+    }
+
+    void malformedLogs_data() {
+        QTest::addColumn<QByteArray>("log");
+        QTest::addColumn<QStringList>("mustName");
+        QByteArray noKp = syntheticLog(6);
+        noKp.replace("\"kp\":16,", "");
+        QTest::newRow("missing key") << noKp << QStringList{"kp", "missing required key"};
+        QTest::newRow("missing entry key")
+            << syntheticLog(6,
+                            R"({"timestamp":0.01,"position":0,"torque_enable":true,"speed":0,)"
+                            R"("current":0,"input_volts":12,"temp":37})",
+                            2)
+            << QStringList{"entries[2].goal_position", "missing required key"};
+        QTest::newRow("time backwards")
+            << syntheticLog(
+                   6,
+                   R"({"timestamp":0.001,"position":0,"goal_position":0,)"
+                   R"("torque_enable":true,"speed":0,"current":0,"input_volts":12,"temp":37})",
+                   3)
+            << QStringList{"entries[3].timestamp", "strictly increasing", "0.001"};
+        QTest::newRow("NaN")
+            << syntheticLog(
+                   6,
+                   R"({"timestamp":0.015,"position":NaN,"goal_position":0,)"
+                   R"("torque_enable":true,"speed":0,"current":0,"input_volts":12,"temp":37})",
+                   3)
+            << QStringList{"entries[3].position", "not a finite number", "NaN"};
+        QTest::newRow("wrong type")
+            << syntheticLog(
+                   6,
+                   R"({"timestamp":0.015,"position":0,"goal_position":0,)"
+                   R"("torque_enable":"yes","speed":0,"current":0,"input_volts":12,"temp":37})",
+                   3)
+            << QStringList{"entries[3].torque_enable", "true or false", "\"yes\""};
+    }
+    void malformedLogs() {
+        QFETCH(QByteArray, log);
+        QFETCH(QStringList, mustName);
+        const QString good = write("good.json", syntheticLog(6));
+        const QString bad =
+            write(QString("bad_%1.json").arg(QTest::currentDataTag()).replace(' ', '_'), log);
+        const QString out = dir.filePath(QString("never_%1").arg(QTest::currentDataTag()));
+        mustName.prepend(QFileInfo(bad).fileName());
+        clitest::expectBadInput({"import-bench", good, bad, "--out", out}, mustName);
+        QVERIFY2(!QDir(out).exists(), "a refused import must not leave a data set behind");
+    }
+
+    void missingFile() {
+        clitest::expectBadInput(
+            {"import-bench", dir.filePath("nope.json"), "--out", dir.filePath("x")},
+            {"nope.json", "no such bench log file"});
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliBench)
+#include "test_cli_bench.moc"
