@@ -1,9 +1,11 @@
 // gaitstudio-cli compare | identify | diagnose | synthesize: the reality-gap workbench.
 #include "cli_output.h"
 #include "common/error.h"
+#include "ident/bench_compare.h"
 #include "ident/diagnose.h"
 #include "ident/identify.h"
 #include "ident/synthesize.h"
+#include "sim/bench_model.h"
 #include "sim/parameters.h"
 
 #include <cstdio>
@@ -37,8 +39,50 @@ struct CommonArgs {
     bool json = false;
 };
 
+/// compare on a data set of bench experiments: the bench model (--model names a bench robot
+/// file; default the bundled sts3215-bench), mean absolute angle error in rad.
+int runCompareBench(const CommonArgs& a, const ident::Dataset& data) {
+    const sim::BenchModel model =
+        a.modelPath.empty() ? sim::loadDefaultBenchModel() : sim::loadBenchModel(a.modelPath);
+    const ident::BenchComparison r = ident::compareBench(model, data, a.threads);
+    Json experiments = Json::array();
+    std::ostringstream h;
+    h.precision(4);
+    h << "bench model '" << model.name << "' (friction "
+      << sim::servo::frictionModelName(model.friction) << ") vs " << data.folder
+      << ": mean absolute angle error " << r.angleMae_rad << " rad over " << r.samples
+      << " samples (mean of experiments " << r.angleMaeOfExperiments_rad << ")\n";
+    for (const auto& x : r.experiments) {
+        experiments.push_back({{"id", x.id},
+                               {"trajectory", x.trajectory},
+                               {"kp", x.kp},
+                               {"mass_kg", x.mass_kg},
+                               {"length_m", x.length_m},
+                               {"samples", x.samples},
+                               {"angle_mae_rad", x.angleMae_rad},
+                               {"angle_max_rad", x.angleMax_rad},
+                               {"blew_up", x.blewUp}});
+        h << "  " << x.id << ": " << x.angleMae_rad << " rad" << (x.blewUp ? " (blew up)" : "")
+          << "\n";
+    }
+    emit(a.json,
+         {{"setup", "bench"},
+          {"model", model.name},
+          {"model_file", model.sourceFile},
+          {"friction", sim::servo::frictionModelName(model.friction)},
+          {"angle_mae_rad", r.angleMae_rad},
+          {"angle_mae_rad_mean_of_experiments", r.angleMaeOfExperiments_rad},
+          {"samples", r.samples},
+          {"wall_s", r.wall_s},
+          {"experiments", experiments}},
+         h.str());
+    return kExitOk;
+}
+
 int runCompare(const CommonArgs& a) {
     const ident::Dataset data = ident::loadDataset(a.dataset);
+    if (ident::isBenchDataset(data))
+        return runCompareBench(a, data);
     const sim::SimModel model = modelOrDefault(a.modelPath);
     ident::CompareOptions o;
     o.threads = a.threads;
@@ -206,7 +250,9 @@ int runSynthesize(const SynthesizeArgs& a) {
 
 void addCommon(CLI::App* sub, CommonArgs& a) {
     sub->add_option("dataset", a.dataset, "Data set folder (or its dataset.json)")->required();
-    sub->add_option("--model", a.modelPath, "Model file (default: bundled Ragno, no effects)");
+    sub->add_option("--model", a.modelPath,
+                    "Model file (default: bundled Ragno, no effects; for a bench data set a "
+                    "bench robot file, default the bundled sts3215-bench)");
     sub->add_option("--threads", a.threads, "Worker threads (0: all cores)");
     sub->add_flag("--json", a.json, "One JSON object on stdout");
 }

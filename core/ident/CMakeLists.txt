@@ -26,6 +26,7 @@ add_library(gs_ident STATIC
     identify.cpp
     diagnose.cpp
     diagnose_fit.cpp
+    bench_compare.cpp
 )
 find_package(Ceres REQUIRED)
 find_package(Pagmo REQUIRED)

@@ -130,8 +130,9 @@ void requireSimulatedSetups(const Dataset& data) {
         if (data.experiments[i].setup == Setup::Bench)
             throwInputError((std::filesystem::path(data.folder) / kDatasetFileName).string(),
                             "experiments[" + std::to_string(i) + "].setup",
-                            "the bench setup (a servo on a pendulum) has no simulation model yet: "
-                            "the data set opens, but cannot be compared, identified or diagnosed",
+                            "the bench setup (a servo on a pendulum) is simulated by the bench "
+                            "model only: compare a data set of bench experiments alone; "
+                            "identify and diagnose do not handle bench data yet",
                             "\"bench\"");
 }
 
@@ -140,7 +141,8 @@ ExperimentReplay ReplaySession::replay(const Experiment& e) {
     out.id = e.id;
     if (e.setup == Setup::Bench)
         throwInputError(e.path, "setup",
-                        "the bench setup (a servo on a pendulum) has no simulation model yet",
+                        "the bench setup (a servo on a pendulum) is replayed by the bench model "
+                        "(ident/bench_compare.h), not the robot's",
                         "\"bench\"");
     if (e.table.rows() == 0)
         return out;

@@ -51,9 +51,9 @@ private:
     std::unique_ptr<sim::Simulator> floor_;
 };
 
-/// Throws gs::InputError naming the first experiment whose setup the model cannot simulate
-/// (the `bench` setup has no simulation model yet: issue 13). Called by compareModel,
-/// identify and diagnose before any replay.
+/// Throws gs::InputError naming the first experiment whose setup the robot model cannot
+/// simulate (the `bench` setup has its own model: ident/bench_compare.h). Called by
+/// compareModel, identify and diagnose before any replay.
 void requireSimulatedSetups(const Dataset& data);
 
 /// The leg (0-5) of a measured column q<L>_<J> or foot<L>_<axis>; -1 for the others.

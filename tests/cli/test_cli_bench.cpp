@@ -11,6 +11,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 namespace {
 
 using clitest::cli;
@@ -76,14 +78,24 @@ private slots:
         QVERIFY(QFile::exists(out + "/dataset.json"));
         QVERIFY(QFile::exists(out + "/step_a.csv"));
 
-        // compare opens it and says plainly that the bench has no simulation model yet.
+        // compare replays it in the bundled bench model: angle error in rad, total and per
+        // experiment.
         const Run c = cli({"compare", out, "--json"});
-        QCOMPARE(c.code, 2);
-        const QString err = QString::fromUtf8(c.err).trimmed();
-        QVERIFY2(!err.contains('\n'), qPrintable(err));
-        QVERIFY2(err.contains("bench setup") && err.contains("no simulation model yet") &&
-                     err.contains("experiments[0].setup"),
-                 qPrintable(err));
+        QVERIFY2(c.code == 0, c.err.constData());
+        const QJsonObject co = QJsonDocument::fromJson(c.out).object();
+        QCOMPARE(co["setup"].toString(), QString("bench"));
+        QVERIFY(co["angle_mae_rad"].toDouble() > 0);
+        const QJsonArray per = co["experiments"].toArray();
+        QCOMPARE(per.size(), 2);
+        QCOMPARE(per[0].toObject()["samples"].toInt(), 12);
+        QVERIFY(per[1].toObject()["angle_mae_rad"].toDouble() > 0);
+        const double total = (per[0].toObject()["angle_mae_rad"].toDouble() * 12 +
+                              per[1].toObject()["angle_mae_rad"].toDouble() * 20) /
+                             32;
+        QVERIFY(std::abs(total - co["angle_mae_rad"].toDouble()) < 1e-12);
+
+        // identify does not handle bench data yet, and says so on one line.
+        clitest::expectBadInput({"identify", out}, {"experiments[0].setup", "bench"});
     }
 
     void malformedLogs_data() {

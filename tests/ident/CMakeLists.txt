@@ -27,3 +27,4 @@ gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp LIBS gs_
 # a hidden effect recorded through the robot link).
 gs_add_test_run(test_diagnose_effects PROGRAM test_diagnose_confusion LABELS nosan TIMEOUT 1500
                 ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo)
+gs_add_test(test_bench_compare SOURCES test_bench_compare.cpp LIBS gs_ident)

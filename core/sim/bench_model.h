@@ -1,0 +1,61 @@
+#pragma once
+// The pendulum bench (docs/bench-setup.md): one servo turning an arm with a point mass at its
+// end, angle 0 = hanging down. A bench robot file (format "gaitstudio-bench-robot",
+// resources/robots/sts3215-bench.json) holds the pendulum, the servo model (the DC motor of
+// sim/servo/dc_motor.h) and the friction model (one of bam's M1-M6, sim/servo/friction.h).
+#include "sim/servo/dc_motor.h"
+#include "sim/servo/friction.h"
+
+#include <string>
+#include <vector>
+
+namespace gs::sim {
+
+/// An arm of the bench: a uniform bar from the axis to the point mass.
+struct BenchArm {
+    double length_m = 0.1;
+    double mass_kg = 0.036;
+};
+
+struct BenchRobot {
+    std::string id = "sts3215-bench";
+    std::string name;
+    std::vector<BenchArm> arms;      // an experiment uses the arm of its length
+    double massRadius_m = 0.0692;    // the point mass is stacked discs: own inertia m r^2 / 2
+    double outputInertia_kgm2 = 0.0; // the servo's output (horn, shaft) about the axis
+    double gravity_m_s2 = 9.80665;
+    int substeps = 1; // ODE steps per sample interval
+};
+
+/// Which supply voltage drives the motor: the log's nominal `vin` (bam's choice; the data
+/// authors' published values are fitted with it) or the measured column servo_volts.
+enum class BenchSupply { Nominal, Measured };
+
+struct BenchModel {
+    std::string name = "bench";
+    std::string sourceFile;
+    BenchRobot robot;
+    servo::DcMotorParams motor;
+    BenchSupply supply = BenchSupply::Nominal;
+    double qOffset_rad = 0.0; // encoder zero minus hanging-down: the pendulum is at q + offset
+    servo::FrictionModel friction = servo::FrictionModel::M1;
+    servo::FrictionParams frictionParams;
+};
+
+/// The rigid load about the axis for one experiment's mass and arm length (arm matched to
+/// within 1 mm; throws gs::InputError naming the file and the lengths it has otherwise).
+struct PendulumLoad {
+    double mass_kg = 0;          // point mass + arm
+    double com_m = 0;            // axis to the centre of mass
+    double inertia_kgm2 = 0;     // about the axis: m (l^2 + r^2/2) + m_arm l^2 / 3 + output
+    double gravityMoment_nm = 0; // g (m l + m_arm l / 2): gravity torque = -this x sin(q)
+};
+PendulumLoad pendulumLoad(const BenchModel& model, double mass_kg, double length_m);
+
+BenchModel loadBenchModel(const std::string& path);
+BenchModel parseBenchModel(const std::string& jsonText, const std::string& sourceName);
+std::string benchModelToJson(const BenchModel& model);
+/// The bundled bench (resources/robots/sts3215-bench.json).
+BenchModel loadDefaultBenchModel();
+
+} // namespace gs::sim

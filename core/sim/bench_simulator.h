@@ -1,0 +1,52 @@
+#pragma once
+// The pendulum bench in ODE: a world with one fixed base and one hinge (the servo's output
+// axis, along x) carrying the pendulum; gravity along -z, angle 0 = hanging down. Each step
+// applies the DC motor's torque and the friction model's torque to the hinge
+// (sim/servo/*), ODE integrates the rigid body with gravity.
+#include "sim/bench_model.h"
+
+#include <memory>
+
+namespace gs::sim {
+
+struct BenchStepInput {
+    double goal_rad = 0; // goal position (encoder frame)
+    bool torqueEnabled = true;
+    double kp = 0; // the servo's P-gain register
+    double supply_v = 12.0;
+};
+
+class BenchSimulator {
+public:
+    /// One experiment's pendulum (mass and arm length pick the load); throws gs::InputError
+    /// for a length the bench has no arm for.
+    BenchSimulator(const BenchModel& model, double mass_kg, double length_m);
+    ~BenchSimulator();
+    BenchSimulator(const BenchSimulator&) = delete;
+    BenchSimulator& operator=(const BenchSimulator&) = delete;
+
+    /// Puts the pendulum at the encoder angle q (rad) with speed qdot (rad/s).
+    void reset(double q_rad, double qdot_rad_s);
+    /// Advances by dt (in the model's substeps), holding the input.
+    void step(const BenchStepInput& input, double dt_s);
+
+    double angle_rad() const; // encoder angle: the pendulum's angle minus the model's q offset
+    double rate_rad_s() const;
+    double lastMotorTorque_nm() const { return motorTorque_; }
+    double lastFrictionTorque_nm() const { return frictionTorque_; }
+    const PendulumLoad& load() const { return load_; }
+    /// The angle's moment of inertia the integration uses (load + armature).
+    double totalInertia_kgm2() const { return inertia_; }
+    bool blewUp() const { return blewUp_; }
+
+private:
+    struct Ode;
+    BenchModel model_;
+    PendulumLoad load_;
+    double inertia_ = 0;
+    double motorTorque_ = 0, frictionTorque_ = 0;
+    bool blewUp_ = false;
+    std::unique_ptr<Ode> ode_;
+};
+
+} // namespace gs::sim

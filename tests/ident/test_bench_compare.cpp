@@ -1,0 +1,106 @@
+// Replay and comparison of bench experiments (ident/bench_compare.h): a data set made by the
+// model itself scores zero, a different model does not, torque off lets the mass fall; and on
+// the shared STS3215 logs the data authors' published M1 and M6 give their reported error.
+#include "common/error.h"
+#include "ident/bench_compare.h"
+#include "ident/bench_log.h"
+
+#include <QTest>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+using namespace gs;
+using namespace gs::ident;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A bench log whose "measured" angle is the model's own replay (a step up, hold, torque off).
+Experiment selfMade(const sim::BenchModel& model, const std::string& id) {
+    BenchLog log;
+    log.file = id + ".json";
+    log.mass_kg = 0.535;
+    log.length_m = 0.1;
+    log.kp = 16;
+    log.vin_v = 15;
+    log.trajectory = "lift_and_drop";
+    for (int i = 0; i < 400; ++i)
+        log.entries.push_back({0.005 * i, 0.0, i < 20 ? 0.0 : 1.2, i < 250, 0.0, 0.0, 12.0, 37.0});
+    Experiment e = benchExperiment(log, id);
+    const BenchReplay r = replayBench(model, e);
+    e.table.measured["q1_1"] = r.simulated_deg;
+    return e;
+}
+
+} // namespace
+
+class TestBenchCompare : public QObject {
+    Q_OBJECT
+
+private slots:
+    void aModelReproducesItsOwnData() {
+        const sim::BenchModel model = sim::loadDefaultBenchModel();
+        Dataset d;
+        d.experiments.push_back(selfMade(model, "own"));
+        QVERIFY(isBenchDataset(d));
+        const BenchComparison same = compareBench(model, d, 1);
+        QCOMPARE(same.experiments.size(), size_t(1));
+        QCOMPARE(same.samples, size_t(400));
+        QVERIFY2(same.angleMae_rad < 1e-12, std::to_string(same.angleMae_rad).c_str());
+        // the step lifted the mass, and after torque off it fell back towards 0
+        const BenchReplay r = replayBench(model, d.experiments[0]);
+        QVERIFY(r.simulated_deg[240] > 40);
+        QVERIFY(std::abs(r.simulated_deg[399]) < r.simulated_deg[240] / 2);
+        // a weaker motor does not reproduce it
+        sim::BenchModel weaker = model;
+        weaker.motor.kt_nm_per_a *= 0.7;
+        const BenchComparison other = compareBench(weaker, d, 1);
+        QVERIFY2(other.angleMae_rad > 0.01, std::to_string(other.angleMae_rad).c_str());
+        // the measured supply instead of the nominal one changes the answer too
+        sim::BenchModel measured = model;
+        measured.supply = sim::BenchSupply::Measured;
+        QVERIFY(compareBench(measured, d, 1).angleMae_rad > 0.005);
+    }
+
+    void notABenchExperiment() {
+        Experiment e = selfMade(sim::loadDefaultBenchModel(), "x");
+        e.setup = Setup::Stand;
+        QVERIFY_THROWS_EXCEPTION(InputError, replayBench(sim::loadDefaultBenchModel(), e));
+        Dataset d;
+        d.experiments.push_back(e);
+        QVERIFY(!isBenchDataset(d));
+    }
+
+    // The published fits on the 60 shared logs (only where the shared data are). The data
+    // README: M1 0.0323 and M6 0.0309 on the authors' cleaned subset, M6 0.0415 on all data.
+    void publishedFitsOnTheSharedLogs() {
+        const fs::path bench = fs::path(GS_SHARED_DIR) / "data" / "sts3215-bench";
+        if (!fs::is_directory(bench / "logs"))
+            QSKIP("shared bench logs not present (GS_SHARED_DIR)");
+        std::vector<std::string> paths;
+        for (const auto& f : fs::directory_iterator(bench / "logs"))
+            paths.push_back(f.path().string());
+        std::sort(paths.begin(), paths.end());
+        QCOMPARE(paths.size(), size_t(60));
+        const Dataset d = importBenchLogs(paths);
+        const sim::BenchModel m1 = sim::loadDefaultBenchModel();
+        const sim::BenchModel m6 =
+            sim::loadBenchModel(std::string(GS_SOURCE_DIR) + "/resources/examples/bench/"
+                                                             "sts3215-m6-published.json");
+        const BenchComparison c1 = compareBench(m1, d);
+        const BenchComparison c6 = compareBench(m6, d);
+        qInfo("M1 published: %.4f rad, M6 published: %.4f rad (all 60 logs)", c1.angleMae_rad,
+              c6.angleMae_rad);
+        for (const auto& x : c6.experiments)
+            QVERIFY2(!x.blewUp, x.id.c_str());
+        // M6 on all data within 25 % of the authors' 0.0415, and better than M1
+        QVERIFY2(std::abs(c6.angleMae_rad / 0.0415 - 1) < 0.25,
+                 std::to_string(c6.angleMae_rad).c_str());
+        QVERIFY(c6.angleMae_rad < c1.angleMae_rad);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestBenchCompare)
+#include "test_bench_compare.moc"

@@ -1,0 +1,174 @@
+// The pendulum bench in ODE (core/sim/bench_simulator): the bundled bench file, the load it
+// gives against the data authors' figures, free swing physics, friction sticking, a servo
+// holding a goal, and bad bench files.
+#include "common/error.h"
+#include "sim/bench_model.h"
+#include "sim/bench_simulator.h"
+
+#include <QTest>
+#include <cmath>
+#include <numbers>
+
+using namespace gs;
+using namespace gs::sim;
+
+namespace {
+
+BenchModel frictionless() {
+    BenchModel m = loadDefaultBenchModel();
+    m.friction = servo::FrictionModel::M1;
+    m.frictionParams.base_nm = 0;
+    m.frictionParams.viscous_nms_per_rad = 0;
+    m.qOffset_rad = 0;
+    return m;
+}
+
+void expectError(const std::string& text, const std::vector<std::string>& mustName) {
+    try {
+        parseBenchModel(text, "bench.json");
+        QFAIL("accepted");
+    } catch (const InputError& e) {
+        const std::string msg = e.what();
+        for (const auto& s : mustName)
+            QVERIFY2(msg.find(s) != std::string::npos, (msg + " (expected " + s + ")").c_str());
+    }
+}
+
+} // namespace
+
+class TestBenchSim : public QObject {
+    Q_OBJECT
+
+private slots:
+    void bundledBenchMatchesTheAuthorsLoadFigures() {
+        const BenchModel m = loadDefaultBenchModel();
+        QCOMPARE(m.robot.id, std::string("sts3215-bench"));
+        QCOMPARE(m.friction, servo::FrictionModel::M1);
+        // README: 0.535 kg at 0.100 m: 0.006745 kg m^2, -0.5422 N m; 1.168 kg at 0.150 m:
+        // 0.029472 kg m^2, -1.7549 N m.
+        const PendulumLoad a = pendulumLoad(m, 0.535, 0.1);
+        QVERIFY2(std::abs(a.inertia_kgm2 / 0.006745 - 1) < 0.002,
+                 std::to_string(a.inertia_kgm2).c_str());
+        QVERIFY2(std::abs(a.gravityMoment_nm / 0.5422 - 1) < 0.002,
+                 std::to_string(a.gravityMoment_nm).c_str());
+        const PendulumLoad b = pendulumLoad(m, 1.1682, 0.15);
+        QVERIFY2(std::abs(b.inertia_kgm2 / 0.029472 - 1) < 0.002,
+                 std::to_string(b.inertia_kgm2).c_str());
+        QVERIFY2(std::abs(b.gravityMoment_nm / 1.7549 - 1) < 0.002,
+                 std::to_string(b.gravityMoment_nm).c_str());
+        // the saved text reads back to the same model
+        const BenchModel again = parseBenchModel(benchModelToJson(m), "again.json");
+        QCOMPARE(benchModelToJson(again), benchModelToJson(m));
+    }
+
+    void freeSwingHasThePendulumPeriod() {
+        const BenchModel m = frictionless();
+        BenchSimulator s(m, 0.535, 0.1);
+        s.reset(0.05, 0.0);
+        const double period =
+            2 * std::numbers::pi *
+            std::sqrt(s.totalInertia_kgm2() / s.load().gravityMoment_nm); // small angles
+        // count zero crossings from above over 5 periods, stepping at 1 ms
+        BenchStepInput off;
+        off.torqueEnabled = false;
+        double prev = s.angle_rad(), t = 0, first = -1, last = -1;
+        int crossings = 0;
+        while (t < 5.2 * period) {
+            s.step(off, 0.001);
+            t += 0.001;
+            const double q = s.angle_rad();
+            if (prev > 0 && q <= 0) {
+                if (first < 0)
+                    first = t;
+                last = t;
+                ++crossings;
+            }
+            prev = q;
+        }
+        QVERIFY(crossings >= 5);
+        const double measured = (last - first) / (crossings - 1);
+        QVERIFY2(std::abs(measured / period - 1) < 0.01,
+                 (std::to_string(measured) + " vs " + std::to_string(period)).c_str());
+        QVERIFY(std::abs(s.angle_rad()) < 0.051); // no energy gained
+    }
+
+    void coulombFrictionHoldsATiltedPendulum() {
+        BenchModel m = frictionless();
+        m.frictionParams.base_nm = 0.1;
+        BenchSimulator s(m, 0.535, 0.1);
+        const double held = std::asin(0.09 / s.load().gravityMoment_nm); // gravity 0.09 < 0.1
+        s.reset(held, 0.0);
+        BenchStepInput off;
+        off.torqueEnabled = false;
+        for (int i = 0; i < 400; ++i)
+            s.step(off, 0.005);
+        QVERIFY2(std::abs(s.angle_rad() - held) < 1e-6, std::to_string(s.angle_rad()).c_str());
+        // beyond the friction it falls
+        const double falls = std::asin(0.2 / s.load().gravityMoment_nm);
+        s.reset(falls, 0.0);
+        for (int i = 0; i < 100; ++i)
+            s.step(off, 0.005);
+        QVERIFY(s.angle_rad() < falls - 0.1);
+    }
+
+    void servoHoldsAgainstGravityWithTheExpectedError() {
+        BenchModel m = frictionless();
+        m.frictionParams.viscous_nms_per_rad = 0.2; // settles
+        BenchSimulator s(m, 1.1682, 0.15);
+        s.reset(0.0, 0.0);
+        BenchStepInput in{0.8, true, 16, 15.0};
+        for (int i = 0; i < 2000; ++i)
+            s.step(in, 0.005);
+        // at rest: kt V duty / R = G sin q, duty = kp g (goal - q)
+        const double q = s.angle_rad();
+        const double motor =
+            servo::motorTorque(m.motor, servo::dutyCycle(m.motor, 16, 0.8 - q), 15.0, 0.0, true);
+        QVERIFY2(std::abs(motor - s.load().gravityMoment_nm * std::sin(q)) < 1e-3,
+                 std::to_string(q).c_str());
+        QVERIFY(q > 0.5 && q < 0.8);
+        QVERIFY(std::abs(s.rate_rad_s()) < 1e-4);
+    }
+
+    void sameInputsSameAngles() {
+        const BenchModel m = loadDefaultBenchModel();
+        BenchSimulator a(m, 0.535, 0.1), b(m, 0.535, 0.1);
+        a.reset(0.1, 0.0);
+        b.reset(0.1, 0.0);
+        for (int i = 0; i < 300; ++i) {
+            BenchStepInput in{i < 150 ? 1.0 : -0.5, i < 250, 32, 15.0};
+            a.step(in, 0.005);
+            b.step(in, 0.005);
+        }
+        QCOMPARE(a.angle_rad(), b.angle_rad());
+    }
+
+    void badBenchFilesAreNamed() {
+        const std::string good = benchModelToJson(loadDefaultBenchModel());
+        auto replaced = [&](const std::string& from, const std::string& to) {
+            std::string s = good;
+            const size_t at = s.find(from);
+            if (at == std::string::npos)
+                qFatal("test text not found: %s", from.c_str());
+            return s.replace(at, from.size(), to);
+        };
+        expectError(replaced("\"model\": \"m1\"", "\"model\": \"m9\""),
+                    {"bench.json", "friction.model", "m9"});
+        expectError(replaced("\"model\": \"dc_motor\"", "\"model\": \"velocity\""),
+                    {"servo.model", "velocity"});
+        expectError(replaced("\"kt\": 3.607", "\"kt\": -1"), {"servo.kt", "-1"});
+        expectError(replaced("\"kt\": 3.607", "\"kv\": 3.607"), {"servo.kv", "unknown key"});
+        expectError(replaced("\"supply\": \"nominal\"", "\"supply\": \"battery\""),
+                    {"servo.supply", "battery"});
+        expectError(replaced("\"format\": \"gaitstudio-bench-robot\"", "\"format\": \"x\""),
+                    {"format"});
+        QVERIFY_THROWS_EXCEPTION(InputError, pendulumLoad(loadDefaultBenchModel(), 0.5, 0.2));
+        try {
+            pendulumLoad(loadDefaultBenchModel(), 0.5, 0.2);
+        } catch (const InputError& e) {
+            QVERIFY2(std::string(e.what()).find("pendulum.arms") != std::string::npos, e.what());
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestBenchSim)
+#include "test_bench_sim.moc"
