@@ -7,6 +7,7 @@ add_library(gs_dataset STATIC
     dataset_json.cpp
     dataset_writer.cpp
     dataset_recorder.cpp
+    bench_log.cpp
 )
 target_link_libraries(gs_dataset PUBLIC gs_common)
 set_target_properties(gs_dataset PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -25,6 +26,7 @@ add_library(gs_ident STATIC
     identify.cpp
     diagnose.cpp
     diagnose_fit.cpp
+    bench_compare.cpp
 )
 find_package(Ceres REQUIRED)
 find_package(Pagmo REQUIRED)

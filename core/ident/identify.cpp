@@ -178,6 +178,7 @@ void globalSearch(Objective& f, const IdentifyOptions& opt, std::vector<double>&
 
 IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
                         const IdentifyOptions& opt) {
+    requireSimulatedSetups(data);
     const auto t0 = std::chrono::steady_clock::now();
     IdentifyResult r;
     std::vector<std::string> names =

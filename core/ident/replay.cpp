@@ -1,4 +1,5 @@
 #include "ident/replay.h"
+#include "common/error.h"
 #include "common/parallel.h"
 #include "sim/ode_thread.h"
 #include "sim/recorder.h"
@@ -6,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 
 namespace gs::ident {
@@ -136,9 +138,25 @@ void runRows(sim::Simulator& sim, const Experiment& e, const sim::LegMask& legs,
 
 } // namespace
 
+void requireSimulatedSetups(const Dataset& data) {
+    for (size_t i = 0; i < data.experiments.size(); ++i)
+        if (data.experiments[i].setup == Setup::Bench)
+            throwInputError((std::filesystem::path(data.folder) / kDatasetFileName).string(),
+                            "experiments[" + std::to_string(i) + "].setup",
+                            "the bench setup (a servo on a pendulum) is simulated by the bench "
+                            "model only: compare a data set of bench experiments alone; "
+                            "identify and diagnose do not handle bench data yet",
+                            "\"bench\"");
+}
+
 ExperimentReplay ReplaySession::replay(const Experiment& e) {
     ExperimentReplay out;
     out.id = e.id;
+    if (e.setup == Setup::Bench)
+        throwInputError(e.path, "setup",
+                        "the bench setup (a servo on a pendulum) is replayed by the bench model "
+                        "(ident/bench_compare.h), not the robot's",
+                        "\"bench\"");
     if (e.table.rows() == 0)
         return out;
     // A fatal ODE error while building a world fails this replay only (sim/ode_thread.h).

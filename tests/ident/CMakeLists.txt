@@ -1,5 +1,5 @@
 # --- measurement data sets (gs_dataset) ---
-foreach(t test_dataset_manifest test_dataset_csv test_dataset_recorder)
+foreach(t test_dataset_manifest test_dataset_csv test_dataset_recorder test_bench_log)
     gs_add_test(${t} SOURCES ${t}.cpp dataset_test_support.h LIBS gs_dataset)
 endforeach()
 gs_add_test(test_dataset SOURCES test_dataset.cpp dataset_test_support.h LIBS gs_dataset
@@ -39,3 +39,4 @@ gs_add_test_run(test_diagnose_effects PROGRAM test_diagnose_confusion LABELS nos
                 ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo)
 # A diverging stand leg, NaN in the measurement vs in the simulation, a fatal ODE error.
 gs_add_test(test_diverging SOURCES test_diverging.cpp LIBS gs_ident TIMEOUT 600)
+gs_add_test(test_bench_compare SOURCES test_bench_compare.cpp LIBS gs_ident)

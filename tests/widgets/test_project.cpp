@@ -5,7 +5,7 @@
 #include "project_actions.h"
 #include "project_document.h"
 #include "widget_test_util.h"
-#include "widgets/robot_view_panel.h"
+#include "widgets/view3d/robot_view_panel.h"
 
 #include <QStatusBar>
 #include <cerrno>
