@@ -25,6 +25,8 @@ add_library(gs_ident STATIC
     identify.cpp
     diagnose.cpp
     diagnose_fit.cpp
+    diagnose_candidate.cpp
+    diagnose_explain.cpp
 )
 find_package(Ceres REQUIRED)
 find_package(Pagmo REQUIRED)

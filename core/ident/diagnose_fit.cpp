@@ -1,6 +1,11 @@
 #include "ident/diagnose_fit.h"
+#include "common/error.h"
 #include "ident/compare.h"
 #include "ident/optimizers.h"
+
+#include <cmath>
+#include <functional>
+#include <sstream>
 
 namespace gs::ident::diagnosis {
 
@@ -66,44 +71,94 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
     return {f.modelAt(u), best, f.residuals(u)}; // u is most often still remembered
 }
 
+const sim::Effect& effectOf(const std::string& name) {
+    const sim::Effect* e = sim::effectNamed(name);
+    if (!e)
+        throwInputError("", "candidates", "unknown effect", name);
+    return *e;
+}
+
 Grid gridFor(const std::string& effect, ErrorMeasure measure) {
-    if (effect == "backlash")
-        return grid1({1.0, 3.0, 6.0});
-    if (effect == "latency")
-        return grid1({10.0, 40.0, 90.0});
-    if (effect == "deadband")
-        return grid1({0.5, 2.0, 5.0});
-    if (effect == "joint_friction")
-        return grid1({0.2});
-    if (effect == "foot_friction" && measure == ErrorMeasure::AllChannels) {
-        Grid g; // mu and the trunk's own mass (see payload)
-        for (double trunk : {1.0, 1.2})
-            for (double mu : {0.3, 0.45, 0.7, 1.2})
-                g.push_back({mu, trunk});
-        return g;
-    }
-    if (effect == "foot_friction")
-        return grid1({0.3, 0.8, 1.5});
-    if (effect == "soft_floor")
-        return grid1({1500.0});
-    if (effect == "payload" && measure == ErrorMeasure::AllChannels) {
-        // mass, x, y and the trunk's own mass: the attitude and IMU channels see the offset
-        // from either side; the base's trunk mass has absorbed the payload and more (it also
-        // stands in for the offset), so the trunk mass starts afresh too
-        Grid g;
-        for (double trunk : {1.0, 1.2})
-            for (double mass : {0.2, 0.4})
-                for (double y : {-0.04, 0.0, 0.04})
-                    g.push_back({mass, 0.0, y, trunk});
-        return g;
-    }
-    if (effect == "payload")
-        return grid1({0.4});
-    if (effect == "weak_servo")
-        return grid1({0.25});
-    if (effect == "sensor_offset")
-        return grid1({-3.0, 3.0});
-    return {};
+    return effectOf(effect).startGrid(measure == ErrorMeasure::AllChannels);
+}
+
+namespace {
+
+ExperimentList select(const ExperimentList& list,
+                      const std::function<bool(const Experiment&)>& keep) {
+    ExperimentList out;
+    for (const Experiment* e : list)
+        if (keep(*e))
+            out.push_back(e);
+    return out;
+}
+
+/// The leg a stand experiment scores (its foot channels), -1 if none.
+int legOf(const Experiment& e) {
+    for (const auto& ch : e.channels)
+        if (ch.rfind("foot", 0) == 0)
+            return legOfChannel(ch);
+    return -1;
+}
+
+} // namespace
+
+std::vector<std::string> ids(const ExperimentList& list) {
+    std::vector<std::string> out;
+    for (const Experiment* e : list)
+        out.push_back(e->id);
+    return out;
+}
+
+double sumSquares(const std::vector<double>& r) {
+    double s = 0;
+    for (double v : r)
+        s += v * v;
+    return s;
+}
+
+std::string percent(double share) {
+    std::ostringstream s;
+    s << static_cast<int>(std::lround(100 * share)) << " %";
+    return s.str();
+}
+
+Lists listsOf(const Dataset& data) {
+    Lists l;
+    l.fit = fitExperiments(data);
+    l.held = heldOutExperiments(data);
+    l.stand = select(l.fit, [](const Experiment& e) { return e.setup == Setup::Stand; });
+    l.floor = select(l.fit, [](const Experiment& e) { return e.setup == Setup::Floor; });
+    l.foldA = select(l.stand, [](const Experiment& e) {
+        int leg = legOf(e);
+        return leg >= 0 && leg < 3;
+    });
+    l.foldB = select(l.stand, [](const Experiment& e) { return legOf(e) >= 3; });
+    return l;
+}
+
+const ExperimentList& listFor(const Lists& l, sim::Setups setups) {
+    return setups == sim::Setups::Stand ? l.stand : setups == sim::Setups::Floor ? l.floor : l.fit;
+}
+
+double crossValidate(const sim::SimModel& m, const std::vector<std::string>& names,
+                     const Dataset& data, const Lists& l, int threads, int refineIterations) {
+    if (l.foldA.empty() || l.foldB.empty())
+        return 0.0;
+    const Fit a = fitParameters(m, data, names, l.foldA, threads, refineIterations, {});
+    const Fit b = fitParameters(m, data, names, l.foldB, threads, refineIterations, {});
+    return sumError(a.model, data, l.foldB, threads, true) +
+           sumError(b.model, data, l.foldA, threads, true);
+}
+
+double channelError(const sim::SimModel& m, const Dataset& data, const ExperimentList& list,
+                    int threads, const std::string& channel) {
+    double sum = 0;
+    for (const ExperimentScore& sc : scoreModel(m, data, list, threads))
+        for (const ChannelError& c : sc.channels)
+            if (c.channel == channel)
+                sum += c.rms * c.rms;
+    return sum;
 }
 
 Grid trunkMassGrid(ErrorMeasure measure) {

@@ -1,8 +1,10 @@
 #pragma once
-// The fitting machinery of a diagnosis (diagnose.cpp): the error measure a candidate is fitted
-// and judged in, a short fit (start grid + Levenberg-Marquardt with Broyden updates), and the
-// start grids of each effect. Internal to gs_ident.
+// The fitting machinery of a diagnosis (diagnose*.cpp): the error measure a candidate is fitted
+// and judged in, a short fit (start grid + Levenberg-Marquardt with Broyden updates), the
+// experiment lists and the cross-validation. What each effect needs (its setups, channels,
+// start grid) comes from the effect library (sim/effects/registry.h). Internal to gs_ident.
 #include "ident/objective.h"
+#include "sim/effects/registry.h"
 
 #include <memory>
 #include <string>
@@ -51,8 +53,32 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
                   const std::vector<std::string>& names, const ExperimentList& list, int threads,
                   int iterations, const Grid& grid, const Measure& measure = {});
 
+/// The effect of that name (throws InputError naming the candidate if unknown).
+const sim::Effect& effectOf(const std::string& name);
+
 /// The start grid of an effect's parameters in a measure.
 Grid gridFor(const std::string& effect, ErrorMeasure measure);
+
+/// The experiment lists of a data set the diagnosis works with.
+struct Lists {
+    ExperimentList fit, held, stand, floor, foldA, foldB;
+};
+Lists listsOf(const Dataset& data);
+/// The fit experiments of the setups that see an effect.
+const ExperimentList& listFor(const Lists& l, sim::Setups setups);
+
+/// Cross-validation of a servo fit between the two sides' stand experiments.
+double crossValidate(const sim::SimModel& m, const std::vector<std::string>& names,
+                     const Dataset& data, const Lists& l, int threads, int refineIterations);
+
+/// Sum over `list` of one channel's mean square residual.
+double channelError(const sim::SimModel& m, const Dataset& data, const ExperimentList& list,
+                    int threads, const std::string& channel);
+
+double sumSquares(const std::vector<double>& r);
+std::vector<std::string> ids(const ExperimentList& list);
+/// "42 %"
+std::string percent(double share);
 
 /// The base model's trunk mass on the floor: a start grid in the all-channel measure, whose
 /// error surface over the mass is too rough for a local fit from one start.

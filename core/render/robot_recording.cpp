@@ -28,8 +28,8 @@ PlaybackFrame captureFrame(const sim::Simulator& sim) {
     Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
     for (const sim::BodyBox& box : frame.boxes) {
         double m = partMass_kg(model.base, box);
-        if (box.leg < 0 && box.part == 3 && model.effects.payload.enabled)
-            m = model.effects.payload.mass_kg;
+        if (box.leg < 0 && box.part == 3)
+            m = box.mass_kg;
         weighted += m * box.position_m;
         mass += m;
         if (box.leg >= 0 && box.part == 2) {

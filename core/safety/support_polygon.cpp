@@ -24,8 +24,7 @@ double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 
 double partMass_kg(const sim::SimModel& model, const sim::BodyBox& box) {
     if (box.leg < 0)
-        return box.part == 3 ? (model.effects.payload.enabled ? model.effects.payload.mass_kg : 0)
-                             : model.base.trunkMass_kg;
+        return box.part == 3 ? box.mass_kg : model.base.trunkMass_kg;
     switch (box.part) {
     case 0:
         return model.base.coxaMass_kg;

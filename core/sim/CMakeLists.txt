@@ -1,3 +1,6 @@
+# The effect library: one file pair per effect (registry.cpp lists them), so that adding an
+# effect touches no build file.
+file(GLOB effect_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/effects/*.cpp)
 add_library(gs_sim STATIC
     model.cpp
     parameters.cpp
@@ -9,6 +12,7 @@ add_library(gs_sim STATIC
     simulator_state.cpp
     recorder.cpp
     run.cpp
+    ${effect_sources}
 )
 target_link_libraries(gs_sim PUBLIC gs_robot PkgConfig::ODE Threads::Threads)
 set_target_properties(gs_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -3,6 +3,7 @@
 #include "common/error.h"
 #include "common/json_util.h"
 #include "common/resources.h"
+#include "sim/effects/registry.h"
 #include "sim/parameters.h"
 
 #include <cstdio>
@@ -13,10 +14,6 @@ namespace gs::sim {
 namespace {
 constexpr const char* kFormat = "gaitstudio-model";
 const char* kJointNames[3] = {"coxa", "femur", "tibia"};
-
-std::string suffix(const std::string& parameter) {
-    return parameter.substr(parameter.find('.') + 1);
-}
 
 uint64_t fnv1a(const std::string& s) {
     uint64_t h = 1469598103934665603ULL;
@@ -55,6 +52,89 @@ SimModel defaultModel() {
     return modelForRobot(robot::loadDefaultRobot());
 }
 
+namespace {
+
+robot::RobotDescription readRobot(const Json& doc, const JsonReader& root,
+                                  const std::string& sourceName) {
+    if (!root.has("robot"))
+        return robot::loadDefaultRobot();
+    if (doc.at("robot").is_object())
+        return robot::parseRobot(doc.at("robot").dump(), sourceName + " (robot)");
+    const std::string ref = root.string("robot");
+    if (ref == "ragno-v1")
+        return robot::loadDefaultRobot();
+    std::filesystem::path p(ref);
+    if (p.is_relative())
+        p = std::filesystem::path(sourceName).parent_path() / p;
+    return robot::loadRobot(p.string());
+}
+
+void readBase(const Json& doc, const JsonReader& root, SimModel& m) {
+    if (!root.has("base"))
+        return;
+    JsonReader base = root.at("base");
+    for (const auto& name : baseParameterNames())
+        if (base.has(name)) {
+            const double v = base.number(name);
+            const ParameterInfo& info = parameterInfo(name);
+            if (!(v > 0))
+                base.fail(name, "must be positive (" + info.unit + ")", std::to_string(v));
+            setParameter(m, name, v);
+        }
+    for (auto it = doc.at("base").begin(); it != doc.at("base").end(); ++it) {
+        bool known = false;
+        for (const auto& name : baseParameterNames())
+            known = known || name == it.key();
+        if (!known)
+            base.fail(it.key(), "unknown base parameter (expected trunk_mass, coxa_mass, "
+                                "femur_mass, tibia_mass, k, omega_max)");
+    }
+}
+
+void readEffects(const Json& doc, const JsonReader& root, SimModel& m) {
+    if (!root.has("effects"))
+        return;
+    JsonReader effects = root.at("effects");
+    if (!doc.at("effects").is_object())
+        effects.fail("", "expected an object of effects");
+    for (auto it = doc.at("effects").begin(); it != doc.at("effects").end(); ++it) {
+        const int index = effectIndex(it.key());
+        if (index < 0)
+            effects.fail(it.key(), "unknown effect (known: " + effectNameList() + ")");
+        effectRegistry()[static_cast<size_t>(index)]->readJson(
+            effects.at(it.key()), m.effects[static_cast<size_t>(index)]);
+    }
+}
+
+void readSolver(const JsonReader& root, SolverSettings& solver) {
+    if (!root.has("solver"))
+        return;
+    JsonReader s = root.at("solver");
+    const std::string stepper = s.string("stepper", "exact");
+    if (stepper == "exact")
+        solver.stepper = Stepper::Exact;
+    else if (stepper == "quick")
+        solver.stepper = Stepper::Quick;
+    else
+        s.fail("stepper", "must be \"exact\" (dWorldStep) or \"quick\" (dWorldQuickStep)",
+               "\"" + stepper + "\"");
+    solver.quickIterations = s.integer("quick_iterations", solver.quickIterations);
+    if (solver.quickIterations < 1)
+        s.fail("quick_iterations", "must be at least 1");
+    solver.step_s = s.number("step_s", 0.0);
+    if (solver.step_s < 0 || solver.step_s > 0.01)
+        s.fail("step_s", "must be between 0 (robot default) and 0.01 s",
+               std::to_string(solver.step_s));
+    solver.erp = s.number("erp", solver.erp);
+    solver.cfm = s.number("cfm", solver.cfm);
+    if (!(solver.erp > 0 && solver.erp <= 1))
+        s.fail("erp", "must be in (0, 1]", std::to_string(solver.erp));
+    if (!(solver.cfm >= 0))
+        s.fail("cfm", "must not be negative", std::to_string(solver.cfm));
+}
+
+} // namespace
+
 SimModel parseModel(const std::string& jsonText, const std::string& sourceName) {
     const Json doc = parseJsonText(jsonText, sourceName);
     JsonReader root(doc, sourceName);
@@ -66,121 +146,12 @@ SimModel parseModel(const std::string& jsonText, const std::string& sourceName) 
     if (root.integer("version") != 1)
         root.fail("version", "unsupported version (this build reads version 1)",
                   jsonValueText(doc.at("version")));
-
-    robot::RobotDescription robot;
-    if (!root.has("robot")) {
-        robot = robot::loadDefaultRobot();
-    } else if (doc.at("robot").is_object()) {
-        robot = robot::parseRobot(doc.at("robot").dump(), sourceName + " (robot)");
-    } else {
-        const std::string ref = root.string("robot");
-        if (ref == "ragno-v1") {
-            robot = robot::loadDefaultRobot();
-        } else {
-            std::filesystem::path p(ref);
-            if (p.is_relative())
-                p = std::filesystem::path(sourceName).parent_path() / p;
-            robot = robot::loadRobot(p.string());
-        }
-    }
-    SimModel m = modelForRobot(robot);
+    SimModel m = modelForRobot(readRobot(doc, root, sourceName));
     m.sourceFile = sourceName;
     m.name = root.string("name", "model");
-
-    if (root.has("base")) {
-        JsonReader base = root.at("base");
-        for (const auto& name : baseParameterNames())
-            if (base.has(name)) {
-                const double v = base.number(name);
-                const ParameterInfo& info = parameterInfo(name);
-                if (!(v > 0))
-                    base.fail(name, "must be positive (" + info.unit + ")", std::to_string(v));
-                setParameter(m, name, v);
-            }
-        for (auto it = doc.at("base").begin(); it != doc.at("base").end(); ++it) {
-            bool known = false;
-            for (const auto& name : baseParameterNames())
-                known = known || name == it.key();
-            if (!known)
-                base.fail(it.key(), "unknown base parameter (expected trunk_mass, coxa_mass, "
-                                    "femur_mass, tibia_mass, k, omega_max)");
-        }
-    }
-
-    if (root.has("effects")) {
-        JsonReader effects = root.at("effects");
-        if (!doc.at("effects").is_object())
-            effects.fail("", "expected an object of effects");
-        for (auto it = doc.at("effects").begin(); it != doc.at("effects").end(); ++it) {
-            const EffectInfo* info = findEffect(it.key());
-            if (!info)
-                effects.fail(it.key(), "unknown effect (known: backlash, latency, joint_friction, "
-                                       "deadband, soft_floor, foot_friction, payload, weak_servo, "
-                                       "sensor_offset)");
-            JsonReader e = effects.at(it.key());
-            setEffectEnabled(m, info->name, e.boolean("enabled", true));
-            for (const auto& param : info->parameters) {
-                const std::string key = suffix(param);
-                if (!e.has(key))
-                    continue;
-                const double v = e.number(key);
-                const ParameterInfo& pi = parameterInfo(param);
-                if (v < pi.min || v > pi.max)
-                    e.fail(key,
-                           "outside the physical range " + std::to_string(pi.min) + " .. " +
-                               std::to_string(pi.max) + " " + pi.unit,
-                           std::to_string(v));
-                setParameter(m, param, v);
-            }
-            auto readJoint = [&](const std::string& key) {
-                const std::string name = e.string(key);
-                auto idx = parseJointName(name);
-                if (!idx)
-                    e.fail(key, "unknown joint (expected e.g. leg2_femur)", "\"" + name + "\"");
-                return *idx;
-            };
-            if (info->name == "weak_servo" && e.has("joint"))
-                m.effects.weakServo.joint = readJoint("joint");
-            if (info->name == "sensor_offset" && e.has("joint"))
-                m.effects.sensorOffset.joint = readJoint("joint");
-            if (info->name == "backlash" && e.has("joints")) {
-                JsonReader joints = e.at("joints");
-                for (size_t i = 0; i < joints.size(); ++i) {
-                    const std::string name = joints.at(i).asString();
-                    auto idx = parseJointName(name);
-                    if (!idx)
-                        joints.at(i).fail("", "unknown joint (expected e.g. leg2_femur)",
-                                          "\"" + name + "\"");
-                    m.effects.backlash.joints.push_back(*idx);
-                }
-            }
-        }
-    }
-
-    if (root.has("solver")) {
-        JsonReader s = root.at("solver");
-        const std::string stepper = s.string("stepper", "exact");
-        if (stepper == "exact")
-            m.solver.stepper = Stepper::Exact;
-        else if (stepper == "quick")
-            m.solver.stepper = Stepper::Quick;
-        else
-            s.fail("stepper", "must be \"exact\" (dWorldStep) or \"quick\" (dWorldQuickStep)",
-                   "\"" + stepper + "\"");
-        m.solver.quickIterations = s.integer("quick_iterations", m.solver.quickIterations);
-        if (m.solver.quickIterations < 1)
-            s.fail("quick_iterations", "must be at least 1");
-        m.solver.step_s = s.number("step_s", 0.0);
-        if (m.solver.step_s < 0 || m.solver.step_s > 0.01)
-            s.fail("step_s", "must be between 0 (robot default) and 0.01 s",
-                   std::to_string(m.solver.step_s));
-        m.solver.erp = s.number("erp", m.solver.erp);
-        m.solver.cfm = s.number("cfm", m.solver.cfm);
-        if (!(m.solver.erp > 0 && m.solver.erp <= 1))
-            s.fail("erp", "must be in (0, 1]", std::to_string(m.solver.erp));
-        if (!(m.solver.cfm >= 0))
-            s.fail("cfm", "must not be negative", std::to_string(m.solver.cfm));
-    }
+    readBase(doc, root, m);
+    readEffects(doc, root, m);
+    readSolver(root, m.solver);
     return m;
 }
 
@@ -193,22 +164,10 @@ std::string modelToJson(const SimModel& m) {
     for (const auto& name : baseParameterNames())
         base[name] = getParameter(m, name);
     Json effects = Json::object();
-    for (const auto& info : allEffects()) {
-        Json e = {{"enabled", effectEnabled(m, info.name)}};
-        for (const auto& param : info.parameters)
-            e[suffix(param)] = getParameter(m, param);
-        if (info.name == "weak_servo")
-            e["joint"] = jointName(m.effects.weakServo.joint);
-        if (info.name == "sensor_offset")
-            e["joint"] = jointName(m.effects.sensorOffset.joint);
-        if (info.name == "backlash" && !m.effects.backlash.joints.empty()) {
-            Json joints = Json::array();
-            for (int j : m.effects.backlash.joints)
-                joints.push_back(jointName(j));
-            e["joints"] = joints;
-        }
-        effects[info.name] = e;
-    }
+    const auto& registry = effectRegistry();
+    for (size_t i = 0; i < registry.size(); ++i)
+        if (m.effects[i].enabled || registry[i]->description().writtenWhenOff)
+            effects[registry[i]->name()] = registry[i]->toJson(m.effects[i]);
     Json doc = {
         {"format", kFormat},
         {"version", 1},

@@ -3,6 +3,7 @@
 // the physical effects beyond the base servo model, and the solver settings. A value; the
 // simulator never changes it. Model files: docs/model-format.md.
 #include "robot/robot.h"
+#include "sim/effects/effect_settings.h"
 
 #include <optional>
 #include <string>
@@ -20,64 +21,6 @@ struct BaseParameters {
     double omegaMax_rad_s = 4.0;  // ω_max
 };
 
-/// Effects the base model lacks. Each is off unless `enabled`; joints = empty means all 18.
-struct BacklashEffect {
-    bool enabled = false;
-    double width_deg = 2.0;  // full width of the lost-motion band
-    std::vector<int> joints; // joint indices (leg*3 + j), empty = all
-};
-struct LatencyEffect {
-    bool enabled = false;
-    double delay_ms = 20.0; // command transport delay
-};
-struct JointFrictionEffect {
-    bool enabled = false;
-    double coulomb_nm = 0.05;
-    double viscous_nms_per_rad = 0.01;
-};
-struct DeadbandEffect {
-    bool enabled = false;
-    double width_deg = 1.0; // full width: no motion while |ref - angle| < width/2
-};
-struct SoftFloorEffect {
-    bool enabled = false;
-    double stiffness_n_per_m = 5000.0;
-    double damping_ns_per_m = 50.0;
-};
-struct FootFrictionEffect {
-    bool enabled = false;
-    double mu = 0.6; // replaces the robot's floor μ
-};
-struct PayloadEffect {
-    bool enabled = false;
-    double mass_kg = 0.2;
-    double offsetX_m = 0.0; // trunk frame
-    double offsetY_m = 0.0;
-    double offsetZ_m = 0.03;
-};
-struct WeakServoEffect {
-    bool enabled = false;
-    int joint = 4; // joint index leg*3 + j (default leg 2 femur)
-    double torqueLimit_nm = 0.45;
-};
-struct SensorOffsetEffect {
-    bool enabled = false;
-    int joint = 4;
-    double offset_deg = 2.0; // added to the measured angle of that joint
-};
-
-struct Effects {
-    BacklashEffect backlash;
-    LatencyEffect latency;
-    JointFrictionEffect jointFriction;
-    DeadbandEffect deadband;
-    SoftFloorEffect softFloor;
-    FootFrictionEffect footFriction;
-    PayloadEffect payload;
-    WeakServoEffect weakServo;
-    SensorOffsetEffect sensorOffset;
-};
-
 enum class Stepper { Exact, Quick };
 
 /// How ODE integrates. The default (exact `dWorldStep`, 1 ms) is what the reference data sets
@@ -93,7 +36,7 @@ struct SolverSettings {
 struct SimModel {
     robot::RobotDescription robot;
     BaseParameters base;
-    Effects effects;
+    EffectSet effects; // one entry per effect of core/sim/effects/registry.h
     SolverSettings solver;
     std::string name = "default";
     std::string sourceFile;

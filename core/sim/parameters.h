@@ -2,6 +2,7 @@
 // The identifiable parameters of a model, by name, with their physical meaning, units,
 // bounds and defaults: the six base parameters and each effect's parameters. Identification
 // and diagnosis work on vectors of these.
+#include "sim/effects/registry.h"
 #include "sim/model.h"
 
 #include <string>
@@ -22,7 +23,7 @@ struct EffectInfo {
     std::string meaning;  // one sentence of physics
     std::string evidence; // which experiments can see it
     std::vector<std::string> parameters;
-    bool perJoint = false; // has a "joint" selector (weak_servo, sensor_offset)
+    bool perJoint = false; // has a "joint" selector (JointSelector::One)
 };
 
 const std::vector<ParameterInfo>& allParameters();

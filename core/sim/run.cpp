@@ -1,4 +1,5 @@
 #include "sim/run.h"
+#include "sim/effects/registry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,11 +27,8 @@ RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const R
 
     robot::JointArray saturatedFor{};
     robot::JointArray torqueLimit;
-    for (int j = 0; j < robot::kJoints; ++j) {
-        torqueLimit[j] = model.robot.servo.torque_limit_nm;
-        if (model.effects.weakServo.enabled && model.effects.weakServo.joint == j)
-            torqueLimit[j] = model.effects.weakServo.torqueLimit_nm;
-    }
+    for (int j = 0; j < robot::kJoints; ++j)
+        torqueLimit[j] = servoTorqueLimit_nm(model, j);
     std::array<int, robot::kLegs> contactSteps{};
     const bool floor = sim.setup() == Setup::Floor;
 

@@ -27,13 +27,13 @@ void Simulator::step() {
     Impl& s = *impl_;
     if (s.blewUp)
         return;
-    // The clock advances first so that the sensors read inside rawStep (with backlash, for
-    // the gear update) carry this step's time and need not be read a second time.
+    // The clock advances first so that the sensors read inside rawStep (when an effect drives
+    // a joint, for its update) carry this step's time and need not be read a second time.
     s.time = static_cast<double>(++s.stepCount) * s.h;
     s.rawStep();
     if (s.stepCount % kSelfCollisionEvery == 0)
         s.checkSelfCollision();
-    if (!s.hasAnyBacklash)
+    if (!s.hasDrives)
         s.readSensors();
 }
 
@@ -75,11 +75,11 @@ std::vector<BodyBox> Simulator::boxes() const {
         b.part = l.part;
         out.push_back(b);
     }
-    if (impl_->payload) {
-        const dReal* p = dBodyGetPosition(impl_->payload);
-        const dReal* q = dBodyGetQuaternion(impl_->payload);
-        out.push_back({Eigen::Vector3d(0.03, 0.03, 0.02), Eigen::Vector3d(p[0], p[1], p[2]),
-                       Eigen::Quaterniond(q[0], q[1], q[2], q[3]), -1, 3});
+    for (const ExtraBody& e : impl_->extraBodies) {
+        const dReal* p = dBodyGetPosition(e.body);
+        const dReal* q = dBodyGetQuaternion(e.body);
+        out.push_back({e.size_m, Eigen::Vector3d(p[0], p[1], p[2]),
+                       Eigen::Quaterniond(q[0], q[1], q[2], q[3]), -1, 3, e.mass_kg});
     }
     return out;
 }

@@ -16,8 +16,9 @@ struct BodyBox {
     Eigen::Vector3d size_m;
     Eigen::Vector3d position_m;
     Eigen::Quaterniond orientation;
-    int leg = -1; // -1 trunk, 0..5 legs
-    int part = 0; // 0 trunk / coxa, 1 femur, 2 tibia, 3 payload
+    int leg = -1;       // -1 trunk, 0..5 legs
+    int part = 0;       // 0 trunk / coxa, 1 femur, 2 tibia, 3 a body an effect adds (payload)
+    double mass_kg = 0; // part 3 only: its mass
 };
 
 /// Which legs to build. On the stand the legs do not interact (the trunk is clamped), so an

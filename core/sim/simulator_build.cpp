@@ -1,5 +1,6 @@
 #include "common/error.h"
 #include "robot/kinematics.h"
+#include "sim/effects/registry.h"
 #include "sim/ode_thread.h"
 #include "sim/simulator_impl.h"
 
@@ -65,6 +66,7 @@ void Simulator::Impl::build() {
     dWorldSetAutoDisableFlag(world, 0);
     contacts = dJointGroupCreate(0);
     floor = dCreatePlane(nullptr, 0, 0, 1, 0);
+    makeEffectHooks();
 
     const Eigen::Vector3d neutralFoot = robot::footPosition(r, 0, robot::LegAngles::Zero());
     const double height = setup == Setup::Stand ? r.standHeight_m : -neutralFoot.z();
@@ -121,21 +123,7 @@ void Simulator::Impl::build() {
         dGeomSetBody(g, trunk);
         links[0].floorGeom = g;
     }
-    if (model.effects.payload.enabled && model.effects.payload.mass_kg > 0) {
-        const auto& pl = model.effects.payload;
-        const Eigen::Vector3d pos =
-            origin + Eigen::Vector3d(pl.offsetX_m, pl.offsetY_m, pl.offsetZ_m);
-        payload = makeBox(Eigen::Vector3d(0.03, 0.03, 0.02), pl.mass_kg, pos,
-                          Eigen::Matrix3d::Identity());
-        dJointID fixed = dJointCreateFixed(world, nullptr);
-        dJointAttach(fixed, payload, trunk);
-        dJointSetFixed(fixed);
-    }
-    for (const auto& d : drives)
-        hasAnyBacklash = hasAnyBacklash || d.hasBacklash;
-    latencySteps = model.effects.latency.enabled
-                       ? static_cast<int>(std::lround(model.effects.latency.delay_ms * 1e-3 / h))
-                       : 0;
+    buildEffects(origin);
     startPos = origin;
 }
 
@@ -155,11 +143,17 @@ void Simulator::Impl::connect(int joint, dBodyID parent, dBodyID child,
                               const Eigen::Vector3d& anchor, const Eigen::Vector3d& axis) {
     JointDrive& d = drives[joint];
     d.parent = parent;
-    d.torqueLimit_nm = model.robot.servo.torque_limit_nm;
-    if (model.effects.weakServo.enabled && model.effects.weakServo.joint == joint)
-        d.torqueLimit_nm = model.effects.weakServo.torqueLimit_nm;
+    d.torqueLimit_nm = servoTorqueLimit_nm(model, joint);
     d.axisLocalParent = rotationOf(parent).transpose() * axis;
-    d.hasBacklash = backlashOn(joint);
+    for (EffectRuntime* e : effects.onDrive) {
+        if (!e->drives(joint))
+            continue;
+        if (d.owner)
+            throwInputError(model.sourceFile, "effects",
+                            "two effects drive the same joint; enable one of them for it",
+                            jointName(joint));
+        d.owner = e;
+    }
     auto hinge = [&](dBodyID a, dBodyID b) {
         dJointID j = dJointCreateHinge(world, nullptr);
         dJointAttach(j, a, b);
@@ -168,19 +162,46 @@ void Simulator::Impl::connect(int joint, dBodyID parent, dBodyID child,
         return j;
     };
     d.motorHinge = hinge(child, parent);
-    if (d.hasBacklash)
-        d.halfBand_rad = 0.5 * model.effects.backlash.width_deg * kDeg;
+    effects.hinges[joint] = d.motorHinge;
+    hasDrives = hasDrives || d.owner;
     dJointSetHingeParam(d.motorHinge, dParamFMax, d.torqueLimit_nm);
     dJointSetHingeParam(d.motorHinge, dParamVel, 0.0);
     dJointSetFeedback(d.motorHinge, &d.feedback);
 }
 
-bool Simulator::Impl::backlashOn(int joint) const {
-    const auto& bl = model.effects.backlash;
-    if (!bl.enabled || bl.width_deg <= 0)
-        return false;
-    return bl.joints.empty() ||
-           std::find(bl.joints.begin(), bl.joints.end(), joint) != bl.joints.end();
+void Simulator::Impl::makeEffectHooks() {
+    const auto& registry = effectRegistry();
+    for (size_t i = 0; i < registry.size(); ++i) {
+        if (!model.effects[i].enabled)
+            continue;
+        std::unique_ptr<EffectRuntime> r = registry[i]->instantiate(model.effects[i], h);
+        if (!r)
+            continue;
+        const unsigned hooks = r->hooks();
+        const std::pair<EffectRuntime::Hook, std::vector<EffectRuntime*>*> lists[] = {
+            {EffectRuntime::OnBuild, &effects.onBuild},
+            {EffectRuntime::OnCommand, &effects.onCommand},
+            {EffectRuntime::OnServo, &effects.onServo},
+            {EffectRuntime::OnDrive, &effects.onDrive},
+            {EffectRuntime::OnTorque, &effects.onTorque},
+            {EffectRuntime::OnContact, &effects.onContact},
+            {EffectRuntime::OnSensors, &effects.onSensors}};
+        for (const auto& [hook, list] : lists)
+            if (hooks & hook)
+                list->push_back(r.get());
+        effects.runtimes.push_back(std::move(r));
+    }
+}
+
+void Simulator::Impl::buildEffects(const Eigen::Vector3d& origin) {
+    BuildContext b{world, trunk, origin, h,
+                   [&](const Eigen::Vector3d& size, double mass, const Eigen::Vector3d& pos) {
+                       dBodyID body = makeBox(size, mass, pos, Eigen::Matrix3d::Identity());
+                       extraBodies.push_back({body, size, mass});
+                       return body;
+                   }};
+    for (EffectRuntime* e : effects.onBuild)
+        e->build(b);
 }
 
 } // namespace gs::sim

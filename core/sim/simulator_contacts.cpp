@@ -53,15 +53,9 @@ void Simulator::Impl::addContact(dBodyID body, const dContactGeom& geom, bool fo
     dContact c{};
     c.geom = geom;
     c.surface.mode = dContactApprox1;
-    c.surface.mu =
-        model.effects.footFriction.enabled ? model.effects.footFriction.mu : model.robot.floorMu;
-    if (model.effects.softFloor.enabled && foot) {
-        const double kp = model.effects.softFloor.stiffness_n_per_m;
-        const double kd = model.effects.softFloor.damping_ns_per_m;
-        c.surface.mode |= dContactSoftERP | dContactSoftCFM;
-        c.surface.soft_erp = h * kp / (h * kp + kd);
-        c.surface.soft_cfm = 1.0 / (h * kp + kd);
-    }
+    c.surface.mu = model.robot.floorMu;
+    for (const EffectRuntime* e : effects.onContact)
+        e->contact(c, foot);
     dJointID j = dJointCreateContact(world, contacts, &c);
     dJointAttach(j, body, nullptr);
 }

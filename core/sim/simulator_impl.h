@@ -1,14 +1,15 @@
 #pragma once
 // The simulator's private state (Simulator::Impl), shared by the files that implement it:
-// simulator_build.cpp (world and robot), simulator_servos.cpp (servos, latency, dead band,
-// backlash, friction), simulator_contacts.cpp (floor contacts, self-collision),
+// simulator_build.cpp (world and robot), simulator_servos.cpp (servos and the effects' hooks
+// on them), simulator_contacts.cpp (floor contacts, self-collision),
 // simulator_state.cpp (sensors, stepping, settling, snapshots) and simulator.cpp (the API).
+#include "sim/effects/effect.h"
 #include "sim/simulator.h"
 
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
-#include <deque>
+#include <memory>
 #include <ode/ode.h>
 #include <vector>
 
@@ -19,9 +20,6 @@ constexpr int kSelfCollisionEvery = 10;
 // The tibia's collision box stops this far short of the tip, so that the foot touches the
 // floor only at its tip point (the spec's point foot); see docs/simulator.md.
 constexpr double kTibiaTipClearance_m = 0.02;
-// Backlash: the link engages the motor's gear face when it reaches the edge of the band; the
-// engaged face is pulled back onto the edge with this Baumgarte factor per step.
-constexpr double kBacklashEdgeGain = 0.2;
 
 inline Eigen::Vector3d toEigen(const dReal* v) {
     return {v[0], v[1], v[2]};
@@ -55,18 +53,15 @@ struct JointDrive {
     Eigen::Vector3d axisLocalParent; // axis in the parent body's frame, for torque readout
     dBodyID parent = nullptr;
     double torqueLimit_nm = 0.9;
-    bool hasBacklash = false;
-    // With backlash the servo's own (motor-side) angle is a state of its own, and the gear
-    // either drives the link at one face of the band (contact ±1) or lets it move freely (0).
-    double motor_rad = 0;
-    int contact = 0;
-    double halfBand_rad = 0;
-    double omega = 0; // last commanded motor speed
+    EffectRuntime* owner = nullptr; // an effect that drives this hinge (e.g. backlash)
 };
 
-struct BacklashState {
-    double motor_rad;
-    int contact;
+/// The effects' hooks of one simulator, resolved when the world is built.
+struct EffectHooks {
+    std::vector<std::unique_ptr<EffectRuntime>> runtimes; // the enabled effects', in order
+    std::vector<EffectRuntime*> onBuild, onCommand, onServo, onDrive, onTorque, onContact,
+        onSensors;
+    std::array<dJointID, robot::kJoints> hinges{}; // for OnTorque
 };
 
 } // namespace gs::sim::detail
@@ -88,29 +83,27 @@ struct Simulator::Impl {
     dJointGroupID contacts = nullptr;
     dGeomID floor = nullptr;
     dBodyID trunk = nullptr;
-    dBodyID payload = nullptr;
-    std::vector<Link> links; // trunk first, then coxa/femur/tibia per leg
+    std::vector<ExtraBody> extraBodies; // added by effects (a payload)
+    std::vector<Link> links;            // trunk first, then coxa/femur/tibia per leg
     std::array<std::array<int, 3>, robot::kLegs> linkIndex{};
     std::array<JointDrive, robot::kJoints> drives;
     std::array<dGeomID, robot::kLegs * 2> selfGeoms{}; // femur and tibia per leg
-    bool hasAnyBacklash = false;
+    detail::EffectHooks effects;
+    bool hasDrives = false; // an effect drives a hinge: sensors are read inside rawStep
 
     robot::JointArray refs_deg{};
-    std::deque<robot::JointArray> latencyQueue;
-    int latencySteps = 0;
 
     SensorFrame sensors;
     double time = 0;
     long stepCount = 0;
     bool blewUp = false;
     bool selfCollision = false;
-    bool stepped = false; // sensors read inside rawStep (backlash gear update)
+    bool stepped = false; // sensors read inside rawStep (the driving effects' update)
     double startHeading = 0;
     Eigen::Vector3d startPos = Eigen::Vector3d::Zero();
     Eigen::Matrix3d headingInv = Eigen::Matrix3d::Identity();
 
     std::vector<BodySnapshot> settled;
-    std::array<detail::BacklashState, robot::kJoints> settledBacklash{};
     std::vector<dBodyID> allBodies;
 
     LegMask legMask = kAllLegs;
@@ -131,13 +124,11 @@ struct Simulator::Impl {
                     const Eigen::Matrix3d& rot);
     void connect(int joint, dBodyID parent, dBodyID child, const Eigen::Vector3d& anchor,
                  const Eigen::Vector3d& axis);
-    bool backlashOn(int joint) const;
+    void makeEffectHooks();
+    void buildEffects(const Eigen::Vector3d& origin);
 
     // simulator_servos.cpp
     void applyServos();
-    /// After a step: a face that would have to pull the link lets go, and the motor side
-    /// moves with the link while engaged, at its commanded speed while free.
-    void updateBacklash(int j);
     double motorAngle(int joint) const;
     double linkAngle(int joint) const;
     double linkRate(int joint) const;

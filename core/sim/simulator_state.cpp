@@ -13,7 +13,7 @@ void Simulator::Impl::rawStep() {
     else
         dWorldQuickStep(world, h);
     dJointGroupEmpty(contacts);
-    if (hasAnyBacklash) {
+    if (hasDrives) {
         stepped = true;
         readSensors();
         stepped = false;
@@ -50,12 +50,11 @@ void Simulator::Impl::readSensors() {
         const Eigen::Vector3d tauAnchor =
             toEigen(d.feedback.t1) - lever.cross(toEigen(d.feedback.f1));
         sensors.torque_nm[j] = tauAnchor.dot(axis);
-        if (d.hasBacklash && stepped)
-            updateBacklash(j);
+        if (d.owner && stepped)
+            d.owner->afterStep(j, sensors.q_rad[j], sensors.torque_nm[j]);
     }
-    if (model.effects.sensorOffset.enabled)
-        sensors.qMeasured_deg[model.effects.sensorOffset.joint] +=
-            model.effects.sensorOffset.offset_deg;
+    for (const EffectRuntime* e : effects.onSensors)
+        e->sense(sensors);
     const double lt = r.tibia.length_m;
     for (int leg = 0; leg < robot::kLegs; ++leg) {
         if (!legMask[leg]) {
@@ -99,8 +98,8 @@ void Simulator::Impl::snapshot() {
             s.quat[i] = q[i];
         settled.push_back(s);
     }
-    for (int j = 0; j < robot::kJoints; ++j)
-        settledBacklash[j] = {drives[j].motor_rad, drives[j].contact};
+    for (auto& e : effects.runtimes)
+        e->snapshot();
 }
 
 void Simulator::Impl::restore() {
@@ -118,9 +117,9 @@ void Simulator::Impl::restore() {
         JointDrive& d = drives[j];
         if (d.motorHinge)
             dJointSetHingeParam(d.motorHinge, dParamVel, 0.0);
-        d.motor_rad = settledBacklash[j].motor_rad;
-        d.contact = settledBacklash[j].contact;
     }
+    for (auto& e : effects.runtimes)
+        e->restore();
 }
 
 void Simulator::Impl::startClock() {
@@ -137,7 +136,8 @@ void Simulator::Impl::startClock() {
     blewUp = false;
     selfCollision = false;
     refs_deg.fill(0.0);
-    latencyQueue.assign(static_cast<size_t>(latencySteps), refs_deg);
+    for (auto& e : effects.runtimes)
+        e->reset(refs_deg);
     readSensors();
 }
 

@@ -58,8 +58,8 @@ private slots:
 
     void hiddenLatencyIsNamed() {
         sim::SimModel truth = sim::defaultModel();
-        truth.effects.latency.enabled = true;
-        truth.effects.latency.delay_ms = 40;
+        sim::setEffectEnabled(truth, "latency", true);
+        sim::setParameter(truth, "latency.delay_ms", 40);
         ident::SynthesizeOptions so;
         so.seed = 11;
         const ident::Dataset d = ident::synthesizeDataset(truth, so);

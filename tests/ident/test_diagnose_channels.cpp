@@ -17,8 +17,8 @@ private slots:
     void payloadOffsetIsNamedOnEveryChannel() {
         sim::SimModel truth = sim::defaultModel();
         sim::setEffectEnabled(truth, "payload", true);
-        truth.effects.payload.mass_kg = 0.4;
-        truth.effects.payload.offsetY_m = 0.05;
+        sim::setParameter(truth, "payload.mass_kg", 0.4);
+        sim::setParameter(truth, "payload.y_m", 0.05);
         ident::SynthesizeOptions so;
         so.seed = 1;
         const ident::Dataset data = ident::synthesizeDataset(truth, so);
@@ -48,8 +48,8 @@ private slots:
     void sensorOffsetIsNamedOnItsOwnChannel() {
         sim::SimModel truth = sim::defaultModel();
         sim::setEffectEnabled(truth, "sensor_offset", true);
-        truth.effects.sensorOffset.joint = robot::jointIndex(2, 2); // leg3_tibia
-        truth.effects.sensorOffset.offset_deg = -3.0;
+        sim::setEffectJoint(truth, "sensor_offset", robot::jointIndex(2, 2)); // leg3_tibia
+        sim::setParameter(truth, "sensor_offset.offset_deg", -3.0);
         ident::SynthesizeOptions so;
         so.seed = 4;
         const ident::Dataset data = ident::synthesizeDataset(truth, so);

@@ -77,14 +77,25 @@ sim::SimModel truthWith(const std::string& effect, uint64_t seed) {
         sim::setParameter(m, "payload.y_m", uniform(-0.06, 0.06));
     } else if (effect == "weak_servo") {
         // a femur or tibia servo: a weak coxa servo carries no load and shows nowhere
-        m.effects.weakServo.joint = robot::jointIndex(leg, 1 + static_cast<int>(rng.below(2)));
+        sim::setEffectJoint(m, effect, robot::jointIndex(leg, 1 + static_cast<int>(rng.below(2))));
         sim::setParameter(m, "weak_servo.torque_nm", uniform(0.2, 0.45));
     } else if (effect == "sensor_offset") {
-        m.effects.sensorOffset.joint =
-            robot::jointIndex(leg, static_cast<int>(rng.below(robot::kJointsPerLeg)));
+        sim::setEffectJoint(
+            m, effect, robot::jointIndex(leg, static_cast<int>(rng.below(robot::kJointsPerLeg))));
         const double magnitude = uniform(2, 5);
         sim::setParameter(m, "sensor_offset.offset_deg",
                           rng.uniform() < 0.5 ? -magnitude : magnitude);
+    } else {
+        // Any other effect of the library: each parameter from the range its effect declares
+        // plain to see, a one-joint effect on a femur or tibia.
+        const sim::Effect& e = *sim::effectNamed(effect);
+        for (const sim::ParameterSpec& p : e.description().parameters)
+            sim::setParameter(m, effect + "." + p.key,
+                              p.plainMax > p.plainMin ? uniform(p.plainMin, p.plainMax)
+                                                      : p.defaultValue);
+        if (e.description().joints == sim::JointSelector::One)
+            sim::setEffectJoint(m, effect,
+                                robot::jointIndex(leg, 1 + static_cast<int>(rng.below(2))));
     }
     return m;
 }
@@ -126,10 +137,10 @@ private slots:
                 std::ostringstream hidden;
                 for (const auto& name : sim::freeParameterNames(truth))
                     hidden << " " << name << "=" << sim::getParameter(truth, name);
-                if (sim::effectEnabled(truth, "weak_servo"))
-                    hidden << " on " << sim::jointName(truth.effects.weakServo.joint);
-                if (sim::effectEnabled(truth, "sensor_offset"))
-                    hidden << " on " << sim::jointName(truth.effects.sensorOffset.joint);
+                for (const sim::Effect* e : sim::effectRegistry())
+                    if (e->description().joints == sim::JointSelector::One &&
+                        sim::effectEnabled(truth, e->name()))
+                        hidden << " on " << sim::jointName(sim::effectJoint(truth, e->name()));
                 std::ostringstream ranking;
                 for (const auto& c : r.ranking)
                     ranking << " " << c.effect << (c.joint.empty() ? "" : "@" + c.joint) << "="

@@ -66,8 +66,8 @@ private slots:
         // trunk: the all-channel measure grows far more than eq. 8 does.
         sim::SimModel truth = sim::defaultModel();
         sim::setEffectEnabled(truth, "payload", true);
-        truth.effects.payload.mass_kg = 0.4;
-        truth.effects.payload.offsetY_m = 0.05;
+        sim::setParameter(truth, "payload.mass_kg", 0.4);
+        sim::setParameter(truth, "payload.y_m", 0.05);
         const ident::Dataset data = noisyData(truth);
         const auto all = everyExperiment(data);
         sim::SimModel heavier = sim::defaultModel();

@@ -3,6 +3,7 @@
 // it into a data set, and `gaitstudio-cli diagnose` on that recording names the hidden effect.
 #include "robotd_process.h"
 #include "sim/model.h"
+#include "sim/parameters.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -44,8 +45,8 @@ private slots:
         QTemporaryDir tmp;
         gs::sim::SimModel hidden = gs::sim::defaultModel();
         hidden.name = "hidden latency 40 ms";
-        hidden.effects.latency.enabled = true;
-        hidden.effects.latency.delay_ms = 40;
+        gs::sim::setEffectEnabled(hidden, "latency", true);
+        gs::sim::setParameter(hidden, "latency.delay_ms", 40);
         const QString modelPath = tmp.filePath("hidden.json");
         gs::sim::saveModel(hidden, modelPath.toStdString());
 

@@ -149,8 +149,8 @@ private slots:
 
     void backlashDelaysTheLink() {
         sim::SimModel model = sim::defaultModel();
-        model.effects.backlash.enabled = true;
-        model.effects.backlash.width_deg = 4.0;
+        sim::setEffectEnabled(model, "backlash", true);
+        sim::setParameter(model, "backlash.width_deg", 4.0);
         sim::Simulator withBacklash(model, sim::Setup::Stand);
         sim::Simulator base(sim::defaultModel(), sim::Setup::Stand);
         sim::RunOptions o;
@@ -172,8 +172,8 @@ private slots:
 
     void latencyShiftsTheResponse() {
         sim::SimModel model = sim::defaultModel();
-        model.effects.latency.enabled = true;
-        model.effects.latency.delay_ms = 50;
+        sim::setEffectEnabled(model, "latency", true);
+        sim::setParameter(model, "latency.delay_ms", 50);
         sim::Simulator s(model, sim::Setup::Stand);
         sim::RunOptions o;
         o.duration_s = 0.5;
@@ -192,9 +192,9 @@ private slots:
 
     void modelFileRoundTripAndErrors() {
         sim::SimModel m = sim::defaultModel();
-        m.effects.weakServo.enabled = true;
-        m.effects.weakServo.joint = 7;
-        m.effects.weakServo.torqueLimit_nm = 0.3;
+        sim::setEffectEnabled(m, "weak_servo", true);
+        sim::setEffectJoint(m, "weak_servo", 7);
+        sim::setParameter(m, "weak_servo.torque_nm", 0.3);
         m.base.servoGain_per_s = 11.5;
         const sim::SimModel back = sim::parseModel(sim::modelToJson(m), "m.json");
         QCOMPARE(sim::modelKey(back), sim::modelKey(m));

@@ -2,6 +2,7 @@
 // and name what is wrong; autosave and crash recovery.
 #include "project_actions.h"
 #include "project_document.h"
+#include "sim/parameters.h"
 #include "widget_test_util.h"
 
 #include <QFile>
@@ -28,7 +29,7 @@ class TestProject : public QObject {
         p.gaits[0].applyRules();
         p.currentGait = 1;
         p.model.base.servoGain_per_s = 9.5;
-        p.model.effects.backlash.enabled = true;
+        sim::setEffectEnabled(p.model, "backlash", true);
         p.datasets = {(folder + "/data/baseline").toStdString(), "/elsewhere/backlash"};
         EvolutionRecord r;
         r.label = "stage 6, seed 3";

@@ -1,0 +1,34 @@
+#pragma once
+// The effect library: every effect of the simulation model, in a fixed order (the order of
+// SimModel::effects, of the model file and of a diagnosis' candidates). Adding an effect:
+// its file pair in this folder and one line in registry.cpp (docs/adding-an-effect.md).
+#include "sim/effects/effect.h"
+
+#include <string>
+#include <vector>
+
+namespace gs::sim {
+
+struct SimModel;
+
+const std::vector<const Effect*>& effectRegistry();
+/// The effect of that name, null if none.
+const Effect* effectNamed(const std::string& name);
+/// Its index in the registry (and in SimModel::effects), -1 if none.
+int effectIndex(const std::string& name);
+
+/// An effect's settings in a model; throw InputError for an unknown name.
+EffectSettings& effectSettings(SimModel& model, const std::string& effect);
+const EffectSettings& effectSettings(const SimModel& model, const std::string& effect);
+
+/// The joint of a one-joint effect (weak servo, sensor offset) and setting it.
+int effectJoint(const SimModel& model, const std::string& effect);
+void setEffectJoint(SimModel& model, const std::string& effect, int joint);
+
+/// A joint's servo torque limit with the model's effects.
+double servoTorqueLimit_nm(const SimModel& model, int joint);
+
+/// The names of every effect, comma-separated ("backlash, latency, ...").
+std::string effectNameList();
+
+} // namespace gs::sim
