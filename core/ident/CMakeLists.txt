@@ -27,6 +27,8 @@ add_library(gs_ident STATIC
     diagnose.cpp
     diagnose_fit.cpp
     bench_compare.cpp
+    diagnose_candidate.cpp
+    diagnose_explain.cpp
 )
 find_package(Ceres REQUIRED)
 find_package(Pagmo REQUIRED)

@@ -1,3 +1,6 @@
+# The effect library: one file pair per effect (registry.cpp lists them), so that adding an
+# effect touches no build file.
+file(GLOB effect_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/effects/*.cpp)
 add_library(gs_sim STATIC
     model.cpp
     parameters.cpp
@@ -13,6 +16,7 @@ add_library(gs_sim STATIC
     servo/friction.cpp
     bench_model.cpp
     bench_simulator.cpp
+    ${effect_sources}
 )
 target_link_libraries(gs_sim PUBLIC gs_robot PkgConfig::ODE Threads::Threads)
 set_target_properties(gs_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,4 +1,5 @@
 #include "sim/run.h"
+#include "sim/effects/registry.h"
 
 #include "common/error.h"
 
@@ -26,11 +27,8 @@ namespace {
 
 robot::JointArray torqueLimits(const SimModel& model) {
     robot::JointArray torqueLimit;
-    for (int j = 0; j < robot::kJoints; ++j) {
-        torqueLimit[j] = model.robot.servo.torque_limit_nm;
-        if (model.effects.weakServo.enabled && model.effects.weakServo.joint == j)
-            torqueLimit[j] = model.effects.weakServo.torqueLimit_nm;
-    }
+    for (int j = 0; j < robot::kJoints; ++j)
+        torqueLimit[j] = servoTorqueLimit_nm(model, j);
     return torqueLimit;
 }
 
