@@ -20,15 +20,12 @@ std::vector<double> residualSeries(const Experiment& e, const ExperimentReplay& 
     return out;
 }
 
-ExperimentScore scoreExperiment(const Experiment& e, const ExperimentReplay& r) {
-    ExperimentScore s;
-    s.id = e.id;
-    s.score = e.score;
-    s.weight = e.weight;
-    s.blewUp = r.blewUp;
+namespace {
+
+// Keep the two NaNs apart: one in the measurement is a sample not measured (skipped and
+// counted), one in the simulation where the measurement has a value is a failed replay.
+void countMissingSamples(const Experiment& e, const ExperimentReplay& r, ExperimentScore& s) {
     const size_t n = e.table.rows();
-    // Keep the two NaNs apart: one in the measurement is a sample not measured (skipped and
-    // counted), one in the simulation where the measurement has a value is a failed replay.
     for (const auto& ch : e.channels) {
         if (!e.table.has(ch))
             continue;
@@ -42,8 +39,11 @@ ExperimentScore scoreExperiment(const Experiment& e, const ExperimentReplay& r) 
                 s.blewUp = true;
         }
     }
+}
 
-    // per-sample distance of the scored channels (eq. 7 sums it; end_position takes the last)
+// Per-sample distance of the scored channels; eq. 7 sums it, end_position takes the last.
+void scoreDistance(const Experiment& e, const ExperimentReplay& r, ExperimentScore& s) {
+    const size_t n = e.table.rows();
     std::vector<std::vector<double>> scored;
     for (const auto& ch : e.channels)
         scored.push_back(residualSeries(e, r, ch));
@@ -76,10 +76,11 @@ ExperimentScore scoreExperiment(const Experiment& e, const ExperimentReplay& r) 
             }
     }
     s.rmsDistance = counted ? std::sqrt(sumSq / counted) : 0;
-    if (s.blewUp || !std::isfinite(s.error))
-        s.error = kBlowUpError;
-    s.weighted = s.weight * s.error;
+}
 
+// RMS and peak residual of every measured channel the replay simulated.
+std::vector<ChannelError> channelErrors(const Experiment& e, const ExperimentReplay& r) {
+    std::vector<ChannelError> out;
     for (const auto& [name, values] : e.table.measured) {
         if (!r.simulated.count(name))
             continue;
@@ -101,8 +102,25 @@ ExperimentScore scoreExperiment(const Experiment& e, const ExperimentReplay& r) 
             continue;
         c.rms = std::sqrt(ss / c.samples);
         c.measuredSpan = hi - lo;
-        s.channels.push_back(c);
+        out.push_back(c);
     }
+    return out;
+}
+
+} // namespace
+
+ExperimentScore scoreExperiment(const Experiment& e, const ExperimentReplay& r) {
+    ExperimentScore s;
+    s.id = e.id;
+    s.score = e.score;
+    s.weight = e.weight;
+    s.blewUp = r.blewUp;
+    countMissingSamples(e, r, s);
+    scoreDistance(e, r, s);
+    if (s.blewUp || !std::isfinite(s.error))
+        s.error = kBlowUpError;
+    s.weighted = s.weight * s.error;
+    s.channels = channelErrors(e, r);
     return s;
 }
 

@@ -30,6 +30,33 @@ Eigen::Matrix3d segmentFrame(const Eigen::Vector3d& along, const Eigen::Vector3d
     return m;
 }
 
+// Values ODE would refuse with a fatal error of its own (its mass check: dError/dDebug,
+// sim/ode_thread.h) are refused here, with the key and value.
+void requireBuildableModel(const SimModel& model, double h) {
+    const BaseParameters& p = model.base;
+    for (double v : {p.trunkMass_kg, p.coxaMass_kg, p.femurMass_kg, p.tibiaMass_kg,
+                     p.servoGain_per_s, p.omegaMax_rad_s})
+        if (!(v > 0 && std::isfinite(v)))
+            throwInputError(model.sourceFile, "base",
+                            "masses, k and omega_max must be positive and finite",
+                            std::to_string(v));
+    const auto& effects = effectRegistry();
+    for (size_t e = 0; e < effects.size(); ++e) {
+        const EffectSettings& settings = model.effects[e];
+        if (!settings.enabled)
+            continue;
+        for (size_t k = 0; k < settings.values.size(); ++k)
+            if (!std::isfinite(settings.values[k]))
+                throwInputError(model.sourceFile,
+                                "effects." + effects[e]->name() + "." +
+                                    effects[e]->description().parameters[k].key,
+                                "must be a finite number", std::to_string(settings.values[k]));
+    }
+    if (!(std::isfinite(model.solver.erp) && std::isfinite(model.solver.cfm) && std::isfinite(h) &&
+          h > 0))
+        throwInputError(model.sourceFile, "solver", "erp, cfm and the step must be finite");
+}
+
 } // namespace
 
 Simulator::Impl::~Impl() {
@@ -58,28 +85,7 @@ void Simulator::Impl::build() {
     ensureOdeReadyForThisThread();
     const robot::RobotDescription& r = model.robot;
     const BaseParameters& p = model.base;
-    // Refused here rather than by ODE's mass check (dError/dDebug; sim/ode_thread.h).
-    for (double v : {p.trunkMass_kg, p.coxaMass_kg, p.femurMass_kg, p.tibiaMass_kg,
-                     p.servoGain_per_s, p.omegaMax_rad_s})
-        if (!(v > 0 && std::isfinite(v)))
-            throwInputError(model.sourceFile, "base",
-                            "masses, k and omega_max must be positive and finite",
-                            std::to_string(v));
-    const auto& effects = effectRegistry();
-    for (size_t e = 0; e < effects.size(); ++e) {
-        const EffectSettings& settings = model.effects[e];
-        if (!settings.enabled)
-            continue;
-        for (size_t k = 0; k < settings.values.size(); ++k)
-            if (!std::isfinite(settings.values[k]))
-                throwInputError(model.sourceFile,
-                                "effects." + effects[e]->name() + "." +
-                                    effects[e]->description().parameters[k].key,
-                                "must be a finite number", std::to_string(settings.values[k]));
-    }
-    if (!(std::isfinite(model.solver.erp) && std::isfinite(model.solver.cfm) && std::isfinite(h) &&
-          h > 0))
-        throwInputError(model.sourceFile, "solver", "erp, cfm and the step must be finite");
+    requireBuildableModel(model, h);
     world = dWorldCreate();
     threading = dThreadingAllocateSelfThreadedImplementation();
     dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
