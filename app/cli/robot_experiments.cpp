@@ -7,11 +7,11 @@
 
 namespace gs::cli {
 
-std::vector<PlannedExperiment> paperExperiments(const robot::RobotDescription& robot) {
+std::vector<PlannedExperiment> standardRecordingPlans(const robot::RobotDescription& robot) {
     // The engine's standard set (the one synthesize and the Robot panel use), as plans of one
     // row of references per control step.
     std::vector<PlannedExperiment> plan;
-    for (const ident::ExperimentPlan& e : ident::standardExperiments(robot))
+    for (const ident::MeasurementPlan& e : ident::standardExperiments(robot))
         plan.push_back(
             link::planFromExperiment(e.experiment, e.measuredColumns, robot.controlPeriod_s));
     return plan;
@@ -22,7 +22,7 @@ std::vector<PlannedExperiment> experimentPlan(const std::string& name,
                                               const std::vector<std::string>& only) {
     if (name != "paper")
         throwInputError("", "--experiments", "unknown experiment plan; known: paper", name);
-    std::vector<PlannedExperiment> plan = paperExperiments(robot);
+    std::vector<PlannedExperiment> plan = standardRecordingPlans(robot);
     if (only.empty())
         return plan;
     for (const std::string& id : only)

@@ -21,7 +21,8 @@ std::vector<PlannedExperiment> experimentPlan(const std::string& name,
                                               const robot::RobotDescription& robot,
                                               const std::vector<std::string>& only = {});
 
-/// The 25 experiments of the paper plan.
-std::vector<PlannedExperiment> paperExperiments(const robot::RobotDescription& robot);
+/// The 25 standard experiments (ident::standardExperiments) as recording plans: the "paper"
+/// plan of `robot record --experiments paper`. ident::paperExperiments is the paper's own 8.
+std::vector<PlannedExperiment> standardRecordingPlans(const robot::RobotDescription& robot);
 
 } // namespace gs::cli

@@ -44,10 +44,10 @@ ExperimentTable tableFor(double duration_s, double tp,
     return t;
 }
 
-ExperimentPlan plan(std::string id, std::string title, Setup setup, Score score,
-                    std::vector<std::string> channels, double weight, ExperimentTable table,
-                    int footLeg = 0) {
-    ExperimentPlan p;
+MeasurementPlan plan(std::string id, std::string title, Setup setup, Score score,
+                     std::vector<std::string> channels, double weight, ExperimentTable table,
+                     int footLeg = 0) {
+    MeasurementPlan p;
     p.experiment.id = id;
     p.experiment.title = std::move(title);
     p.experiment.file = id + ".csv";
@@ -66,7 +66,7 @@ std::vector<std::string> footChannels(int leg) {
 }
 
 /// Single-joint steps of one leg on the stand (paper experiments 1-3 for leg 1).
-std::vector<ExperimentPlan> jointSteps(int leg, double tp) {
+std::vector<MeasurementPlan> jointSteps(int leg, double tp) {
     struct Step {
         int joint;
         double from, to;
@@ -75,7 +75,7 @@ std::vector<ExperimentPlan> jointSteps(int leg, double tp) {
     const Step steps[3] = {{0, 0, -45, "step 0 to -45 deg (relative)"},
                            {1, -21, 10, "step 24 to 55 deg absolute (-21 to +10 relative)"},
                            {2, 3, 117, "step -114 to 0 deg absolute (+3 to +117 relative)"}};
-    std::vector<ExperimentPlan> out;
+    std::vector<MeasurementPlan> out;
     for (const Step& s : steps) {
         const int idx = robot::jointIndex(leg, s.joint);
         auto refs = [&](int step) {
@@ -119,7 +119,7 @@ robot::LegStateTable tableWithStep(robot::RobotDescription r, double stepLength_
 }
 
 // exp4: trunk up 30 mm, down to 10 mm below neutral, back: every foot moved by leg IK.
-ExperimentPlan trunkHeightPlan(const robot::RobotDescription& robot) {
+MeasurementPlan trunkHeightPlan(const robot::RobotDescription& robot) {
     const double tp = robot.controlPeriod_s;
     auto trunkHeight = [&](double dz) {
         robot::JointArray a{};
@@ -144,7 +144,7 @@ ExperimentPlan trunkHeightPlan(const robot::RobotDescription& robot) {
 }
 
 // exp5-exp8: tripod gaits of 2-, 3-, 4- and 6-step cycles, scored by the end position.
-std::vector<ExperimentPlan> tripodGaitPlans(const robot::RobotDescription& robot) {
+std::vector<MeasurementPlan> tripodGaitPlans(const robot::RobotDescription& robot) {
     const double tp = robot.controlPeriod_s;
     const robot::LegStateTable table = robot::makeLegStateTable(robot);
     struct GaitDef {
@@ -167,7 +167,7 @@ std::vector<ExperimentPlan> tripodGaitPlans(const robot::RobotDescription& robot
          {0, 1, 2, 3, 4, 5},
          {3, 4, 5, 0, 1, 2}},
     };
-    std::vector<ExperimentPlan> out;
+    std::vector<MeasurementPlan> out;
     for (const GaitDef& g : gaits)
         out.push_back(plan(
             g.id, g.title, Setup::Floor, Score::EndPosition, {"trunk_x", "trunk_y"}, 6.0,
@@ -176,9 +176,9 @@ std::vector<ExperimentPlan> tripodGaitPlans(const robot::RobotDescription& robot
 }
 
 // ver1 and ver2: the weight-0 verification gaits, unlike any gait the fit sees.
-std::vector<ExperimentPlan> verificationPlans(const robot::RobotDescription& robot) {
+std::vector<MeasurementPlan> verificationPlans(const robot::RobotDescription& robot) {
     const double tp = robot.controlPeriod_s;
-    std::vector<ExperimentPlan> out;
+    std::vector<MeasurementPlan> out;
     // ver1: an irregular mix of 6-, 4-, 3- and 2-step tripod cycles, step length 70 mm.
     const robot::LegStateTable long70 = tableWithStep(robot, 0.070);
     const std::vector<int> mixA = {0, 1, 2, 3, 4, 5, 5, 1, 2, 4, 5, 1, 2, 4, 5, 1, 4, 5, 1, 4,
@@ -208,9 +208,9 @@ std::vector<ExperimentPlan> verificationPlans(const robot::RobotDescription& rob
 
 } // namespace
 
-std::vector<ExperimentPlan> standardExperiments(const robot::RobotDescription& robot) {
+std::vector<MeasurementPlan> standardExperiments(const robot::RobotDescription& robot) {
     const double tp = robot.controlPeriod_s;
-    std::vector<ExperimentPlan> out = jointSteps(0, tp);
+    std::vector<MeasurementPlan> out = jointSteps(0, tp);
     out.push_back(trunkHeightPlan(robot));
     for (auto& p : tripodGaitPlans(robot))
         out.push_back(std::move(p));
@@ -222,8 +222,8 @@ std::vector<ExperimentPlan> standardExperiments(const robot::RobotDescription& r
     return out;
 }
 
-std::vector<ExperimentPlan> paperExperiments(const robot::RobotDescription& robot) {
-    std::vector<ExperimentPlan> all = standardExperiments(robot);
+std::vector<MeasurementPlan> paperExperiments(const robot::RobotDescription& robot) {
+    std::vector<MeasurementPlan> all = standardExperiments(robot);
     all.resize(8);
     return all;
 }

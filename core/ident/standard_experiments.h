@@ -13,15 +13,15 @@ namespace gs::ident {
 /// An experiment definition without measurements: id, title, setup, score, channels,
 /// weight, the rows' times and references (held between control steps), and the measured
 /// columns a recording of it holds.
-struct ExperimentPlan {
+struct MeasurementPlan {
     Experiment experiment; // table holds t and refs; measured is empty
     std::vector<std::string> measuredColumns;
 };
 
 /// The 25 standard experiments for a robot (leg-state references by its inverse kinematics).
-std::vector<ExperimentPlan> standardExperiments(const robot::RobotDescription& robot);
+std::vector<MeasurementPlan> standardExperiments(const robot::RobotDescription& robot);
 
 /// Only the paper's eight (exp1..exp8).
-std::vector<ExperimentPlan> paperExperiments(const robot::RobotDescription& robot);
+std::vector<MeasurementPlan> paperExperiments(const robot::RobotDescription& robot);
 
 } // namespace gs::ident

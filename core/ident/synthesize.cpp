@@ -26,10 +26,10 @@ void addMeasurementNoise(Dataset& data, const NoiseLevels& levels, uint64_t seed
 }
 
 Dataset synthesizeDataset(const sim::SimModel& truth, const SynthesizeOptions& opt) {
-    std::vector<ExperimentPlan> plans = standardExperiments(truth.robot);
+    std::vector<MeasurementPlan> plans = standardExperiments(truth.robot);
     if (!opt.only.empty())
         plans.erase(std::remove_if(plans.begin(), plans.end(),
-                                   [&](const ExperimentPlan& p) {
+                                   [&](const MeasurementPlan& p) {
                                        return std::find(opt.only.begin(), opt.only.end(),
                                                         p.experiment.id) == opt.only.end();
                                    }),

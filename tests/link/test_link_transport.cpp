@@ -341,7 +341,7 @@ private slots:
     void paperPlanMatchesSharedExample() {
         const std::string folder = GS_EXAMPLES_DIR "/backlash-example";
         const gs::ident::Dataset example = gs::ident::loadDataset(folder);
-        const auto plan = gs::cli::paperExperiments(gs::robot::loadDefaultRobot());
+        const auto plan = gs::cli::standardRecordingPlans(gs::robot::loadDefaultRobot());
         QCOMPARE(plan.size(), example.experiments.size());
         QCOMPARE(plan.size(), size_t(25));
         double worst = 0;

@@ -474,7 +474,7 @@ void RobotConnectionPanel::startRecording() {
             const auto experiments = set == RecordSet::PaperExperiments
                                          ? ident::paperExperiments(model_.robot)
                                          : ident::standardExperiments(model_.robot);
-            for (const ident::ExperimentPlan& e : experiments)
+            for (const ident::MeasurementPlan& e : experiments)
                 plans.push_back(link::planFromExperiment(e.experiment, e.measuredColumns, tp));
         }
     } catch (const std::exception& e) {
