@@ -1,4 +1,5 @@
 #include "bench_reference.h"
+#include "common/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,6 @@
 namespace gs::cli {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 struct Box {
     dBodyID body;
@@ -43,7 +42,7 @@ double runReferenceLoop(const ReferenceRobot& robot, int evaluations) {
     dJointGroupID contacts = dJointGroupCreate(0);
 
     // Ragno v1 at its neutral pose (ragno-reference.md), hand-built.
-    const double femurAbs = 45 * kDeg, tibiaAbs = (45 - 117) * kDeg;
+    const double femurAbs = 45 * kRadPerDeg, tibiaAbs = (45 - 117) * kRadPerDeg;
     const double lc = 0.03, lf = 0.07, lt = 0.10;
     const double footZ = lf * std::sin(femurAbs) + lt * std::sin(tibiaAbs);
     const double z0 = -footZ;
@@ -119,7 +118,7 @@ double runReferenceLoop(const ReferenceRobot& robot, int evaluations) {
         for (int s = 0; s < steps; ++s) {
             const auto& refs = robot.refs_deg[static_cast<size_t>(s / 100) % robot.refs_deg.size()];
             for (int j = 0; j < 18; ++j) {
-                const double err = refs[j] * kDeg - dJointGetHingeAngle(hinges[j]);
+                const double err = refs[j] * kRadPerDeg - dJointGetHingeAngle(hinges[j]);
                 dJointSetHingeParam(hinges[j], dParamVel, std::clamp(8.0 * err, -4.0, 4.0));
             }
             for (int leg = 0; leg < 6; ++leg) {

@@ -1,13 +1,12 @@
 #include "virtual_robot.h"
+#include "common/units.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace gs::robotd {
 
-namespace {
-constexpr double kDegPerRad = 180.0 / M_PI;
-}
+namespace {}
 
 VirtualRobot::VirtualRobot(const sim::SimModel& model, double safeSpeed_deg_s)
     : model_(model), safeSpeed_deg_s_(safeSpeed_deg_s) {

@@ -1,4 +1,5 @@
 #include "ident/bench_compare.h"
+#include "common/units.h"
 
 #include "common/error.h"
 #include "common/parallel.h"
@@ -11,8 +12,6 @@
 namespace gs::ident {
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 const std::vector<double>* optionalColumn(const Experiment& e, const char* name) {
     return e.table.has(name) ? &e.table.column(name) : nullptr;
@@ -54,21 +53,21 @@ BenchReplay replayBench(const sim::BenchModel& model, const Experiment& e) {
     double q0 = 0;
     for (double v : measured)
         if (!std::isnan(v)) {
-            q0 = v * kDeg;
+            q0 = v * kRadPerDeg;
             break;
         }
-    const double w0 = speed && !std::isnan((*speed)[0]) ? (*speed)[0] * kDeg : 0.0;
+    const double w0 = speed && !std::isnan((*speed)[0]) ? (*speed)[0] * kRadPerDeg : 0.0;
     sim.reset(q0, w0);
     double supply = e.bench->vin_v;
     out.t_s = e.table.t_s;
     out.simulated_deg.reserve(n);
     out.motorTorque_nm.reserve(n);
     for (size_t i = 0; i < n; ++i) {
-        out.simulated_deg.push_back(sim.angle_rad() / kDeg);
+        out.simulated_deg.push_back(sim.angle_rad() / kRadPerDeg);
         if (i + 1 == n)
             break;
         sim::BenchStepInput in;
-        in.goal_rad = e.table.refs_deg[i][0] * kDeg;
+        in.goal_rad = e.table.refs_deg[i][0] * kRadPerDeg;
         in.torqueEnabled = !enable || std::isnan((*enable)[i]) || (*enable)[i] >= 0.5;
         in.kp = e.bench->kp;
         if (model.supply == sim::BenchSupply::Measured && !std::isnan((*volts)[i]))
@@ -117,7 +116,7 @@ BenchComparison compareBench(const sim::BenchModel& model, const Dataset& data, 
                         const double s = k < r.replays[i].simulated_deg.size()
                                              ? r.replays[i].simulated_deg[k]
                                              : r.replays[i].simulated_deg.back();
-                        const double err = std::abs(s - m[k]) * kDeg;
+                        const double err = std::abs(s - m[k]) * kRadPerDeg;
                         sum += err;
                         x.angleMax_rad = std::max(x.angleMax_rad, err);
                         ++x.samples;

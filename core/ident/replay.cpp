@@ -1,6 +1,7 @@
 #include "ident/replay.h"
 #include "common/error.h"
 #include "common/parallel.h"
+#include "common/units.h"
 #include "sim/ode_thread.h"
 #include "sim/recorder.h"
 
@@ -12,9 +13,7 @@
 
 namespace gs::ident {
 
-namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-} // namespace
+namespace {} // namespace
 
 int legOfChannel(const std::string& name) {
     // q<L>_<J> and foot<L>_<axis>
@@ -130,7 +129,7 @@ void runRows(sim::Simulator& sim, const Experiment& e, const sim::LegMask& legs,
         }
         for (int j = 0; j < robot::kJoints; ++j)
             if (legs[j / robot::kJointsPerLeg]) {
-                out.context.qdot_deg_s[i][j] = sim.sensors().qdot_rad_s[j] * kRadToDeg;
+                out.context.qdot_deg_s[i][j] = sim.sensors().qdot_rad_s[j] * kDegPerRad;
                 out.context.torque_nm[i][j] = s.torque_nm[j];
             }
     }

@@ -1,4 +1,5 @@
 #include "render/camera_presets.h"
+#include "common/units.h"
 
 #include <algorithm>
 #include <numbers>
@@ -6,8 +7,6 @@
 namespace gs::render {
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Preset {
     const char* name;
@@ -47,8 +46,9 @@ std::optional<Camera> cameraPreset(const std::string& name, const Eigen::Vector3
     // Back off so the whole path stays in view of a still camera.
     const double path_m = preset->follows ? 0.0 : (robot_m - start_m).head<2>().norm();
     const double distance_m = kDefaultDistance_m + 1.2 * path_m;
-    Camera c = Camera::orbit({centre.x(), centre.y(), kViewTargetHeight_m}, preset->yaw_deg * kDeg,
-                             preset->pitch_deg * kDeg, distance_m, 40.0);
+    Camera c =
+        Camera::orbit({centre.x(), centre.y(), kViewTargetHeight_m}, preset->yaw_deg * kRadPerDeg,
+                      preset->pitch_deg * kRadPerDeg, distance_m, 40.0);
     c.far_m = 60.0;
     return c;
 }

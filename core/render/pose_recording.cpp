@@ -1,4 +1,5 @@
 #include "render/pose_recording.h"
+#include "common/units.h"
 
 #include "robot/kinematics.h"
 
@@ -10,8 +11,6 @@
 namespace gs::render {
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // The simulator's link frame: x along the link, y along the joint's pitch axis.
 Eigen::Matrix3d linkFrame(const Eigen::Vector3d& along, const Eigen::Vector3d& side) {
@@ -75,7 +74,7 @@ robot::JointArray anglesAt(const robot::RobotDescription& robot,
                 const robot::LegAngles a =
                     robot::inverseKinematics(robot, leg, Eigen::Vector3d(*fx, *fy, *fz));
                 for (int j = 0; j < robot::kJointsPerLeg; ++j)
-                    q[robot::jointIndex(leg, j)] = a[j] / kDeg;
+                    q[robot::jointIndex(leg, j)] = a[j] / kRadPerDeg;
             } catch (const robot::IkError&) {
                 // A noisy foot just out of reach: keep the fallback angles of this leg.
             }
@@ -91,9 +90,9 @@ robot::JointArray anglesAt(const robot::RobotDescription& robot,
 } // namespace
 
 Eigen::Matrix3d trunkRotation(double roll_deg, double pitch_deg, double yaw_deg) {
-    return (Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()) *
-            Eigen::AngleAxisd(pitch_deg * kDeg, Eigen::Vector3d::UnitX()) *
-            Eigen::AngleAxisd(roll_deg * kDeg, Eigen::Vector3d::UnitY()))
+    return (Eigen::AngleAxisd(yaw_deg * kRadPerDeg, Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(pitch_deg * kRadPerDeg, Eigen::Vector3d::UnitX()) *
+            Eigen::AngleAxisd(roll_deg * kRadPerDeg, Eigen::Vector3d::UnitY()))
         .toRotationMatrix();
 }
 
@@ -110,7 +109,7 @@ PlaybackFrame posedFrame(const robot::RobotDescription& robot, const Eigen::Isom
     for (int leg = 0; leg < robot::kLegs; ++leg) {
         robot::LegAngles a;
         for (int j = 0; j < robot::kJointsPerLeg; ++j)
-            a[j] = q_deg[robot::jointIndex(leg, j)] * kDeg;
+            a[j] = q_deg[robot::jointIndex(leg, j)] * kRadPerDeg;
         const auto pts = robot::legPoints(robot, leg, a);
         const Eigen::Vector3d pitchAxis =
             robot::radialDirection(robot, leg, a[0]).cross(Eigen::Vector3d::UnitZ());

@@ -1,4 +1,5 @@
 #include "robot/kinematics.h"
+#include "common/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,6 @@
 namespace gs::robot {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 std::string describeTarget(int leg, const Eigen::Vector3d& p) {
     std::ostringstream s;
@@ -28,8 +27,8 @@ std::array<Eigen::Vector3d, 4> legPoints(const RobotDescription& robot, int leg,
     const Eigen::Vector3d hip = robot.legs[leg].hip_m;
     const Eigen::Vector3d u = radialDirection(robot, leg, a[0]);
     const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-    const double femurAbs = robot.neutral_deg[1] * kDeg + a[1];
-    const double tibiaAbs = femurAbs + robot.neutral_deg[2] * kDeg + a[2];
+    const double femurAbs = robot.neutral_deg[1] * kRadPerDeg + a[1];
+    const double tibiaAbs = femurAbs + robot.neutral_deg[2] * kRadPerDeg + a[2];
     const Eigen::Vector3d femurJoint = hip + robot.coxa.length_m * u;
     const Eigen::Vector3d knee =
         femurJoint + robot.femur.length_m * (std::cos(femurAbs) * u + std::sin(femurAbs) * z);
@@ -44,7 +43,7 @@ Eigen::Vector3d footPosition(const RobotDescription& robot, int leg, const LegAn
 
 bool withinRange(const RobotDescription& robot, const LegAngles& a) {
     for (int j = 0; j < 3; ++j) {
-        const double deg = a[j] / kDeg;
+        const double deg = a[j] / kRadPerDeg;
         if (deg < robot.range_deg[j].min_deg - 1e-9 || deg > robot.range_deg[j].max_deg + 1e-9)
             return false;
     }
@@ -77,11 +76,13 @@ LegAngles inverseKinematics(const RobotDescription& robot, int leg, const Eigen:
     const double knee = -std::acos(cosKnee); // knee up: the tibia folds down
     const double femurAbs =
         std::atan2(b, a) - std::atan2(lt * std::sin(knee), lf + lt * std::cos(knee));
-    LegAngles rel(coxa, femurAbs - robot.neutral_deg[1] * kDeg, knee - robot.neutral_deg[2] * kDeg);
+    LegAngles rel(coxa, femurAbs - robot.neutral_deg[1] * kRadPerDeg,
+                  knee - robot.neutral_deg[2] * kRadPerDeg);
     if (!withinRange(robot, rel)) {
         std::ostringstream s;
-        s << describeTarget(leg, foot) << " needs joint angles (" << rel[0] / kDeg << ", "
-          << rel[1] / kDeg << ", " << rel[2] / kDeg << ") deg, outside the joint ranges";
+        s << describeTarget(leg, foot) << " needs joint angles (" << rel[0] / kRadPerDeg << ", "
+          << rel[1] / kRadPerDeg << ", " << rel[2] / kRadPerDeg
+          << ") deg, outside the joint ranges";
         throw IkError(s.str());
     }
     return rel;

@@ -1,4 +1,5 @@
 #include "sim/recorder.h"
+#include "common/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,6 @@
 namespace gs::sim {
 
 namespace {
-constexpr double kRad = 180.0 / M_PI;
 constexpr double kGravity = 9.81;
 } // namespace
 
@@ -14,7 +14,7 @@ Eigen::Vector3d rollPitchYaw_deg(const Eigen::Matrix3d& r) {
     const double pitch = std::asin(std::clamp(r(2, 1), -1.0, 1.0));
     const double roll = std::atan2(-r(2, 0), r(2, 2));
     const double yaw = std::atan2(-r(0, 1), r(1, 1));
-    return {roll * kRad, pitch * kRad, yaw * kRad};
+    return {roll * kDegPerRad, pitch * kDegPerRad, yaw * kDegPerRad};
 }
 
 void TraceRecorder::restart() {
@@ -54,7 +54,7 @@ TraceSample TraceRecorder::sample(const robot::JointArray& refSent_deg) {
         out.accX = g.x();
         out.accY = g.y();
     }
-    out.gyro_deg_s = s.trunkRot.transpose() * s.trunkAngVel_rad_s * kRad;
+    out.gyro_deg_s = s.trunkRot.transpose() * s.trunkAngVel_rad_s * kDegPerRad;
     accSum_.setZero();
     accCount_ = 0;
     return out;

@@ -3,6 +3,7 @@
 // simulator_build.cpp (world and robot), simulator_servos.cpp (servos and the effects' hooks
 // on them), simulator_contacts.cpp (floor contacts, self-collision),
 // simulator_state.cpp (sensors, stepping, settling, snapshots) and simulator.cpp (the API).
+#include "common/units.h"
 #include "sim/effects/effect.h"
 #include "sim/simulator.h"
 
@@ -15,7 +16,6 @@
 
 namespace gs::sim::detail {
 
-constexpr double kDeg = M_PI / 180.0;
 constexpr int kSelfCollisionEvery = 10;
 // The tibia's collision box stops this far short of the tip, so that the foot touches the
 // floor only at its tip point (the spec's point foot); see docs/simulator.md.

@@ -1,3 +1,4 @@
+#include "common/units.h"
 #include "sim/simulator_impl.h"
 
 #include <algorithm>
@@ -19,7 +20,7 @@ void Simulator::Impl::applyServos() {
             continue;
         // The servo loop of eq. 1 acts on the motor-side angle (the link angle unless an
         // effect drives the joint).
-        const double err = (*applied)[j] * kDeg - motorAngle(j);
+        const double err = (*applied)[j] * kRadPerDeg - motorAngle(j);
         double omega = std::clamp(k * err, -wmax, wmax);
         for (const EffectRuntime* e : effects.onServo)
             omega = e->servoSpeed(err, omega);

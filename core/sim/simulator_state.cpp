@@ -1,3 +1,4 @@
+#include "common/units.h"
 #include "robot/kinematics.h"
 #include "sim/simulator_impl.h"
 
@@ -37,7 +38,7 @@ void Simulator::Impl::readSensors() {
         const JointDrive& d = drives[j];
         sensors.q_rad[j] = linkAngle(j);
         sensors.qdot_rad_s[j] = linkRate(j);
-        sensors.qMeasured_deg[j] = sensors.q_rad[j] / kDeg;
+        sensors.qMeasured_deg[j] = sensors.q_rad[j] / kRadPerDeg;
         if (!d.motorHinge) {
             sensors.torque_nm[j] = 0;
             continue;

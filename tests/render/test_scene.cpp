@@ -1,4 +1,5 @@
 #include "test_scene.h"
+#include "common/units.h"
 
 #include <cmath>
 #include <numbers>
@@ -7,7 +8,6 @@ namespace gs::render::test {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kLink = 0.012; // link cross-section, m
 
 Eigen::Vector3d radial(double angle_rad, double r, double z) {
@@ -22,7 +22,7 @@ TestScene makeTestScene() {
     s.background = {0.8f, 0.85f, 0.9f, 1.0f};
     s.floor.halfExtent_m = 0.5;
     s.floor.spacing_m = 0.05;
-    s.camera = Camera::orbit({0.0, 0.0, 0.03}, 50.0 * kDeg, 30.0 * kDeg, 0.6, 40.0);
+    s.camera = Camera::orbit({0.0, 0.0, 0.03}, 50.0 * kRadPerDeg, 30.0 * kRadPerDeg, 0.6, 40.0);
     s.light.toLight = {0.35, -0.5, 1.0};
 
     Box trunk;
@@ -42,7 +42,8 @@ TestScene makeTestScene() {
         const bool right = leg < 3;
         const int row = leg % 3;
         const double side = right ? 1.0 : -1.0;
-        const double angle = right ? splay_deg[row] * kDeg : (180.0 - splay_deg[row]) * kDeg;
+        const double angle =
+            right ? splay_deg[row] * kRadPerDeg : (180.0 - splay_deg[row]) * kRadPerDeg;
         const Eigen::Vector3d hip(side * 0.06, rowY[row], 0.045);
         const Eigen::Vector3d knee0 = hip + radial(angle, 0.03, 0.0);
         const Eigen::Vector3d knee1 = hip + radial(angle, 0.0733, 0.025);

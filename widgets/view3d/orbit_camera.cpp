@@ -1,4 +1,5 @@
 #include "widgets/view3d/orbit_camera.h"
+#include "common/units.h"
 
 #include "render/camera_presets.h"
 
@@ -11,9 +12,7 @@
 
 namespace gs::widgets {
 
-namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
-}
+namespace {}
 
 OrbitCamera::OrbitCamera() {
     reset();
@@ -22,8 +21,8 @@ OrbitCamera::OrbitCamera() {
 void OrbitCamera::reset() {
     target_ = {0.0, 0.0, render::kViewTargetHeight_m};
     panOffset_.setZero();
-    yaw_ = render::kDefaultYaw_deg * kDeg;
-    pitch_ = render::kDefaultPitch_deg * kDeg;
+    yaw_ = render::kDefaultYaw_deg * kRadPerDeg;
+    pitch_ = render::kDefaultPitch_deg * kRadPerDeg;
     distance_ = render::kDefaultDistance_m;
 }
 
@@ -40,7 +39,7 @@ void OrbitCamera::setFollowTarget(const Eigen::Vector3d& robot_m) {
 
 void OrbitCamera::orbit(double dYaw_rad, double dPitch_rad) {
     yaw_ += dYaw_rad;
-    pitch_ = std::clamp(pitch_ + dPitch_rad, -5.0 * kDeg, 89.0 * kDeg);
+    pitch_ = std::clamp(pitch_ + dPitch_rad, -5.0 * kRadPerDeg, 89.0 * kRadPerDeg);
 }
 
 void OrbitCamera::zoom(double factor) {
@@ -62,14 +61,14 @@ bool OrbitCamera::mouseMove(QMouseEvent* event, int viewHeight_px) {
     if (pan) {
         // Move the target in the view plane so the floor point under the cursor follows it.
         const double metresPerPx =
-            2.0 * distance_ * std::tan(20.0 * kDeg) / std::max(1, viewHeight_px);
+            2.0 * distance_ * std::tan(20.0 * kRadPerDeg) / std::max(1, viewHeight_px);
         const Eigen::Vector3d right(-std::sin(yaw_), std::cos(yaw_), 0.0);
         const Eigen::Vector3d forward(-std::cos(yaw_), -std::sin(yaw_), 0.0);
         panOffset_ += metresPerPx * (-d.x() * right + d.y() * forward);
         return true;
     }
     if (b & Qt::LeftButton) {
-        orbit(-d.x() * 0.4 * kDeg, d.y() * 0.4 * kDeg);
+        orbit(-d.x() * 0.4 * kRadPerDeg, d.y() * 0.4 * kRadPerDeg);
         return true;
     }
     return false;

@@ -2,6 +2,7 @@
 // gear either drives the link at one face of the band (contact ±1) or lets it move freely
 // inside it (0). The servo loop of eq. 1 acts on the motor-side angle.
 #include "sim/effects/backlash.h"
+#include "common/units.h"
 
 #include <array>
 #include <cmath>
@@ -10,7 +11,6 @@ namespace gs::sim {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 // The link engages the motor's gear face when it reaches the edge of the band; the engaged
 // face is pulled back onto the edge with this Baumgarte factor per step.
 constexpr double kEdgeGain = 0.2;
@@ -25,7 +25,7 @@ struct GearState {
 class BacklashRuntime : public EffectRuntime {
 public:
     BacklashRuntime(const EffectSettings& s, double h)
-        : halfBand_(0.5 * s.values[0] * kDeg), h_(h) {
+        : halfBand_(0.5 * s.values[0] * kRadPerDeg), h_(h) {
         for (int j = 0; j < robot::kJoints; ++j)
             on_[j] = jointListed(s.joints, j);
     }

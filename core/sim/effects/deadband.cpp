@@ -1,14 +1,13 @@
 // Dead band: the servo ignores angle errors smaller than half the band (eq. 1's commanded
 // speed is zero there).
 #include "sim/effects/deadband.h"
+#include "common/units.h"
 
 #include <cmath>
 
 namespace gs::sim {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 class DeadbandRuntime : public EffectRuntime {
 public:
@@ -37,7 +36,7 @@ public:
                   {}}) {}
 
     std::unique_ptr<EffectRuntime> instantiate(const EffectSettings& s, double) const override {
-        return std::make_unique<DeadbandRuntime>(0.5 * s.values[0] * kDeg);
+        return std::make_unique<DeadbandRuntime>(0.5 * s.values[0] * kRadPerDeg);
     }
     StartGrid startGrid(bool) const override { return {{0.5}, {2.0}, {5.0}}; }
 };
