@@ -4,6 +4,7 @@
 #include "common/parallel.h"
 #include "sim/bench_simulator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -17,6 +18,30 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 const std::vector<double>* optionalColumn(const Experiment& e, const char* name) {
     return e.table.has(name) ? &e.table.column(name) : nullptr;
 }
+
+/// The commands as the servo sees them `delay` after they were recorded: the goal linearly
+/// interpolated in time, torque enable as last recorded; before the first row, the first.
+struct DelayedCommands {
+    const Experiment& e;
+    const std::vector<double>* enable;
+    double delay_s;
+    size_t k = 0; // last row with t <= the delayed time (advances monotonically)
+
+    void at(double t, double& goal_rad, bool& on) {
+        const auto& ts = e.table.t_s;
+        const double td = t - delay_s;
+        while (k + 1 < ts.size() && ts[k + 1] <= td)
+            ++k;
+        const double g0 = e.table.refs_deg[k][0];
+        if (td <= ts[k] || k + 1 >= ts.size()) {
+            goal_rad = g0 * kDeg;
+        } else {
+            const double f = (td - ts[k]) / (ts[k + 1] - ts[k]);
+            goal_rad = (g0 + f * (e.table.refs_deg[k + 1][0] - g0)) * kDeg;
+        }
+        on = !enable || std::isnan((*enable)[k]) || (*enable)[k] >= 0.5;
+    }
+};
 
 } // namespace
 
@@ -60,6 +85,9 @@ BenchReplay replayBench(const sim::BenchModel& model, const Experiment& e) {
     const double w0 = speed && !std::isnan((*speed)[0]) ? (*speed)[0] * kDeg : 0.0;
     sim.reset(q0, w0);
     double supply = e.bench->vin_v;
+    DelayedCommands commands{e, enable, model.commandDelay_s};
+    double internalGoal = q0; // the firmware's rate-limited goal (goal_rate_limit_rad_s)
+    bool haveGoal = false;
     out.t_s = e.table.t_s;
     out.simulated_deg.reserve(n);
     out.motorTorque_nm.reserve(n);
@@ -68,13 +96,21 @@ BenchReplay replayBench(const sim::BenchModel& model, const Experiment& e) {
         if (i + 1 == n)
             break;
         sim::BenchStepInput in;
-        in.goal_rad = e.table.refs_deg[i][0] * kDeg;
-        in.torqueEnabled = !enable || std::isnan((*enable)[i]) || (*enable)[i] >= 0.5;
+        commands.at(e.table.t_s[i], in.goal_rad, in.torqueEnabled);
+        const double dt = e.table.t_s[i + 1] - e.table.t_s[i];
+        if (model.goalRateLimit_rad_s > 0) {
+            if (!haveGoal)
+                internalGoal = in.goal_rad;
+            haveGoal = true;
+            const double maxStep = model.goalRateLimit_rad_s * dt;
+            internalGoal = std::clamp(in.goal_rad, internalGoal - maxStep, internalGoal + maxStep);
+            in.goal_rad = internalGoal;
+        }
         in.kp = e.bench->kp;
         if (model.supply == sim::BenchSupply::Measured && !std::isnan((*volts)[i]))
             supply = (*volts)[i];
         in.supply_v = supply;
-        sim.step(in, e.table.t_s[i + 1] - e.table.t_s[i]);
+        sim.step(in, dt);
         out.motorTorque_nm.push_back(sim.lastMotorTorque_nm());
         if (sim.blewUp()) {
             out.blewUp = true;

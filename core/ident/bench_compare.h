@@ -23,7 +23,8 @@ struct BenchReplay {
 };
 
 /// Replays one bench experiment: starts at the first measured angle (and servo_speed if
-/// present), then per row applies ref1_1 as the goal, servo_torque_enable (default on), the
+/// present), then per row applies ref1_1 as the goal, servo_torque_enable (default on) — both
+/// as recorded the model's command delay earlier (goal interpolated in time) —, the
 /// model's supply (bench.vin_v or servo_volts) and the experiment's kp, and records the angle
 /// before stepping to the next row. Throws gs::InputError naming the experiment for a
 /// non-bench experiment or one without its bench conditions or q1_1.

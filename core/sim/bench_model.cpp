@@ -103,7 +103,8 @@ BenchModel parseBenchModel(const std::string& text, const std::string& source) {
     m.robot.gravity_m_s2 = boundedNumber(pend, "gravity_m_s2", 9.80665, 0.0, 20.0, "m/s^2");
 
     const JsonReader servo = root.at("servo");
-    std::set<std::string> servoKeys = {"model", "supply", "q_offset_rad"};
+    std::set<std::string> servoKeys = {"model", "supply", "q_offset_rad", "command_delay_s",
+                                       "goal_rate_limit_rad_s"};
     for (const auto& s : servo::dcMotorParameterSpecs())
         servoKeys.insert(s.name);
     rejectUnknownKeys(servo, servoKeys);
@@ -122,6 +123,8 @@ BenchModel parseBenchModel(const std::string& text, const std::string& source) {
     else
         servo.fail("supply", "must be \"nominal\" or \"measured\"", "\"" + supply + "\"");
     m.qOffset_rad = boundedNumber(servo, "q_offset_rad", 0.0, -0.5, 0.5, "rad");
+    m.commandDelay_s = boundedNumber(servo, "command_delay_s", 0.0, 0.0, 0.1, "s");
+    m.goalRateLimit_rad_s = boundedNumber(servo, "goal_rate_limit_rad_s", 0.0, 0.0, 100.0, "rad/s");
 
     const JsonReader fr = root.at("friction");
     std::set<std::string> frictionKeys = {"model"};
@@ -171,6 +174,8 @@ std::string benchModelToJson(const BenchModel& m) {
         servo[s.name] = servo::dcMotorParameter(copy.motor, s.name);
     servo["supply"] = m.supply == BenchSupply::Nominal ? "nominal" : "measured";
     servo["q_offset_rad"] = m.qOffset_rad;
+    servo["command_delay_s"] = m.commandDelay_s;
+    servo["goal_rate_limit_rad_s"] = m.goalRateLimit_rad_s;
     doc["servo"] = servo;
     nlohmann::ordered_json fr;
     fr["model"] = servo::frictionModelName(m.friction);

@@ -38,6 +38,12 @@ struct BenchModel {
     servo::DcMotorParams motor;
     BenchSupply supply = BenchSupply::Nominal;
     double qOffset_rad = 0.0; // encoder zero minus hanging-down: the pendulum is at q + offset
+    /// Delay between the recorded goal / torque enable and the servo acting on them (the bus
+    /// and the firmware's control period) [s]; 0 = none.
+    double commandDelay_s = 0.0;
+    /// The firmware moves its internal goal towards the commanded one at most this fast
+    /// [rad/s]; 0 = no limit (the goal steps as commanded).
+    double goalRateLimit_rad_s = 0.0;
     servo::FrictionModel friction = servo::FrictionModel::M1;
     servo::FrictionParams frictionParams;
 };

@@ -64,6 +64,65 @@ private slots:
         QVERIFY(compareBench(measured, d, 1).angleMae_rad > 0.005);
     }
 
+    void commandDelayShiftsTheResponse() {
+        auto step = [](int at) {
+            BenchLog log;
+            log.file = "s.json";
+            log.mass_kg = 1.1682;
+            log.length_m = 0.15;
+            log.kp = 32;
+            log.vin_v = 15;
+            for (int i = 0; i < 200; ++i)
+                log.entries.push_back({0.005 * i, 0.0, i < at ? 0.0 : 0.9, true, 0, 0, 12, 37});
+            return benchExperiment(log, "s");
+        };
+        sim::BenchModel now = sim::loadDefaultBenchModel();
+        sim::BenchModel late = now;
+        late.commandDelay_s = 0.025; // five samples
+        const BenchReplay delayed = replayBench(late, step(20));
+        const BenchReplay shifted = replayBench(now, step(25));
+        QCOMPARE(delayed.simulated_deg.size(), shifted.simulated_deg.size());
+        for (size_t i = 0; i < delayed.simulated_deg.size(); ++i)
+            QVERIFY2(std::abs(delayed.simulated_deg[i] - shifted.simulated_deg[i]) < 1e-9,
+                     std::to_string(i).c_str());
+        QVERIFY(std::abs(replayBench(now, step(20)).simulated_deg[24] - delayed.simulated_deg[24]) >
+                0.01);
+        // the bench file holds it
+        const sim::BenchModel back = sim::parseBenchModel(sim::benchModelToJson(late), "x.json");
+        QCOMPARE(back.commandDelay_s, 0.025);
+    }
+
+    void goalRateLimitTurnsAStepIntoARamp() {
+        const double v = 5.215, dt = 0.005;
+        auto make = [&](bool ramp) {
+            BenchLog log;
+            log.file = "r.json";
+            log.mass_kg = 0.535;
+            log.length_m = 0.1;
+            log.kp = 32;
+            log.vin_v = 15;
+            for (int i = 0; i < 120; ++i) {
+                double goal = i < 20 ? 0.0 : 0.5;
+                if (ramp && i >= 20)
+                    goal = std::min(0.5, v * dt * (i - 19));
+                log.entries.push_back({dt * i, 0.0, goal, true, 0, 0, 12, 37});
+            }
+            return benchExperiment(log, "r");
+        };
+        sim::BenchModel plain = sim::loadDefaultBenchModel();
+        sim::BenchModel limited = plain;
+        limited.goalRateLimit_rad_s = v;
+        const BenchReplay a = replayBench(limited, make(false));
+        const BenchReplay b = replayBench(plain, make(true));
+        for (size_t i = 0; i < a.simulated_deg.size(); ++i)
+            QVERIFY2(std::abs(a.simulated_deg[i] - b.simulated_deg[i]) < 1e-9,
+                     std::to_string(i).c_str());
+        QVERIFY(std::abs(replayBench(plain, make(false)).simulated_deg[30] - a.simulated_deg[30]) >
+                0.1);
+        QCOMPARE(sim::parseBenchModel(sim::benchModelToJson(limited), "x.json").goalRateLimit_rad_s,
+                 v);
+    }
+
     void notABenchExperiment() {
         Experiment e = selfMade(sim::loadDefaultBenchModel(), "x");
         e.setup = Setup::Stand;
