@@ -1,7 +1,9 @@
 // gaitstudio-cli compare | identify | diagnose | synthesize: the reality-gap workbench.
 #include "cli_output.h"
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "ident/bench_compare.h"
+#include "ident/bench_identify.h"
 #include "ident/diagnose.h"
 #include "ident/identify.h"
 #include "ident/synthesize.h"
@@ -108,13 +110,69 @@ int runCompare(const CommonArgs& a) {
 
 struct IdentifyArgs : CommonArgs {
     std::string effects, optimizer = "cmaes", out, parameters;
-    int maxEvaluations = 60;
+    int maxEvaluations = -1; // -1: 60 for the robot, 400 for a bench data set
     int refine = 10;
     uint64_t seed = 1;
 };
 
+/// identify on a data set of bench experiments: the bench model's servo and friction
+/// parameters (ident/bench_identify.h); --out writes a bench robot file.
+int runIdentifyBench(const IdentifyArgs& a, const ident::Dataset& data) {
+    const sim::BenchModel start =
+        a.modelPath.empty() ? sim::loadDefaultBenchModel() : sim::loadBenchModel(a.modelPath);
+    ident::BenchFitOptions o;
+    o.parameters = splitList(a.parameters);
+    o.maxEvaluations = a.maxEvaluations < 0 ? 400 : a.maxEvaluations;
+    o.threads = a.threads;
+    o.progress = [](int evaluations, double best) {
+        progressLine("identify (bench): " + std::to_string(evaluations) +
+                     " evaluations, best angle error " + std::to_string(best) + " rad");
+        return !interrupted();
+    };
+    installInterruptHandler();
+    const ident::BenchFitResult r = ident::identifyBench(start, data, o);
+    endProgress();
+    if (!a.out.empty()) {
+        sim::BenchModel m = r.model;
+        m.robot.name = "identified from " + data.folder;
+        writeFileAtomically(a.out, sim::benchModelToJson(m));
+    }
+    Json params = Json::array();
+    std::ostringstream h;
+    h.precision(4);
+    h << "bench fit on " << r.fitIds.size() << " experiments: angle error " << r.fitBefore_rad
+      << " -> " << r.fitAfter_rad << " rad; held out (" << r.heldOutIds.size()
+      << "): " << r.heldOutBefore_rad << " -> " << r.heldOutAfter_rad << " rad; " << r.evaluations
+      << " evaluations, " << r.wall_s << " s\n";
+    for (const auto& p : r.parameters) {
+        params.push_back({{"name", p.name},
+                          {"unit", p.unit},
+                          {"start", p.start},
+                          {"value", p.value},
+                          {"min", p.min},
+                          {"max", p.max}});
+        h << "  " << p.name << " = " << p.value << " " << p.unit << "  (start " << p.start << ")\n";
+    }
+    emit(a.json,
+         {{"setup", "bench"},
+          {"friction", sim::servo::frictionModelName(r.model.friction)},
+          {"fit_angle_mae_rad_before", r.fitBefore_rad},
+          {"fit_angle_mae_rad_after", r.fitAfter_rad},
+          {"heldout_angle_mae_rad_before", r.heldOutBefore_rad},
+          {"heldout_angle_mae_rad_after", r.heldOutAfter_rad},
+          {"fit_experiments", r.fitIds},
+          {"heldout_experiments", r.heldOutIds},
+          {"parameters", params},
+          {"evaluations", r.evaluations},
+          {"wall_s", r.wall_s}},
+         h.str());
+    return kExitOk;
+}
+
 int runIdentify(const IdentifyArgs& a) {
     const ident::Dataset data = ident::loadDataset(a.dataset);
+    if (ident::isBenchDataset(data))
+        return runIdentifyBench(a, data);
     sim::SimModel model = modelOrDefault(a.modelPath);
     for (const auto& e : splitList(a.effects)) {
         if (!sim::findEffect(e))
@@ -131,7 +189,7 @@ int runIdentify(const IdentifyArgs& a) {
     o.parameters = splitList(a.parameters);
     for (const auto& p : o.parameters)
         sim::parameterInfo(p); // names an unknown one
-    o.maxEvaluations = a.maxEvaluations;
+    o.maxEvaluations = a.maxEvaluations < 0 ? 60 : a.maxEvaluations;
     o.refineIterations = a.refine;
     o.seed = a.seed;
     o.threads = a.threads;
@@ -274,7 +332,8 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
     identify->add_option("--parameters", i->parameters,
                          "Parameters to fit (default: base + enabled effects')");
     identify->add_option("--max-evaluations", i->maxEvaluations,
-                         "Global search budget (default 60; 0: local only)");
+                         "Global search budget (default 60; 0: local only; bench data: Nelder-Mead "
+                         "evaluations, default 400)");
     identify->add_option("--refine-iterations", i->refine,
                          "Levenberg-Marquardt iterations (default 10)");
     identify->add_option("--seed", i->seed, "Random seed");

@@ -27,6 +27,7 @@ add_library(gs_ident STATIC
     diagnose.cpp
     diagnose_fit.cpp
     bench_compare.cpp
+    bench_identify.cpp
 )
 find_package(Ceres REQUIRED)
 find_package(Pagmo REQUIRED)

@@ -131,8 +131,8 @@ void requireSimulatedSetups(const Dataset& data) {
             throwInputError((std::filesystem::path(data.folder) / kDatasetFileName).string(),
                             "experiments[" + std::to_string(i) + "].setup",
                             "the bench setup (a servo on a pendulum) is simulated by the bench "
-                            "model only: compare a data set of bench experiments alone; "
-                            "identify and diagnose do not handle bench data yet",
+                            "model only: compare or identify a data set of bench experiments "
+                            "alone; diagnose does not handle bench data yet",
                             "\"bench\"");
 }
 

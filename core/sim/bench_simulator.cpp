@@ -8,6 +8,10 @@
 
 namespace gs::sim {
 
+namespace {
+constexpr double kMaxRate_rad_s = 100.0; // far beyond any servo: the run is unstable
+}
+
 struct BenchSimulator::Ode {
     dWorldID world = nullptr;
     dBodyID body = nullptr;
@@ -100,9 +104,16 @@ void BenchSimulator::step(const BenchStepInput& in, double dt_s) {
         const double tf = servo::frictionTorque(budget, w, stop);
         motorTorque_ = tm;
         frictionTorque_ = tf;
+        // A parameter set that makes the explicit step unstable (stiff back-EMF on a small
+        // inertia) is stopped before ODE sees a non-finite state.
+        const double next = w + h * (tm + tf + te) / inertia_;
+        if (!std::isfinite(next) || std::abs(next) > kMaxRate_rad_s) {
+            blewUp_ = true;
+            return;
+        }
         dJointAddHingeTorque(ode_->hinge, tm + tf);
         dWorldStep(ode_->world, h);
-        if (!std::isfinite(rate_rad_s()) || std::abs(rate_rad_s()) > 1000) {
+        if (!std::isfinite(rate_rad_s()) || std::abs(rate_rad_s()) > kMaxRate_rad_s) {
             blewUp_ = true;
             return;
         }

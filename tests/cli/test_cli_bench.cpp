@@ -94,8 +94,17 @@ private slots:
                              32;
         QVERIFY(std::abs(total - co["angle_mae_rad"].toDouble()) < 1e-12);
 
-        // identify does not handle bench data yet, and says so on one line.
-        clitest::expectBadInput({"identify", out}, {"experiments[0].setup", "bench"});
+        // identify fits the bench model (a few evaluations here), diagnose does not handle
+        // bench data yet and says so on one line.
+        const Run id = cli({"identify", out, "--max-evaluations", "12", "--json", "--out",
+                            dir.filePath("fitted.json")});
+        QVERIFY2(id.code == 0, id.err.constData());
+        const QJsonObject io = QJsonDocument::fromJson(id.out).object();
+        QVERIFY(io["fit_angle_mae_rad_after"].toDouble() <=
+                io["fit_angle_mae_rad_before"].toDouble());
+        QVERIFY(QFile::exists(dir.filePath("fitted.json")));
+        QVERIFY(cli({"compare", out, "--model", dir.filePath("fitted.json")}).code == 0);
+        clitest::expectBadInput({"diagnose", out}, {"experiments[0].setup", "bench"});
     }
 
     void malformedLogs_data() {

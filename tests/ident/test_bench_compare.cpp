@@ -3,6 +3,7 @@
 // the shared STS3215 logs the data authors' published M1 and M6 give their reported error.
 #include "common/error.h"
 #include "ident/bench_compare.h"
+#include "ident/bench_identify.h"
 #include "ident/bench_log.h"
 
 #include <QTest>
@@ -121,6 +122,46 @@ private slots:
                 0.1);
         QCOMPARE(sim::parseBenchModel(sim::benchModelToJson(limited), "x.json").goalRateLimit_rad_s,
                  v);
+    }
+
+    // Data made by a known servo (kt 3.0, Coulomb 0.09 N m): the fit recovers both from the
+    // bundled start (kt 3.607, 0.05283) and the held-out kp 32 experiment improves too.
+    void identifyRecoversAKnownServo() {
+        sim::BenchModel truth = sim::loadDefaultBenchModel();
+        truth.motor.kt_nm_per_a = 3.0;
+        truth.frictionParams.base_nm = 0.09;
+        Dataset d;
+        d.folder = "synthetic";
+        int n = 0;
+        for (double kp : {8.0, 16.0, 32.0}) {
+            BenchLog log;
+            log.file = "k.json";
+            log.mass_kg = 1.1682;
+            log.length_m = 0.15;
+            log.kp = kp;
+            log.vin_v = 15;
+            for (int i = 0; i < 300; ++i)
+                log.entries.push_back(
+                    {0.005 * i, 0.0, 1.0 * std::sin(0.004 * i * i), i < 260, 0, 0, 12, 37});
+            Experiment e = benchExperiment(log, "k" + std::to_string(n++));
+            e.table.measured["q1_1"] = replayBench(truth, e).simulated_deg;
+            d.experiments.push_back(e);
+        }
+        BenchFitOptions o;
+        o.parameters = {"kt", "friction_base"};
+        o.maxEvaluations = 120;
+        o.threads = 1;
+        const BenchFitResult r = identifyBench(sim::loadDefaultBenchModel(), d, o);
+        QCOMPARE(r.fitIds.size(), size_t(2));
+        QCOMPARE(r.heldOutIds, std::vector<std::string>{"k2"});
+        QVERIFY2(std::abs(r.model.motor.kt_nm_per_a / 3.0 - 1) < 0.02,
+                 std::to_string(r.model.motor.kt_nm_per_a).c_str());
+        QVERIFY2(std::abs(r.model.frictionParams.base_nm / 0.09 - 1) < 0.1,
+                 std::to_string(r.model.frictionParams.base_nm).c_str());
+        QVERIFY(r.fitAfter_rad < 0.2 * r.fitBefore_rad);
+        QVERIFY(r.heldOutAfter_rad < 0.2 * r.heldOutBefore_rad);
+        o.parameters = {"kv"};
+        QVERIFY_THROWS_EXCEPTION(InputError, identifyBench(sim::loadDefaultBenchModel(), d, o));
     }
 
     void notABenchExperiment() {

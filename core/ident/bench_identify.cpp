@@ -1,0 +1,176 @@
+#include "ident/bench_identify.h"
+
+#include "common/error.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace gs::ident {
+
+namespace {
+
+struct Bound {
+    double min, max;
+    std::string unit;
+};
+
+/// The parameter's storage in the model and its bounds.
+double* slot(sim::BenchModel& m, const std::string& name, Bound& b) {
+    for (const auto& s : sim::servo::dcMotorParameterSpecs())
+        if (s.name == name && (name == "kt" || name == "R" || name == "armature")) {
+            b = {s.min, s.max, s.unit};
+            return &sim::servo::dcMotorParameter(m.motor, name);
+        }
+    if (name == "q_offset_rad") {
+        b = {-0.1, 0.1, "rad"};
+        return &m.qOffset_rad;
+    }
+    if (name == "command_delay_s") {
+        b = {0.0, 0.05, "s"};
+        return &m.commandDelay_s;
+    }
+    if (name == "goal_rate_limit_rad_s") {
+        b = {1.0, 20.0, "rad/s"};
+        return &m.goalRateLimit_rad_s;
+    }
+    for (const auto& s : sim::servo::frictionParameterSpecs())
+        if (s.name == name) {
+            b = {s.min, s.max, s.unit};
+            return &sim::servo::frictionParameter(m.frictionParams, name);
+        }
+    return nullptr;
+}
+
+Dataset subset(const Dataset& data, const std::vector<std::string>& ids) {
+    Dataset d;
+    d.folder = data.folder;
+    for (const auto& id : ids)
+        d.experiments.push_back(*data.find(id));
+    return d;
+}
+
+} // namespace
+
+std::vector<std::string> benchFitParameterNames(const sim::BenchModel& model) {
+    std::vector<std::string> out = {"kt", "R", "armature", "q_offset_rad"};
+    for (const auto& n : sim::servo::frictionParameterNames(model.friction))
+        out.push_back(n);
+    return out;
+}
+
+BenchFitResult identifyBench(const sim::BenchModel& start, const Dataset& data,
+                             const BenchFitOptions& o) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!isBenchDataset(data))
+        throwInputError(data.folder, "experiments", "a bench fit needs bench experiments only");
+    BenchFitResult r;
+    const bool anyZero = std::any_of(data.experiments.begin(), data.experiments.end(),
+                                     [](const Experiment& e) { return e.weight == 0; });
+    for (const auto& e : data.experiments) {
+        const bool held = anyZero ? e.weight == 0 : (e.bench->kp == 12 || e.bench->kp == 32);
+        (held ? r.heldOutIds : r.fitIds).push_back(e.id);
+    }
+    if (r.fitIds.empty())
+        throwInputError(data.folder, "experiments", "no experiment left to fit on");
+    const Dataset fit = subset(data, r.fitIds);
+    const Dataset held = subset(data, r.heldOutIds);
+
+    sim::BenchModel model = start;
+    const std::vector<std::string> names =
+        o.parameters.empty() ? benchFitParameterNames(start) : o.parameters;
+    std::vector<Bound> bounds(names.size());
+    std::vector<double> x0(names.size());
+    for (size_t i = 0; i < names.size(); ++i) {
+        double* p = slot(model, names[i], bounds[i]);
+        if (!p)
+            throwInputError("", "--parameters", "not a bench parameter", names[i]);
+        const double v = std::clamp(*p, bounds[i].min, bounds[i].max);
+        x0[i] = (v - bounds[i].min) / (bounds[i].max - bounds[i].min);
+        r.parameters.push_back({names[i], bounds[i].unit, *p, *p, bounds[i].min, bounds[i].max});
+    }
+    auto apply = [&](const std::vector<double>& x) {
+        sim::BenchModel m = start;
+        for (size_t i = 0; i < names.size(); ++i) {
+            Bound b;
+            double* p = slot(m, names[i], b); // sets b: call before reading it
+            *p = b.min + std::clamp(x[i], 0.0, 1.0) * (b.max - b.min);
+        }
+        return m;
+    };
+    int evaluations = 0;
+    auto error = [&](const std::vector<double>& x) {
+        ++evaluations;
+        return compareBench(apply(x), fit, o.threads).angleMae_rad;
+    };
+
+    // Nelder-Mead (reflection 1, expansion 2, contraction 1/2, shrink 1/2) in [0, 1]^p.
+    const size_t n = names.size();
+    std::vector<std::vector<double>> simplex(n + 1, x0);
+    for (size_t i = 0; i < n; ++i)
+        simplex[i + 1][i] = x0[i] + (x0[i] < 0.5 ? 0.1 : -0.1);
+    std::vector<double> f(n + 1);
+    for (size_t i = 0; i <= n; ++i)
+        f[i] = error(simplex[i]);
+    r.fitBefore_rad = f[0];
+    std::vector<size_t> order(n + 1);
+    while (evaluations < o.maxEvaluations) {
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return f[a] < f[b]; });
+        if (o.progress && !o.progress(evaluations, f[order[0]]))
+            break;
+        const size_t worst = order[n];
+        std::vector<double> c(n, 0.0);
+        for (size_t k = 0; k < n; ++k)
+            for (size_t i = 0; i < n; ++i)
+                c[i] += simplex[order[k]][i] / static_cast<double>(n);
+        auto along = [&](double t) {
+            std::vector<double> p(n);
+            for (size_t i = 0; i < n; ++i)
+                p[i] = std::clamp(c[i] + t * (simplex[worst][i] - c[i]), 0.0, 1.0);
+            return p;
+        };
+        const std::vector<double> xr = along(-1.0);
+        const double fr = error(xr);
+        if (fr < f[order[0]]) {
+            const std::vector<double> xe = along(-2.0);
+            const double fe = error(xe);
+            simplex[worst] = fe < fr ? xe : xr;
+            f[worst] = std::min(fe, fr);
+        } else if (fr < f[order[n - 1]]) {
+            simplex[worst] = xr;
+            f[worst] = fr;
+        } else {
+            const std::vector<double> xc = along(0.5);
+            const double fc = error(xc);
+            if (fc < f[worst]) {
+                simplex[worst] = xc;
+                f[worst] = fc;
+            } else {
+                for (size_t k = 1; k <= n; ++k) {
+                    for (size_t i = 0; i < n; ++i)
+                        simplex[order[k]][i] = simplex[order[0]][i] +
+                                               0.5 * (simplex[order[k]][i] - simplex[order[0]][i]);
+                    f[order[k]] = error(simplex[order[k]]);
+                }
+            }
+        }
+    }
+    const size_t best = static_cast<size_t>(std::min_element(f.begin(), f.end()) - f.begin());
+    r.model = apply(simplex[best]);
+    r.fitAfter_rad = f[best];
+    for (size_t i = 0; i < n; ++i) {
+        Bound b;
+        r.parameters[i].value = *slot(r.model, names[i], b);
+    }
+    if (!held.experiments.empty()) {
+        r.heldOutBefore_rad = compareBench(start, held, o.threads).angleMae_rad;
+        r.heldOutAfter_rad = compareBench(r.model, held, o.threads).angleMae_rad;
+    }
+    r.evaluations = evaluations;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+} // namespace gs::ident
