@@ -23,6 +23,18 @@ double* slot(sim::BenchModel& m, const std::string& name, Bound& b) {
             b = {s.min, s.max, s.unit};
             return &sim::servo::dcMotorParameter(m.motor, name);
         }
+    if (name == "gain_per_s") {
+        b = {0.5, 100.0, "1/s"};
+        return &m.velocityServo.gain_per_s;
+    }
+    if (name == "omega_max_rad_s") {
+        b = {0.5, 20.0, "rad/s"};
+        return &m.velocityServo.omegaMax_rad_s;
+    }
+    if (name == "torque_limit_nm") {
+        b = {0.1, 10.0, "N m"};
+        return &m.velocityServo.torqueLimit_nm;
+    }
     if (name == "q_offset_rad") {
         b = {-0.1, 0.1, "rad"};
         return &m.qOffset_rad;
@@ -54,7 +66,11 @@ Dataset subset(const Dataset& data, const std::vector<std::string>& ids) {
 } // namespace
 
 std::vector<std::string> benchFitParameterNames(const sim::BenchModel& model) {
-    std::vector<std::string> out = {"kt", "R", "armature", "q_offset_rad"};
+    std::vector<std::string> out =
+        model.servoLaw == sim::BenchServo::Velocity
+            ? std::vector<std::string>{"gain_per_s", "omega_max_rad_s", "torque_limit_nm",
+                                       "q_offset_rad"}
+            : std::vector<std::string>{"kt", "R", "armature", "q_offset_rad"};
     for (const auto& n : sim::servo::frictionParameterNames(model.friction))
         out.push_back(n);
     return out;

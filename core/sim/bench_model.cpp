@@ -103,15 +103,30 @@ BenchModel parseBenchModel(const std::string& text, const std::string& source) {
     m.robot.gravity_m_s2 = boundedNumber(pend, "gravity_m_s2", 9.80665, 0.0, 20.0, "m/s^2");
 
     const JsonReader servo = root.at("servo");
-    std::set<std::string> servoKeys = {"model", "supply", "q_offset_rad", "command_delay_s",
-                                       "goal_rate_limit_rad_s"};
+    std::set<std::string> servoKeys = {"model",
+                                       "supply",
+                                       "q_offset_rad",
+                                       "command_delay_s",
+                                       "goal_rate_limit_rad_s",
+                                       "gain_per_s",
+                                       "omega_max_rad_s",
+                                       "torque_limit_nm"};
     for (const auto& s : servo::dcMotorParameterSpecs())
         servoKeys.insert(s.name);
     rejectUnknownKeys(servo, servoKeys);
     const std::string kind = servo.string("model");
-    if (kind != "dc_motor")
-        servo.fail("model", "must be \"dc_motor\" (the bench's one servo model so far)",
+    if (kind == "dc_motor")
+        m.servoLaw = BenchServo::DcMotor;
+    else if (kind == "velocity")
+        m.servoLaw = BenchServo::Velocity;
+    else
+        servo.fail("model", "must be \"dc_motor\" or \"velocity\" (the paper's eq. 1)",
                    "\"" + kind + "\"");
+    m.velocityServo.gain_per_s = boundedNumber(servo, "gain_per_s", 8.0, 0.1, 200.0, "1/s");
+    m.velocityServo.omegaMax_rad_s =
+        boundedNumber(servo, "omega_max_rad_s", 4.0, 0.1, 50.0, "rad/s");
+    m.velocityServo.torqueLimit_nm =
+        boundedNumber(servo, "torque_limit_nm", 0.9, 0.01, 20.0, "N m");
     for (const auto& s : servo::dcMotorParameterSpecs())
         servo::dcMotorParameter(m.motor, s.name) =
             boundedNumber(servo, s.name, s.defaultValue, s.min, s.max, s.unit);
@@ -168,7 +183,12 @@ std::string benchModelToJson(const BenchModel& m) {
                        {"output_inertia_kgm2", m.robot.outputInertia_kgm2},
                        {"gravity_m_s2", m.robot.gravity_m_s2}};
     nlohmann::ordered_json servo;
-    servo["model"] = "dc_motor";
+    servo["model"] = m.servoLaw == BenchServo::DcMotor ? "dc_motor" : "velocity";
+    if (m.servoLaw == BenchServo::Velocity) {
+        servo["gain_per_s"] = m.velocityServo.gain_per_s;
+        servo["omega_max_rad_s"] = m.velocityServo.omegaMax_rad_s;
+        servo["torque_limit_nm"] = m.velocityServo.torqueLimit_nm;
+    }
     BenchModel copy = m;
     for (const auto& s : servo::dcMotorParameterSpecs())
         servo[s.name] = servo::dcMotorParameter(copy.motor, s.name);

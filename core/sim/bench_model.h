@@ -31,11 +31,22 @@ struct BenchRobot {
 /// authors' published values are fitted with it) or the measured column servo_volts.
 enum class BenchSupply { Nominal, Measured };
 
+/// The servo law: the DC motor of sim/servo/dc_motor.h, or the paper's velocity servo (eq. 1:
+/// w = k (goal - q) clamped at w_max, driven by a motor of limited torque).
+enum class BenchServo { DcMotor, Velocity };
+struct VelocityServoParams {
+    double gain_per_s = 8.0;
+    double omegaMax_rad_s = 4.0;
+    double torqueLimit_nm = 0.9;
+};
+
 struct BenchModel {
     std::string name = "bench";
     std::string sourceFile;
     BenchRobot robot;
-    servo::DcMotorParams motor;
+    BenchServo servoLaw = BenchServo::DcMotor;
+    servo::DcMotorParams motor;        // servoLaw DcMotor
+    VelocityServoParams velocityServo; // servoLaw Velocity
     BenchSupply supply = BenchSupply::Nominal;
     double qOffset_rad = 0.0; // encoder zero minus hanging-down: the pendulum is at q + offset
     /// Delay between the recorded goal / torque enable and the servo acting on them (the bus

@@ -3,6 +3,7 @@
 #include "common/error.h"
 #include "sim/ode_thread.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ode/ode.h>
 
@@ -93,9 +94,20 @@ void BenchSimulator::step(const BenchStepInput& in, double dt_s) {
         const double q = angle_rad();
         const double pendulum = q + model_.qOffset_rad;
         const double w = rate_rad_s();
+        const bool dc = model_.servoLaw == BenchServo::DcMotor;
         const double duty =
-            in.torqueEnabled ? servo::dutyCycle(model_.motor, in.kp, in.goal_rad - q) : 0.0;
-        const double tm = servo::motorTorque(model_.motor, duty, in.supply_v, w, in.torqueEnabled);
+            dc && in.torqueEnabled ? servo::dutyCycle(model_.motor, in.kp, in.goal_rad - q) : 0.0;
+        // The velocity servo is ODE's hinge motor (a constraint torque the solver finds); its
+        // torque is not known before the step, so friction sees the load only.
+        const double tm =
+            dc ? servo::motorTorque(model_.motor, duty, in.supply_v, w, in.torqueEnabled) : 0.0;
+        if (!dc) {
+            const VelocityServoParams& v = model_.velocityServo;
+            const double target =
+                std::clamp(v.gain_per_s * (in.goal_rad - q), -v.omegaMax_rad_s, v.omegaMax_rad_s);
+            dJointSetHingeParam(ode_->hinge, dParamVel, in.torqueEnabled ? target : 0.0);
+            dJointSetHingeParam(ode_->hinge, dParamFMax, in.torqueEnabled ? v.torqueLimit_nm : 0.0);
+        }
         const double te = -load_.gravityMoment_nm * std::sin(pendulum);
         const servo::FrictionBudget budget =
             servo::frictionBudget(model_.friction, model_.frictionParams, tm, te, w);

@@ -129,6 +129,28 @@ private slots:
         QVERIFY(std::abs(s.rate_rad_s()) < 1e-4);
     }
 
+    void velocityServoIsThePapersEquationOne() {
+        BenchModel m = frictionless();
+        m.servoLaw = BenchServo::Velocity;
+        m.motor.armature_kgm2 = 1e-5;
+        m.velocityServo = {8.0, 4.0, 20.0};
+        BenchSimulator s(m, 0.535, 0.1);
+        s.reset(0.0, 0.0);
+        s.step({1.0, true, 0, 12}, 0.005); // w = min(k * 1 rad, w_max) = 4 rad/s
+        QVERIFY2(std::abs(s.rate_rad_s() - 4.0) < 1e-3, std::to_string(s.rate_rad_s()).c_str());
+        for (int i = 0; i < 400; ++i)
+            s.step({1.0, true, 0, 12}, 0.005);
+        QVERIFY2(std::abs(s.angle_rad() - 1.0) < 1e-3, std::to_string(s.angle_rad()).c_str());
+        // a torque limit below the gravity torque cannot hold the arm up
+        m.velocityServo.torqueLimit_nm = 0.2;
+        BenchSimulator weak(m, 0.535, 0.1);
+        weak.reset(1.0, 0.0);
+        for (int i = 0; i < 200; ++i)
+            weak.step({1.0, true, 0, 12}, 0.005);
+        QVERIFY(weak.angle_rad() < 0.5);
+        QVERIFY(std::asin(0.2 / weak.load().gravityMoment_nm) < 0.5);
+    }
+
     void sameInputsSameAngles() {
         const BenchModel m = loadDefaultBenchModel();
         BenchSimulator a(m, 0.535, 0.1), b(m, 0.535, 0.1);
@@ -153,8 +175,8 @@ private slots:
         };
         expectError(replaced("\"model\": \"m1\"", "\"model\": \"m9\""),
                     {"bench.json", "friction.model", "m9"});
-        expectError(replaced("\"model\": \"dc_motor\"", "\"model\": \"velocity\""),
-                    {"servo.model", "velocity"});
+        expectError(replaced("\"model\": \"dc_motor\"", "\"model\": \"stepper\""),
+                    {"servo.model", "stepper"});
         expectError(replaced("\"kt\": 3.607", "\"kt\": -1"), {"servo.kt", "-1"});
         expectError(replaced("\"kt\": 3.607", "\"kv\": 3.607"), {"servo.kv", "unknown key"});
         expectError(replaced("\"supply\": \"nominal\"", "\"supply\": \"battery\""),
