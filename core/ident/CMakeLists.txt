@@ -29,6 +29,7 @@ add_library(gs_ident STATIC
     bench_compare.cpp
     diagnose_candidate.cpp
     diagnose_explain.cpp
+    bench_identify.cpp
 )
 find_package(Ceres REQUIRED)
 find_package(Pagmo REQUIRED)

@@ -31,13 +31,30 @@ struct BenchRobot {
 /// authors' published values are fitted with it) or the measured column servo_volts.
 enum class BenchSupply { Nominal, Measured };
 
+/// The servo law: the DC motor of sim/servo/dc_motor.h, or the paper's velocity servo (eq. 1:
+/// w = k (goal - q) clamped at w_max, driven by a motor of limited torque).
+enum class BenchServo { DcMotor, Velocity };
+struct VelocityServoParams {
+    double gain_per_s = 8.0;
+    double omegaMax_rad_s = 4.0;
+    double torqueLimit_nm = 0.9;
+};
+
 struct BenchModel {
     std::string name = "bench";
     std::string sourceFile;
     BenchRobot robot;
-    servo::DcMotorParams motor;
+    BenchServo servoLaw = BenchServo::DcMotor;
+    servo::DcMotorParams motor;        // servoLaw DcMotor
+    VelocityServoParams velocityServo; // servoLaw Velocity
     BenchSupply supply = BenchSupply::Nominal;
     double qOffset_rad = 0.0; // encoder zero minus hanging-down: the pendulum is at q + offset
+    /// Delay between the recorded goal / torque enable and the servo acting on them (the bus
+    /// and the firmware's control period) [s]; 0 = none.
+    double commandDelay_s = 0.0;
+    /// The firmware moves its internal goal towards the commanded one at most this fast
+    /// [rad/s]; 0 = no limit (the goal steps as commanded).
+    double goalRateLimit_rad_s = 0.0;
     servo::FrictionModel friction = servo::FrictionModel::M1;
     servo::FrictionParams frictionParams;
 };

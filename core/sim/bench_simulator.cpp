@@ -3,10 +3,15 @@
 #include "common/error.h"
 #include "sim/ode_thread.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ode/ode.h>
 
 namespace gs::sim {
+
+namespace {
+constexpr double kMaxRate_rad_s = 100.0; // far beyond any servo: the run is unstable
+}
 
 struct BenchSimulator::Ode {
     dWorldID world = nullptr;
@@ -89,9 +94,20 @@ void BenchSimulator::step(const BenchStepInput& in, double dt_s) {
         const double q = angle_rad();
         const double pendulum = q + model_.qOffset_rad;
         const double w = rate_rad_s();
+        const bool dc = model_.servoLaw == BenchServo::DcMotor;
         const double duty =
-            in.torqueEnabled ? servo::dutyCycle(model_.motor, in.kp, in.goal_rad - q) : 0.0;
-        const double tm = servo::motorTorque(model_.motor, duty, in.supply_v, w, in.torqueEnabled);
+            dc && in.torqueEnabled ? servo::dutyCycle(model_.motor, in.kp, in.goal_rad - q) : 0.0;
+        // The velocity servo is ODE's hinge motor (a constraint torque the solver finds); its
+        // torque is not known before the step, so friction sees the load only.
+        const double tm =
+            dc ? servo::motorTorque(model_.motor, duty, in.supply_v, w, in.torqueEnabled) : 0.0;
+        if (!dc) {
+            const VelocityServoParams& v = model_.velocityServo;
+            const double target =
+                std::clamp(v.gain_per_s * (in.goal_rad - q), -v.omegaMax_rad_s, v.omegaMax_rad_s);
+            dJointSetHingeParam(ode_->hinge, dParamVel, in.torqueEnabled ? target : 0.0);
+            dJointSetHingeParam(ode_->hinge, dParamFMax, in.torqueEnabled ? v.torqueLimit_nm : 0.0);
+        }
         const double te = -load_.gravityMoment_nm * std::sin(pendulum);
         const servo::FrictionBudget budget =
             servo::frictionBudget(model_.friction, model_.frictionParams, tm, te, w);
@@ -100,9 +116,16 @@ void BenchSimulator::step(const BenchStepInput& in, double dt_s) {
         const double tf = servo::frictionTorque(budget, w, stop);
         motorTorque_ = tm;
         frictionTorque_ = tf;
+        // A parameter set that makes the explicit step unstable (stiff back-EMF on a small
+        // inertia) is stopped before ODE sees a non-finite state.
+        const double next = w + h * (tm + tf + te) / inertia_;
+        if (!std::isfinite(next) || std::abs(next) > kMaxRate_rad_s) {
+            blewUp_ = true;
+            return;
+        }
         dJointAddHingeTorque(ode_->hinge, tm + tf);
         dWorldStep(ode_->world, h);
-        if (!std::isfinite(rate_rad_s()) || std::abs(rate_rad_s()) > 1000) {
+        if (!std::isfinite(rate_rad_s()) || std::abs(rate_rad_s()) > kMaxRate_rad_s) {
             blewUp_ = true;
             return;
         }
