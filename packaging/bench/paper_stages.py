@@ -118,7 +118,8 @@ def gait_family(gait):
     alternate = any(up[0][t] != up[1][t] for t in range(steps))
     if groups_move_together and alternate:
         return "tripod"
-    return "periodic" if minimal_period(seq) < steps else "chaotic"
+    cycle = rules.get("cycle_length", steps) if rules.get("periodic") else steps
+    return "periodic" if cycle < steps or minimal_period(seq) < steps else "chaotic"
 
 
 def left_right(gait):

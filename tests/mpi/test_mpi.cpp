@@ -103,7 +103,8 @@ private slots:
             const QJsonObject o = r.toObject();
             order << o.value("stage").toString() + "/" +
                          QString::number(o.value("seed").toInteger());
-            last = std::max<qint64>(last, o.value("evaluations").toInteger());
+            // the summary's x: new evaluations (the cache's answers are no work)
+            last = std::max<qint64>(last, o.value("evaluations_used").toInteger());
         }
         QCOMPARE(order, (QStringList{"5/1", "5/3", "6/1", "6/3"}));
         // the same runs on threads, one after the other
