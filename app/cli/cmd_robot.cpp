@@ -9,6 +9,7 @@
 #define QT_NO_EMIT
 #include "cli_output.h"
 #include "common/error.h"
+#include "common/secret_file.h"
 #include "gait/gait_file.h"
 #include "link/transport/link_text.h"
 #include "robot/robot.h"
@@ -31,6 +32,7 @@ namespace {
 struct RobotArgs {
     std::string url;
     std::string token;
+    std::string tokenFile;
     bool json = false;
     // upload / play
     std::string gaitPath;
@@ -61,7 +63,8 @@ int withQt(const std::function<int()>& body) {
 RobotSessionOptions sessionOptions(const RobotArgs& a, int rate_hz, bool mocap) {
     RobotSessionOptions o;
     o.url = a.url;
-    o.token = a.token;
+    // --token-file, then --token, then GAITSTUDIO_ROBOT_TOKEN_FILE / GAITSTUDIO_ROBOT_TOKEN.
+    o.token = resolveToken(a.token, a.tokenFile);
     o.feedbackRate_hz = rate_hz;
     o.mocap = mocap;
     return o;
@@ -369,7 +372,11 @@ CLI::App* addRobotSub(CLI::App* robot, const std::string& name, const std::strin
     sub->add_option("--robot", args->url,
                     "tcp://HOST:PORT or serial:/dev/PATH (Bluetooth: /dev/rfcomm0)")
         ->required();
-    sub->add_option("--token", args->token, "HELLO token (robots on a network)");
+    sub->add_option("--token", args->token,
+                    "HELLO token (robots on a network; visible in ps: prefer --token-file or "
+                    "GAITSTUDIO_ROBOT_TOKEN)");
+    sub->add_option("--token-file", args->tokenFile,
+                    "File holding the HELLO token (first line); must not be readable by others");
     sub->add_flag("--json", args->json, "One JSON object on stdout");
     return sub;
 }

@@ -21,16 +21,33 @@ bool AuthGuard::equalInConstantTime(const std::string& a, const std::string& b) 
     return diff == 0;
 }
 
-AuthGuard::Verdict AuthGuard::check(const std::string& token, int64_t now_ms) {
+void AuthGuard::forgetOld(int64_t now_ms) {
+    for (auto it = failures_ms_.begin(); it != failures_ms_.end();) {
+        auto& times = it->second;
+        while (!times.empty() && now_ms - times.front() >= kMinute_ms)
+            times.pop_front();
+        it = times.empty() ? failures_ms_.erase(it) : std::next(it);
+    }
+}
+
+AuthGuard::Verdict AuthGuard::check(const std::string& token, const std::string& address,
+                                    int64_t now_ms) {
     if (!required_)
         return Verdict::Accept;
-    while (!failures_ms_.empty() && now_ms - failures_ms_.front() >= kMinute_ms)
-        failures_ms_.pop_front();
-    if (static_cast<int>(failures_ms_.size()) >= kMaxFailuresPerMinute)
+    forgetOld(now_ms);
+    const auto it = failures_ms_.find(address);
+    if (it != failures_ms_.end() && static_cast<int>(it->second.size()) >= kMaxFailuresPerMinute)
         return Verdict::Locked;
     if (equalInConstantTime(token, token_))
         return Verdict::Accept;
-    failures_ms_.push_back(now_ms);
+    // Bounded memory under a flood of addresses: the address whose last failure is oldest goes.
+    if (it == failures_ms_.end() && failures_ms_.size() >= kMaxAddresses) {
+        auto oldest = std::min_element(
+            failures_ms_.begin(), failures_ms_.end(),
+            [](const auto& a, const auto& b) { return a.second.back() < b.second.back(); });
+        failures_ms_.erase(oldest);
+    }
+    failures_ms_[address].push_back(now_ms);
     return Verdict::Reject;
 }
 

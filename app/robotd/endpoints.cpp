@@ -3,6 +3,7 @@
 #include "link/frame.h"
 
 #include <QHostAddress>
+#include <QTimer>
 #include <algorithm>
 
 namespace gs::robotd {
@@ -40,10 +41,15 @@ void StreamEndpoint::takeFrames() {
 }
 
 TcpEndpoint::TcpEndpoint(RobotController& controller, QTcpSocket* socket,
-                         std::function<void()> onGone)
-    : StreamEndpoint(controller), socket_(socket) {
-    name_ = "tcp " + socket->peerAddress().toString().toStdString() + ":" +
-            std::to_string(socket->peerPort());
+                         std::function<void()> onGone, qint64 maxOutgoing_bytes)
+    : StreamEndpoint(controller), socket_(socket), maxOutgoing_bytes_(maxOutgoing_bytes) {
+    QHostAddress peer = socket->peerAddress();
+    bool v4 = false;
+    const quint32 ip4 = peer.toIPv4Address(&v4); // ::ffff:a.b.c.d counts as a.b.c.d
+    if (v4)
+        peer = QHostAddress(ip4);
+    address_ = peer.toString().toStdString();
+    name_ = "tcp " + address_ + ":" + std::to_string(socket->peerPort());
     socket_->setSocketOption(QAbstractSocket::LowDelayOption, 1);
     QObject::connect(socket_, &QTcpSocket::readyRead, socket_, [this] {
         const QByteArray bytes = socket_->readAll();
@@ -62,13 +68,26 @@ TcpEndpoint::~TcpEndpoint() {
 }
 
 void TcpEndpoint::closeSoon() {
-    socket_->disconnectFromHost(); // after the pending output
+    socket_->disconnectFromHost(); // after the pending output ...
+    // ... unless the client never reads it: then it is dropped after 2 s.
+    QTimer::singleShot(2000, socket_, [s = socket_] {
+        if (s->state() != QAbstractSocket::UnconnectedState)
+            s->abort();
+    });
 }
 
 void TcpEndpoint::writeBytes(const std::vector<uint8_t>& bytes) {
-    if (socket_->state() == QAbstractSocket::ConnectedState)
-        socket_->write(reinterpret_cast<const char*>(bytes.data()),
-                       static_cast<qint64>(bytes.size()));
+    if (socket_->state() != QAbstractSocket::ConnectedState)
+        return;
+    if (socket_->bytesToWrite() + static_cast<qint64>(bytes.size()) > maxOutgoing_bytes_) {
+        // A client that does not read would grow the daemon without bound: drop it (the
+        // controller hears of it through the disconnect, as with any other loss).
+        overflowed_ = true;
+        controller_.outgoingOverflow(this, socket_->bytesToWrite());
+        socket_->abort();
+        return;
+    }
+    socket_->write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()));
 }
 
 PtyEndpoint::PtyEndpoint(RobotController& controller, PtyPort& port)

@@ -42,15 +42,25 @@ private:
 class TcpEndpoint : public StreamEndpoint {
 public:
     /// Takes the connected socket; `onGone` runs (from the event loop) when it disconnects.
-    TcpEndpoint(RobotController& controller, QTcpSocket* socket, std::function<void()> onGone);
+    /// A client that lets more than `maxOutgoing_bytes` pile up unread is dropped.
+    TcpEndpoint(RobotController& controller, QTcpSocket* socket, std::function<void()> onGone,
+                qint64 maxOutgoing_bytes = kDefaultMaxOutgoing_bytes);
     ~TcpEndpoint() override;
     void closeSoon() override;
     std::string name() const override { return name_; }
+    std::string peerAddress() const override { return address_; }
+    /// The outgoing buffer overflowed and the connection was dropped.
+    bool overflowed() const { return overflowed_; }
+
+    static constexpr qint64 kDefaultMaxOutgoing_bytes = 256 * 1024;
 
 private:
     void writeBytes(const std::vector<uint8_t>& bytes) override;
     QTcpSocket* socket_;
     std::string name_;
+    std::string address_;
+    qint64 maxOutgoing_bytes_;
+    bool overflowed_ = false;
 };
 
 class PtyEndpoint : public StreamEndpoint {
@@ -59,6 +69,7 @@ public:
     ~PtyEndpoint() override { controller_.linkClosed(this); }
     void closeSoon() override {} // a serial line stays open; the controller ends the session
     std::string name() const override { return "pty " + port_.path(); }
+    std::string peerAddress() const override { return "pty"; }
 
 private:
     void writeBytes(const std::vector<uint8_t>& bytes) override;

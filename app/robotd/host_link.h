@@ -20,6 +20,9 @@ public:
     virtual void closeSoon() = 0;
     /// For logs: "tcp 127.0.0.1:53422", "pty /dev/pts/4".
     virtual std::string name() const = 0;
+    /// Who is at the other end, for the per-address login lockout: the peer's IP address
+    /// ("127.0.0.1"), "pty" for the serial line.
+    virtual std::string peerAddress() const = 0;
 };
 
 } // namespace gs::robotd

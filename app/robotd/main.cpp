@@ -3,8 +3,11 @@
 // stand, SET_SETUP), behind the same safety rules as the robot's firmware: watchdog, joint
 // range clamping with REF_CLAMPED, ESTOP. See docs/robot-protocol.md.
 //
-//   gaitstudio-robotd [--listen 127.0.0.1:PORT] [--pty] [--model MODEL.json] [--token T]
-//                     [--require-token] [--rate HZ] [--slots N] [--safe-speed DEG_S]
+//   gaitstudio-robotd [--listen 127.0.0.1:PORT] [--pty] [--model MODEL.json]
+//                     [--token-file FILE | --token T] [--require-token] [--rate HZ]
+//                     [--slots N] [--safe-speed DEG_S] [--max-connections N]
+//                     [--hello-timeout-ms MS] [--max-output-kib KIB]
+// The token may also come from GAITSTUDIO_ROBOT_TOKEN_FILE or GAITSTUDIO_ROBOT_TOKEN.
 //
 // Prints "gaitstudio-robotd: listening on tcp://ADDRESS:PORT" (and "... serial line on
 // serial:/dev/pts/N" with --pty), then "gaitstudio-robotd: ready" on stdout; logs on stderr.
@@ -55,9 +58,13 @@ int run(gs::robotd::RobotdOptions& o, int argc, char** argv) {
     config.maxFeedbackRate_hz = o.maxFeedbackRate_hz;
     config.store.gaitSlots = o.gaitSlots;
     config.store.ranges = model.robot.range_deg;
+    config.helloTimeout_ms = o.helloTimeout_ms;
     RobotController controller(robot, auth, config, logFn);
     controllerPtr = &controller;
-    RobotServer server(controller, logFn);
+    ServerLimits limits;
+    limits.maxConnections = o.maxConnections;
+    limits.maxOutgoing_bytes = static_cast<qint64>(o.maxOutput_kib) * 1024;
+    RobotServer server(controller, logFn, limits);
 
     QString error;
     if (!server.listen(o.address, o.port, &error)) {
@@ -92,8 +99,16 @@ int run(gs::robotd::RobotdOptions& o, int argc, char** argv) {
     server.start();
     std::cout << "gaitstudio-robotd: ready" << std::endl;
     const int code = app.exec();
+    const RobotController::Defences& d = controller.defences();
     log(&controller, "stopping; " + std::to_string(server.overruns()) + " overruns (" +
-                         std::to_string(server.skipped_ms()) + " ms of simulation dropped)");
+                         std::to_string(server.skipped_ms()) + " ms of simulation dropped); " +
+                         std::to_string(server.connectionsAccepted()) + " connections, " +
+                         std::to_string(server.connectionsRefused()) + " refused (cap), " +
+                         std::to_string(d.helloTimeouts) + " closed without HELLO, " +
+                         std::to_string(d.overflows) + " dropped for not reading, " +
+                         std::to_string(d.errorsSuppressed) + " ERRORs suppressed, " +
+                         std::to_string(d.authRejected) + " wrong tokens, " +
+                         std::to_string(d.authLocked) + " HELLOs from locked addresses");
     return code;
 }
 
@@ -107,7 +122,11 @@ int main(int argc, char** argv) {
                    "ADDRESS:PORT to listen on (default 127.0.0.1:5555; port 0: any free port)");
     cli.add_flag("--pty", o.pty, "Also offer a pseudo-terminal as the robot's serial line");
     cli.add_option("--model", o.modelPath, "Model file (default: bundled Ragno, no effects)");
-    cli.add_option("--token", o.token, "HELLO token (required on a non-loopback address)");
+    cli.add_option("--token", o.token,
+                   "HELLO token (required on a non-loopback address; visible in ps: prefer "
+                   "--token-file or GAITSTUDIO_ROBOT_TOKEN)");
+    cli.add_option("--token-file", o.tokenFile,
+                   "File holding the HELLO token (its first line); must not be readable by others");
     cli.add_flag("--require-token", o.requireToken, "Check the token even on a loopback address");
     cli.add_option("--rate", o.maxFeedbackRate_hz,
                    "Highest FEEDBACK rate offered, Hz (default 100)");
@@ -117,6 +136,12 @@ int main(int argc, char** argv) {
         "Joint speed of moves the host did not command (STOP, watchdog), deg/s (default 60)");
     cli.add_option("--name", o.name, "Robot name in HELLO_REPLY");
     cli.add_flag("--quick", o.quickSolver, "ODE's iterative stepper (faster, less exact)");
+    cli.add_option("--max-connections", o.maxConnections,
+                   "TCP connections at once; more are closed at once (default 16)");
+    cli.add_option("--hello-timeout-ms", o.helloTimeout_ms,
+                   "Close a connection that is not admitted by HELLO within this (default 5000)");
+    cli.add_option("--max-output-kib", o.maxOutput_kib,
+                   "Drop a connection that leaves this much output unread, KiB (default 256)");
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

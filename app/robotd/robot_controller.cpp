@@ -41,6 +41,7 @@ RobotController::RobotController(VirtualRobot& robot, AuthGuard& auth, Controlle
 void RobotController::linkOpened(HostLink* link) {
     Session s;
     s.lastRx_ms = now_ms_;
+    s.opened_ms = now_ms_;
     sessions_[link] = s;
     log_("connection from " + link->name());
 }
@@ -69,15 +70,20 @@ void RobotController::refuse(HostLink* link, ErrorCode code, const std::string& 
 }
 
 void RobotController::onHello(HostLink* link, const Hello& hello) {
-    switch (auth_.check(hello.token, now_ms_)) {
+    switch (auth_.check(hello.token, link->peerAddress(), now_ms_)) {
     case AuthGuard::Verdict::Accept:
         break;
     case AuthGuard::Verdict::Reject:
+        ++defences_.authRejected;
         refuse(link, ErrorCode::Auth,
                hello.token.empty() ? "this robot requires a token" : "wrong token", 1000);
         return;
     case AuthGuard::Verdict::Locked:
-        refuse(link, ErrorCode::Auth, "too many wrong tokens in the last minute; try later", 1000);
+        ++defences_.authLocked;
+        refuse(link, ErrorCode::Auth,
+               "too many wrong tokens from " + link->peerAddress() +
+                   " in the last minute; try later",
+               1000);
         return;
     }
     if (hello.protocolVersion != kProtocolVersion) {
@@ -118,6 +124,7 @@ void RobotController::admit(HostLink* link, const Hello& hello, bool secondLook)
     store_.discard("new HELLO");
     lastRefSeq_.reset();
     session.helloOk = true;
+    session.everAdmitted = true;
     const int rate = std::min<int>(hello.feedbackRate_hz, config_.maxFeedbackRate_hz);
     session.feedbackPeriod_ms =
         rate > 0 ? std::max(1, static_cast<int>(std::lround(1000.0 / rate))) : 0;
@@ -158,7 +165,14 @@ void RobotController::frame(HostLink* link, const DecodedFrame& f) {
         return;
     }
     if (!session.helloOk || link != active_) {
-        send(link, Error{ErrorCode::NotConnected, "send HELLO first"});
+        // At most one such ERROR a second: a client flooding frames before HELLO must not
+        // make the daemon write as much as it reads.
+        if (now_ms_ - session.lastNotConnectedError_ms >= 1000) {
+            session.lastNotConnectedError_ms = now_ms_;
+            send(link, Error{ErrorCode::NotConnected, "send HELLO first"});
+        } else {
+            ++defences_.errorsSuppressed;
+        }
         return;
     }
     lastHostFrame_ms_ = stamp();
@@ -382,8 +396,11 @@ void RobotController::stepOnce() {
         r.link->closeSoon();
         Session fresh; // a serial line stays open: the next HELLO starts again
         fresh.lastRx_ms = now_ms_;
+        fresh.opened_ms = now_ms_;
         sessions_[r.link] = fresh;
     }
+    if (now_ms_ % 100 == 0)
+        closeSilentConnections();
 
     if (!active_)
         return;
@@ -397,6 +414,33 @@ void RobotController::stepOnce() {
     }
     if (now_ms_ % 1000 == 0)
         sendToActive(status());
+}
+
+void RobotController::closeSilentConnections() {
+    for (auto& [link, s] : sessions_) {
+        if (s.helloOk || s.everAdmitted || s.timedOut ||
+            now_ms_ - s.opened_ms < config_.helloTimeout_ms || link->peerAddress() == "pty")
+            continue; // (a serial line stays open; it is the owner's cable)
+        const bool pending =
+            std::any_of(refusals_.begin(), refusals_.end(),
+                        [link = link](const Refusal& r) { return r.link == link; }) ||
+            std::any_of(deferredHellos_.begin(), deferredHellos_.end(),
+                        [link = link](const DeferredHello& d) { return d.link == link; });
+        if (pending)
+            continue;
+        s.timedOut = true;
+        ++defences_.helloTimeouts;
+        log_("closing " + link->name() + ": no HELLO accepted within " +
+             std::to_string(config_.helloTimeout_ms) + " ms");
+        send(link, Error{ErrorCode::NotConnected, "no HELLO in time; closing"});
+        link->closeSoon();
+    }
+}
+
+void RobotController::outgoingOverflow(HostLink* link, int64_t pending_bytes) {
+    ++defences_.overflows;
+    log_("dropping " + link->name() + ": " + std::to_string(pending_bytes) +
+         " bytes of output it does not read");
 }
 
 void RobotController::tripWatchdog() {

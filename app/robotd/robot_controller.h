@@ -28,6 +28,7 @@ struct ControllerConfig {
     int watchdog_ms = 300;
     int heartbeatPeriod_ms = 200; // 5 Hz when nothing else went out
     int busyWindow_ms = 1000;     // a host silent for longer can be replaced by another
+    int helloTimeout_ms = 5000;   // a connection without an accepted HELLO is closed after this
     GaitStore::Config store;
 };
 
@@ -44,6 +45,19 @@ public:
     /// The link's decoder dropped frames since the last call (answered with ERROR at most
     /// once a second each).
     void decodeErrors(HostLink* link, bool badFrames, bool unknownTypes);
+
+    /// The connection's unread output passed the cap: it is being dropped.
+    void outgoingOverflow(HostLink* link, int64_t pending_bytes);
+
+    /// What the defences against hostile clients did so far.
+    struct Defences {
+        uint64_t helloTimeouts = 0;    // connections closed for never being admitted
+        uint64_t errorsSuppressed = 0; // "send HELLO first" ERRORs not sent (rate limit)
+        uint64_t overflows = 0;        // connections dropped for not reading
+        uint64_t authRejected = 0;     // wrong tokens
+        uint64_t authLocked = 0;       // HELLOs from a locked-out address
+    };
+    const Defences& defences() const { return defences_; }
 
     /// Steps the simulation until the robot clock reads `robotTime_ms`.
     void advanceTo(int64_t robotTime_ms);
@@ -62,6 +76,10 @@ private:
         int feedbackPeriod_ms = 0; // 0 = no FEEDBACK
         bool mocap = false;
         int64_t lastRx_ms = 0;
+        int64_t opened_ms = 0;     // the connection (or its last refusal), robot time
+        bool timedOut = false;     // closed for never being admitted
+        bool everAdmitted = false; // a HELLO was accepted on it once
+        int64_t lastNotConnectedError_ms = -1'000'000;
         int64_t lastTx_ms = 0;
         int64_t lastHeartbeat_ms = -1'000'000;
         int64_t lastBadFrameError_ms = -1'000'000;
@@ -85,6 +103,8 @@ private:
     void onClearEStop(HostLink* link, uint16_t seq);
     void onSetSetup(HostLink* link, uint16_t seq, const link::SetSetup& m);
     void stepOnce();
+    /// Closes connections that were never admitted within helloTimeout_ms.
+    void closeSilentConnections();
     void tripWatchdog();
     void sendFeedback();
     void setState(link::RobotState state);
@@ -124,6 +144,7 @@ private:
     bool clampedSinceFeedback_ = false;
     bool approachSafely_ = false; // the next SET_REFS goes at the safe speed
     std::optional<uint16_t> lastRefSeq_;
+    Defences defences_;
 };
 
 } // namespace gs::robotd

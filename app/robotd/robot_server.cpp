@@ -11,8 +11,8 @@ constexpr int64_t kMaxStepsPerTick = 20;
 constexpr int64_t kWindow_ms = 5000;
 } // namespace
 
-RobotServer::RobotServer(RobotController& controller, RobotController::Log log)
-    : controller_(controller), log_(std::move(log)) {
+RobotServer::RobotServer(RobotController& controller, RobotController::Log log, ServerLimits limits)
+    : controller_(controller), log_(std::move(log)), limits_(limits) {
     QObject::connect(&server_, &QTcpServer::newConnection, &server_, [this] { accept(); });
     clock_.setTimerType(Qt::PreciseTimer);
     clock_.setInterval(1);
@@ -45,8 +45,23 @@ bool RobotServer::openPty(std::string* path, std::string* error) {
 
 void RobotServer::accept() {
     while (QTcpSocket* socket = server_.nextPendingConnection()) {
+        if (static_cast<int>(tcp_.size()) >= limits_.maxConnections) {
+            ++refused_;
+            // Logged at most once a second, with the count: a flood must not fill the log.
+            const int64_t now = controller_.now_ms();
+            if (now - lastRefusalLog_ms_ >= 1000) {
+                lastRefusalLog_ms_ = now;
+                log_("refusing connections: " + std::to_string(limits_.maxConnections) + " open (" +
+                     std::to_string(refused_) + " refused so far)");
+            }
+            socket->abort();
+            socket->deleteLater();
+            continue;
+        }
+        ++accepted_;
         auto it = tcp_.emplace(tcp_.end(), nullptr);
-        *it = std::make_unique<TcpEndpoint>(controller_, socket, [this, it] { tcp_.erase(it); });
+        *it = std::make_unique<TcpEndpoint>(
+            controller_, socket, [this, it] { tcp_.erase(it); }, limits_.maxOutgoing_bytes);
     }
 }
 

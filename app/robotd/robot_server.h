@@ -15,9 +15,14 @@
 
 namespace gs::robotd {
 
+struct ServerLimits {
+    int maxConnections = 16; // TCP connections at once; more are closed at once
+    qint64 maxOutgoing_bytes = TcpEndpoint::kDefaultMaxOutgoing_bytes; // per connection
+};
+
 class RobotServer {
 public:
-    RobotServer(RobotController& controller, RobotController::Log log);
+    RobotServer(RobotController& controller, RobotController::Log log, ServerLimits limits = {});
     ~RobotServer();
 
     /// Listens on `address:port` (port 0: any free port). False with `error` set on failure.
@@ -29,6 +34,9 @@ public:
     void start();
 
     uint64_t overruns() const { return overruns_; }
+    /// Connections closed at once because maxConnections were open.
+    uint64_t connectionsRefused() const { return refused_; }
+    uint64_t connectionsAccepted() const { return accepted_; }
     int64_t skipped_ms() const { return skipped_ms_; }
 
 private:
@@ -39,6 +47,9 @@ private:
 
     RobotController& controller_;
     RobotController::Log log_;
+    ServerLimits limits_;
+    uint64_t refused_ = 0, accepted_ = 0;
+    int64_t lastRefusalLog_ms_ = -1'000'000;
     QTcpServer server_;
     std::list<std::unique_ptr<TcpEndpoint>> tcp_;
     std::unique_ptr<PtyPort> pty_;

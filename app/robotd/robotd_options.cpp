@@ -1,6 +1,7 @@
 #include "robotd_options.h"
 
 #include "common/error.h"
+#include "common/secret_file.h"
 
 namespace gs::robotd {
 
@@ -9,6 +10,7 @@ bool RobotdOptions::tokenRequired() const {
 }
 
 void checkOptions(RobotdOptions& o) {
+    o.token = resolveToken(o.token, o.tokenFile);
     const QString listen = QString::fromStdString(o.listen);
     QString host;
     QString portText;
@@ -39,7 +41,8 @@ void checkOptions(RobotdOptions& o) {
                         "network can drive the robot",
                         o.listen);
     if (o.requireToken && o.token.empty())
-        throwInputError("", "--require-token", "needs --token");
+        throwInputError("", "--require-token",
+                        "needs a token (--token-file, --token or GAITSTUDIO_ROBOT_TOKEN)");
     if (o.token.size() > 64)
         throwInputError("", "--token", "at most 64 bytes",
                         std::to_string(o.token.size()) + " bytes");
@@ -51,6 +54,13 @@ void checkOptions(RobotdOptions& o) {
     if (!(o.safeSpeed_deg_s > 0))
         throwInputError("", "--safe-speed", "must be positive (deg/s)",
                         std::to_string(o.safeSpeed_deg_s));
+    if (o.maxConnections < 1 || o.maxConnections > 1024)
+        throwInputError("", "--max-connections", "1..1024", std::to_string(o.maxConnections));
+    if (o.helloTimeout_ms < 100 || o.helloTimeout_ms > 600000)
+        throwInputError("", "--hello-timeout-ms", "100..600000 ms",
+                        std::to_string(o.helloTimeout_ms));
+    if (o.maxOutput_kib < 16 || o.maxOutput_kib > 65536)
+        throwInputError("", "--max-output-kib", "16..65536 KiB", std::to_string(o.maxOutput_kib));
     if (o.name.size() > 32)
         throwInputError("", "--name", "at most 32 bytes", o.name);
 }

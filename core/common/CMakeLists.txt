@@ -2,6 +2,7 @@ add_library(gs_common STATIC
     error.cpp
     atomic_file.cpp
     io_fault.cpp
+    secret_file.cpp
     json_util.cpp
     rng.cpp
     resources.cpp

@@ -86,3 +86,14 @@ gs_add_test(test_record_full_disk SOURCES test_record_full_disk.cpp robotd_proce
             LIBS gs_link_recording gs_link_transport gs_dataset Qt6::Network TIMEOUT 120)
 target_compile_definitions(test_record_full_disk PRIVATE ${GS_LINK_TOOL_DEFS})
 add_dependencies(test_record_full_disk gaitstudio-robotd)
+# The daemon under a hostile network (loopback only): per-address lockout, token files,
+# connection cap, HELLO timeout, ERROR rate limit, a client that does not read.
+gs_add_test(test_robotd_hostile SOURCES test_robotd_hostile.cpp robotd_process.cpp
+            LIBS gs_link_transport Qt6::Network TIMEOUT 180)
+target_compile_definitions(test_robotd_hostile PRIVATE ${GS_LINK_TOOL_DEFS})
+add_dependencies(test_robotd_hostile gaitstudio-robotd gaitstudio-cli)
+# 10 minutes of the owner streaming through the fault proxy beside a flooding client.
+gs_add_test(test_robotd_soak SOURCES test_robotd_soak.cpp robotd_process.cpp fault_proxy.cpp
+            LIBS gs_link_transport Qt6::Network LABELS long TIMEOUT 900)
+target_compile_definitions(test_robotd_soak PRIVATE ${GS_LINK_TOOL_DEFS})
+add_dependencies(test_robotd_soak gaitstudio-robotd)
