@@ -1,5 +1,7 @@
 #include "robot_address_bar.h"
 
+#include "common/secret_file.h"
+
 #include <QComboBox>
 #include <QDir>
 #include <QHBoxLayout>
@@ -43,12 +45,25 @@ RobotAddressBar::RobotAddressBar(QWidget* parent) : QWidget(parent) {
     refresh_ = new QToolButton;
     refresh_->setText(tr("\u21bb"));
     refresh_->setToolTip(tr("List the serial ports again"));
+    token_ = new QLineEdit;
+    token_->setObjectName("robotToken");
+    token_->setEchoMode(QLineEdit::Password);
+    token_->setPlaceholderText(tr("token"));
+    token_->setMaxLength(64);
+    token_->setToolTip(tr("HELLO token of a robot that asks for one (kept in memory only; "
+                          "GAITSTUDIO_ROBOT_TOKEN_FILE or GAITSTUDIO_ROBOT_TOKEN fill it in)"));
+    try {
+        token_->setText(QString::fromStdString(resolveToken({}, {})));
+    } catch (const std::exception& e) {
+        token_->setToolTip(QString::fromUtf8(e.what())); // an unusable token file: said here
+    }
     connect_ = new QPushButton(tr("Connect"));
     connect_->setObjectName("robotConnect");
     auto* row = new QHBoxLayout(this);
     row->setContentsMargins(0, 0, 0, 0);
     row->addWidget(address_, 1);
     row->addWidget(refresh_);
+    row->addWidget(token_);
     row->addWidget(connect_);
     connect(refresh_, &QToolButton::clicked, this, &RobotAddressBar::refreshPorts);
     connect(connect_, &QPushButton::clicked, this, [this] {
@@ -71,6 +86,14 @@ QString RobotAddressBar::url() const {
 
 void RobotAddressBar::setUrl(const QString& url) {
     address_->setEditText(url);
+}
+
+QByteArray RobotAddressBar::token() const {
+    return token_->text().toUtf8();
+}
+
+void RobotAddressBar::setToken(const QByteArray& token) {
+    token_->setText(QString::fromUtf8(token));
 }
 
 void RobotAddressBar::refreshPorts() {

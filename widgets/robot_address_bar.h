@@ -1,9 +1,12 @@
 #pragma once
 // Where the robot is: a TCP address (tcp://HOST:PORT) or a serial line (the ports Qt finds,
-// Bluetooth SPP as /dev/rfcomm*, or any path typed in), and the Connect/Disconnect button.
+// Bluetooth SPP as /dev/rfcomm*, or any path typed in), the HELLO token (hidden as typed;
+// taken from GAITSTUDIO_ROBOT_TOKEN_FILE or GAITSTUDIO_ROBOT_TOKEN when the studio starts;
+// kept in memory only, never in the project file or the settings), and the Connect button.
 #include <QWidget>
 
 class QComboBox;
+class QLineEdit;
 class QPushButton;
 class QToolButton;
 
@@ -21,6 +24,9 @@ public:
 
     QString url() const;
     void setUrl(const QString& url);
+    /// The HELLO token ("" = none).
+    QByteArray token() const;
+    void setToken(const QByteArray& token);
     /// connected: the button disconnects; busy (connecting): the button is disabled.
     void setConnectionState(bool connected, bool busy);
     void refreshPorts();
@@ -34,6 +40,7 @@ signals:
 
 private:
     QComboBox* address_;
+    QLineEdit* token_;
     QToolButton* refresh_;
     QPushButton* connect_;
     bool connected_ = false;

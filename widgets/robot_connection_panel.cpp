@@ -229,6 +229,7 @@ void RobotConnectionPanel::connectTo(const QString& url) {
     o.hostName = QStringLiteral("gaitstudio 0.1");
     o.feedbackRate_hz = feedbackRate_hz_;
     o.requestMocap = true; // recording needs the foot and trunk columns
+    o.token = address_->token();
     client_ = std::make_unique<link::RobotClient>(std::move(transport), o);
     url_ = url;
     lastFeedback_.reset();
