@@ -53,6 +53,8 @@ TcpEndpoint::TcpEndpoint(RobotController& controller, QTcpSocket* socket,
     socket_->setSocketOption(QAbstractSocket::LowDelayOption, 1);
     QObject::connect(socket_, &QTcpSocket::readyRead, socket_, [this] {
         const QByteArray bytes = socket_->readAll();
+        if (closing_)
+            return; // being closed: what it still sends is not decoded
         received(reinterpret_cast<const uint8_t*>(bytes.constData()),
                  static_cast<size_t>(bytes.size()));
     });
@@ -68,6 +70,7 @@ TcpEndpoint::~TcpEndpoint() {
 }
 
 void TcpEndpoint::closeSoon() {
+    closing_ = true;
     socket_->disconnectFromHost(); // after the pending output ...
     // ... unless the client never reads it: then it is dropped after 2 s.
     QTimer::singleShot(2000, socket_, [s = socket_] {

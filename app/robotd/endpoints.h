@@ -61,6 +61,7 @@ private:
     std::string address_;
     qint64 maxOutgoing_bytes_;
     bool overflowed_ = false;
+    bool closing_ = false;
 };
 
 class PtyEndpoint : public StreamEndpoint {

@@ -107,6 +107,7 @@ int run(gs::robotd::RobotdOptions& o, int argc, char** argv) {
                          std::to_string(d.helloTimeouts) + " closed without HELLO, " +
                          std::to_string(d.overflows) + " dropped for not reading, " +
                          std::to_string(d.errorsSuppressed) + " ERRORs suppressed, " +
+                         std::to_string(d.floodsClosed) + " closed for flooding before HELLO, " +
                          std::to_string(d.authRejected) + " wrong tokens, " +
                          std::to_string(d.authLocked) + " HELLOs from locked addresses");
     return code;

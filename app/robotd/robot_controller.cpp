@@ -167,6 +167,7 @@ void RobotController::frame(HostLink* link, const DecodedFrame& f) {
     if (!session.helloOk || link != active_) {
         // At most one such ERROR a second: a client flooding frames before HELLO must not
         // make the daemon write as much as it reads.
+        countBeforeHello(link, session);
         if (now_ms_ - session.lastNotConnectedError_ms >= 1000) {
             session.lastNotConnectedError_ms = now_ms_;
             send(link, Error{ErrorCode::NotConnected, "send HELLO first"});
@@ -218,8 +219,12 @@ void RobotController::handle(HostLink* link, const DecodedFrame& f) {
 
 void RobotController::decodeErrors(HostLink* link, bool badFrames, bool unknownTypes) {
     auto it = sessions_.find(link);
-    if (it == sessions_.end() || !it->second.helloOk)
+    if (it == sessions_.end())
         return;
+    if (!it->second.helloOk) {
+        countBeforeHello(link, it->second);
+        return;
+    }
     Session& s = it->second;
     if (badFrames && now_ms_ - s.lastBadFrameError_ms >= 1000) {
         s.lastBadFrameError_ms = now_ms_;
@@ -435,6 +440,22 @@ void RobotController::closeSilentConnections() {
         send(link, Error{ErrorCode::NotConnected, "no HELLO in time; closing"});
         link->closeSoon();
     }
+}
+
+void RobotController::countBeforeHello(HostLink* link, Session& s) {
+    // A host sends HELLO first; one that sends this much else before it is flooding, and each
+    // of its frames costs the daemon time the owner's stream needs.
+    constexpr int kMaxFramesBeforeHello = 64;
+    if (s.everAdmitted || s.timedOut || link->peerAddress() == "pty" ||
+        ++s.framesBeforeHello <= kMaxFramesBeforeHello)
+        return;
+    s.timedOut = true;
+    ++defences_.floodsClosed;
+    if (defences_.floodsClosed <= 3 || defences_.floodsClosed % 1000 == 0)
+        log_("closing " + link->name() + ": " + std::to_string(kMaxFramesBeforeHello) +
+             " frames without a HELLO (" + std::to_string(defences_.floodsClosed) +
+             " such connections so far)");
+    link->closeSoon();
 }
 
 void RobotController::outgoingOverflow(HostLink* link, int64_t pending_bytes) {

@@ -56,6 +56,7 @@ public:
         uint64_t overflows = 0;        // connections dropped for not reading
         uint64_t authRejected = 0;     // wrong tokens
         uint64_t authLocked = 0;       // HELLOs from a locked-out address
+        uint64_t floodsClosed = 0;     // connections closed for flooding before HELLO
     };
     const Defences& defences() const { return defences_; }
 
@@ -80,6 +81,7 @@ private:
         bool timedOut = false;     // closed for never being admitted
         bool everAdmitted = false; // a HELLO was accepted on it once
         int64_t lastNotConnectedError_ms = -1'000'000;
+        int framesBeforeHello = 0; // frames (good or bad) of a connection never admitted
         int64_t lastTx_ms = 0;
         int64_t lastHeartbeat_ms = -1'000'000;
         int64_t lastBadFrameError_ms = -1'000'000;
@@ -105,6 +107,8 @@ private:
     void stepOnce();
     /// Closes connections that were never admitted within helloTimeout_ms.
     void closeSilentConnections();
+    /// Counts a frame of a connection that was never admitted; closes it past the limit.
+    void countBeforeHello(HostLink* link, Session& session);
     void tripWatchdog();
     void sendFeedback();
     void setState(link::RobotState state);
