@@ -180,6 +180,8 @@ private slots:
         const long rssEnd = rssKib(pid);
         const LinkStatistics s = owner->statistics();
         const bool ownerConnected = owner->isConnected();
+        const int lostDuringSoak = ownerDisconnects; // our own disconnect below does not count
+        const QString lostReason = ownerReason;
         owner->stopStreaming();
         owner->disconnectFromRobot();
         robotd.kill(); // SIGTERM: the daemon logs what its defences did
@@ -198,7 +200,7 @@ private slots:
         qInfo("owner through the fault proxy: connected throughout: %s; %llu FEEDBACK frames, "
               "%llu frames lost (sequence gaps), %llu CRC errors, %llu resyncs; proxy faults "
               "to host: %llu drops, %llu corruptions, %llu duplicates, %llu delays",
-              ownerConnected && ownerDisconnects == 0 ? "yes" : "NO",
+              ownerConnected && lostDuringSoak == 0 ? "yes" : "NO",
               (unsigned long long)s.feedbackFrames, (unsigned long long)s.framesLost,
               (unsigned long long)s.decoder.crcErrors, (unsigned long long)s.resyncs,
               (unsigned long long)proxy.toHost().drops,
@@ -206,7 +208,7 @@ private slots:
               (unsigned long long)proxy.toHost().duplicates,
               (unsigned long long)proxy.toHost().delays);
         qInfo("robotd: %s", qPrintable(summary));
-        QVERIFY2(ownerDisconnects == 0, qPrintable("owner lost the link: " + ownerReason));
+        QVERIFY2(lostDuringSoak == 0, qPrintable("owner lost the link: " + lostReason));
         QVERIFY(ownerConnected);
         QVERIFY(flood.tried > 100);
         QVERIFY(rssStart > 0 && rssEnd > 0);
