@@ -1,11 +1,13 @@
 # gs_widgets: the Qt widgets of the studio. Each shows or edits what core computes and never
 # writes engine state; see README.md.
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent PrintSupport)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent PrintSupport Svg)
 find_package(QCustomPlotQt6 REQUIRED)
 
 set(CMAKE_AUTOMOC ON)
 
 add_library(gs_widgets STATIC
+    common/last_folder.cpp
+    common/plot_export.cpp
     view3d/orbit_camera.cpp
     view3d/robot_view.cpp
     view3d/robot_image_view.cpp
@@ -51,5 +53,5 @@ target_include_directories(gs_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(gs_widgets
     PUBLIC gs_evaluation gs_evo gs_render gs_robot_scene gs_gait gs_sim gs_ident gs_safety
            gs_link_recording
-           Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent
+           Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Svg
            QCustomPlotQt6::QCustomPlotQt6)

@@ -11,7 +11,12 @@ add_library(gaitstudio_app STATIC
     evolution_dock.cpp
     main_window.cpp
     screenshot.cpp
+    file_kind.cpp
+    recent_list.cpp
+    file_opener.cpp
+    help_windows.cpp
     ${PROJECT_SOURCE_DIR}/resources/icons/icons.qrc
+    ${PROJECT_SOURCE_DIR}/resources/help/help.qrc
 )
 target_include_directories(gaitstudio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaitstudio_app PUBLIC gs_widgets Qt6::Widgets)

@@ -1,9 +1,12 @@
 #include "main_window.h"
 
 #include "evolution_dock.h"
+#include "file_opener.h"
+#include "help_windows.h"
 #include "project_actions.h"
 #include "project_document.h"
 #include "sim/parameters.h"
+#include "widgets/common/last_folder.h"
 #include "widgets/evolution/evolution_runner.h"
 #include "widgets/evolution/fitness_chart.h"
 #include "widgets/gait/gait_edit_model.h"
@@ -20,16 +23,21 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
+#include <QDialog>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPlainTextEdit>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QWhatsThis>
 
 namespace gs::studio {
 
@@ -40,6 +48,8 @@ MainWindow::MainWindow(ProjectDocument* document, QSettings* settings, widgets::
     setWindowIcon(QIcon(":/icons/gaitstudio.svg"));
     setDockNestingEnabled(true);
     setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
+    widgets::setLastFolderSettings(settings_);
+    setAcceptDrops(true); // files dropped anywhere on the window open where they belong
     actions_ = new ProjectActions(document_, this);
     robot_ = new widgets::RobotViewPanel(backend);
     gait_ = new widgets::GaitEditorPanel;
@@ -48,6 +58,7 @@ MainWindow::MainWindow(ProjectDocument* document, QSettings* settings, widgets::
     realityGap_ = new widgets::RealityGapPanel;
     robotConnection_ = new widgets::RobotConnectionPanel;
     robotConnection_->installEmergencyStopKey(this);
+    opener_ = new FileOpener(document_, actions_, realityGap_, settings_, this);
     messages_ = new QPlainTextEdit;
     messages_->setReadOnly(true);
     messages_->setObjectName("messages");
@@ -82,6 +93,8 @@ MainWindow::MainWindow(ProjectDocument* document, QSettings* settings, widgets::
 
     connect(actions_, &ProjectActions::message, this, &MainWindow::log);
     connect(evolution_, &EvolutionDock::message, this, &MainWindow::log);
+    connect(opener_, &FileOpener::message, this, &MainWindow::log);
+    connect(opener_, &FileOpener::datasetOpened, this, [this] { raiseDock("dockRealityGap"); });
     connect(document_, &ProjectDocument::projectReplaced, this, &MainWindow::projectReplaced);
     connect(document_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(document_, &ProjectDocument::pathChanged, this, &MainWindow::updateTitle);
@@ -141,11 +154,20 @@ void MainWindow::buildMenus() {
     file->addSeparator();
     file->addActions({actions_->importGaitAction(), actions_->exportGaitAction()});
     file->addAction(tr("Open &data set\u2026"), this, [this] {
-        const QString dir = QFileDialog::getExistingDirectory(this, tr("Open data set"));
-        QString error;
-        if (!dir.isEmpty() && !realityGap_->openDataset(dir, &error))
-            QMessageBox::warning(this, tr("Cannot open data set"), error);
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Open data set"),
+                                                              widgets::lastFolder("dataset"));
+        if (!dir.isEmpty())
+            opener_->openDataset(dir);
     });
+    file->addMenu(opener_->recentDatasetsMenu());
+    file->addAction(tr("Open &model or robot\u2026"), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open model or robot"),
+                                                          widgets::lastFolder("model"),
+                                                          tr("Model or robot files (*.json)"));
+        if (!path.isEmpty())
+            opener_->openModel(path);
+    });
+    file->addMenu(opener_->recentModelsMenu());
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -178,13 +200,15 @@ void MainWindow::buildMenus() {
     viewMenu_->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About Gait Studio"), this, [this] {
-        QMessageBox::about(this, tr("About Gait Studio"),
-                           tr("<b>Gait Studio %1</b><p>Design, evolve, simulate and upload gaits "
-                              "for the hexapod Ragno, and close the reality gap between "
-                              "simulator and robot.</p>")
-                               .arg(QApplication::applicationVersion()));
-    });
+    help->addAction(tr("Gait Studio &guide"), QKeySequence::HelpContents, this,
+                    [this] { showHelpWindow("helpWindow"); });
+    help->addAction(tr("&Keyboard shortcuts"), this, [this] { showHelpWindow("shortcutsWindow"); });
+    QAction* whatsThis = QWhatsThis::createAction(this);
+    whatsThis->setShortcut(QKeySequence::WhatsThis);
+    help->addAction(whatsThis);
+    help->addSeparator();
+    help->addAction(tr("&About Gait Studio"), this,
+                    [this] { QMessageBox::about(this, tr("About Gait Studio"), aboutText()); });
 
     QToolBar* tools = addToolBar(tr("Main"));
     tools->setObjectName("mainToolbar");
@@ -275,14 +299,8 @@ void MainWindow::connectRobotConnection() {
                                            : connected ? "color: #2e7d32;"
                                                        : "color: #888;");
             });
-    connect(robotConnection_, &widgets::RobotConnectionPanel::openDatasetRequested, this,
-            [this](const QString& folder) {
-                QString error;
-                if (!realityGap_->openDataset(folder, &error))
-                    QMessageBox::warning(this, tr("Cannot open data set"), error);
-                else
-                    raiseDock("dockRealityGap");
-            });
+    connect(robotConnection_, &widgets::RobotConnectionPanel::openDatasetRequested, opener_,
+            &FileOpener::openDataset);
 }
 
 void MainWindow::updateTitle() {
@@ -318,6 +336,52 @@ bool MainWindow::raiseDock(const QString& objectName) {
     if (dock->widget() == realityGap_ && realityGap_->dataset() && !realityGap_->comparison())
         realityGap_->compare();
     return true;
+}
+
+QDialog* MainWindow::showHelpWindow(const QString& objectName) {
+    if (auto* open = findChild<QDialog*>(objectName)) {
+        open->raise();
+        open->activateWindow();
+        return open;
+    }
+    QDialog* d =
+        objectName == "shortcutsWindow" ? makeShortcutsWindow(this) : makeGuideWindow(this);
+    d->show();
+    return d;
+}
+
+namespace {
+QStringList localFiles(const QMimeData* mime) {
+    QStringList files;
+    if (mime && mime->hasUrls())
+        for (const QUrl& url : mime->urls())
+            if (url.isLocalFile())
+                files << url.toLocalFile();
+    return files;
+}
+} // namespace
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (!localFiles(event->mimeData()).isEmpty())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dragMoveEvent(QDragMoveEvent* event) {
+    if (!localFiles(event->mimeData()).isEmpty())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QStringList files = localFiles(event->mimeData());
+    if (files.isEmpty())
+        return;
+    event->acceptProposedAction();
+    // Opened after the drop has returned: a project prompt or an error dialog must not run
+    // inside the drag-and-drop event loop of the source application.
+    QTimer::singleShot(0, this, [this, files] {
+        for (const QString& f : files)
+            opener_->open(f);
+    });
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

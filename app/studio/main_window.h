@@ -1,8 +1,10 @@
 #pragma once
 // The studio's main window: it only arranges the panels in docks, builds the menus, toolbar
-// and status bar, and connects the panels to the one ProjectDocument it is given.
+// and status bar, and connects the panels to the one ProjectDocument it is given. Files dropped
+// on it open by kind (FileOpener).
 #include <QMainWindow>
 
+class QDialog;
 class QLabel;
 class QMenu;
 class QPlainTextEdit;
@@ -21,6 +23,7 @@ enum class ViewBackend;
 namespace gs::studio {
 
 class EvolutionDock;
+class FileOpener;
 class ProjectDocument;
 class ProjectActions;
 
@@ -36,6 +39,10 @@ public:
     widgets::RealityGapPanel* realityGapPanel() const { return realityGap_; }
     widgets::RobotConnectionPanel* robotConnectionPanel() const { return robotConnection_; }
     ProjectActions* projectActions() const { return actions_; }
+    /// Opens files by kind: drops, "Open model or robot", the recent lists.
+    FileOpener* fileOpener() const { return opener_; }
+    /// Shows the Help window "helpWindow" (the guide) or "shortcutsWindow" (one of each).
+    QDialog* showHelpWindow(const QString& objectName);
     void restoreLayout();
     void resetLayout();
     /// Shows and raises the dock with this object name; the reality gap compares its data set.
@@ -45,6 +52,9 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dragMoveEvent(QDragMoveEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     QDockWidget* addPanel(QWidget* panel, const QString& title, const QString& name,
@@ -60,6 +70,7 @@ private:
     ProjectDocument* document_;
     QSettings* settings_;
     ProjectActions* actions_;
+    FileOpener* opener_;
     widgets::RobotViewPanel* robot_;
     widgets::GaitEditorPanel* gait_;
     widgets::GaitListPanel* gaits_;

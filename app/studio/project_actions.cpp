@@ -2,6 +2,7 @@
 
 #include "gait/gait_file.h"
 #include "project_document.h"
+#include "widgets/common/last_folder.h"
 
 #include <QAction>
 #include <QFileDialog>
@@ -16,6 +17,11 @@ namespace gs::studio {
 namespace {
 const QString kProjectFilter = QObject::tr("Gait Studio projects (*.gaitstudio)");
 const QString kGaitFilter = QObject::tr("Gait files (*.json)");
+/// The last folder used for `kind` with a trailing slash, or "" (the dialog's default).
+QString folderFor(const QString& kind) {
+    const QString f = widgets::lastFolder(kind);
+    return f.isEmpty() ? f : f + "/";
+}
 } // namespace
 
 ProjectActions::ProjectActions(ProjectDocument* document, QWidget* window)
@@ -48,24 +54,25 @@ ProjectActions::ProjectActions(ProjectDocument* document, QWidget* window)
     connect(open_, &QAction::triggered, this, [this] {
         if (!maybeSave())
             return;
-        const QString path =
-            QFileDialog::getOpenFileName(window_, tr("Open project"), QString(), kProjectFilter);
-        if (!path.isEmpty())
-            openFile(path);
+        const QString path = QFileDialog::getOpenFileName(
+            window_, tr("Open project"), widgets::lastFolder("project"), kProjectFilter);
+        if (!path.isEmpty() && openFile(path))
+            widgets::rememberFolder("project", path);
     });
     connect(save_, &QAction::triggered, this, &ProjectActions::save);
     connect(saveAs_, &QAction::triggered, this, &ProjectActions::saveAs);
     connect(importGait_, &QAction::triggered, this, [this] {
-        const QString path =
-            QFileDialog::getOpenFileName(window_, tr("Import gait"), QString(), kGaitFilter);
-        if (!path.isEmpty())
-            importGait(path);
+        const QString path = QFileDialog::getOpenFileName(window_, tr("Import gait"),
+                                                          widgets::lastFolder("gait"), kGaitFilter);
+        if (!path.isEmpty() && importGait(path))
+            widgets::rememberFolder("gait", path);
     });
     connect(exportGait_, &QAction::triggered, this, [this] {
-        const QString path =
-            QFileDialog::getSaveFileName(window_, tr("Export gait"), "gait.json", kGaitFilter);
+        const QString path = QFileDialog::getSaveFileName(
+            window_, tr("Export gait"), folderFor("gait") + "gait.json", kGaitFilter);
         if (path.isEmpty())
             return;
+        widgets::rememberFolder("gait", path);
         const auto& p = document_->project();
         try {
             gait::saveGait(p.gaits[p.currentGait], path.toStdString());
@@ -123,7 +130,10 @@ bool ProjectActions::save() {
 
 bool ProjectActions::saveAs() {
     const QString path = QFileDialog::getSaveFileName(
-        window_, tr("Save project"), document_->displayName() + ".gaitstudio", kProjectFilter);
+        window_, tr("Save project"),
+        folderFor("project") + document_->displayName() + ".gaitstudio", kProjectFilter);
+    if (!path.isEmpty())
+        widgets::rememberFolder("project", path);
     return !path.isEmpty() && saveTo(path.endsWith(".gaitstudio") ? path : path + ".gaitstudio");
 }
 

@@ -3,12 +3,8 @@
 
 #include <qcustomplot.h>
 
-#include <QContextMenuEvent>
 #include <QElapsedTimer>
-#include <QFile>
-#include <QFileDialog>
 #include <QMenu>
-#include <QTextStream>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -166,6 +162,19 @@ FitnessChart::FitnessChart(QWidget* parent)
         plot_->replot();
     });
     setToolTip(tr("Wheel: zoom, drag: pan, double-click: fit all, right-click: export"));
+    exporter_ = PlotExporter::install(
+        plot_, "fitness", [this] { return table(); },
+        [this](QMenu* menu) {
+            menu->addAction(tr("Fit all"), this, [this] {
+                userZoomed_ = false;
+                replotNow();
+            });
+            QAction* band = menu->addAction(tr("Mean over runs with band"));
+            band->setCheckable(true);
+            band->setChecked(showBand_);
+            connect(band, &QAction::toggled, this, &FitnessChart::setShowMeanBand);
+        });
+    exporter_->setBeforeExport([this] { replotNow(); });
 }
 
 int FitnessChart::addRun(const QString& label) {
@@ -324,60 +333,30 @@ void FitnessChart::replotNow() {
 }
 
 bool FitnessChart::exportPng(const QString& path, int w, int h) {
-    replotNow();
-    return plot_->savePng(path, w, h);
+    return exporter_->exportTo(PlotFormat::Png, path, QSize(w, h));
 }
 
 bool FitnessChart::exportPdf(const QString& path) {
-    replotNow();
-    return plot_->savePdf(path);
+    return exporter_->exportTo(PlotFormat::Pdf, path);
 }
 
-bool FitnessChart::exportCsv(const QString& path) const {
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text | QIODevice::Truncate))
-        return false;
-    QTextStream out(&file);
-    out << "run,label,iteration,evaluations,best_fitness,mean_fitness,population,best_speed_mps\n";
+bool FitnessChart::exportCsv(const QString& path) {
+    return exporter_->exportTo(PlotFormat::Csv, path);
+}
+
+CsvTable FitnessChart::table() const {
+    CsvTable t;
+    t.header = {"run",          "label",        "iteration",  "evaluations",
+                "best_fitness", "mean_fitness", "population", "best_speed_mps"};
+    t.text = {false, true, false, false, false, false, false, false};
+    const auto num = [](double v) { return QString::number(v, 'g', 10); };
     for (size_t i = 0; i < runs_.size(); ++i)
         for (const evo::HistoryPoint& p : runs_[i].points)
-            out << i << ",\"" << runs_[i].label << "\"," << p.iteration << "," << p.evaluations
-                << "," << QString::number(p.bestFitness, 'g', 10) << ","
-                << QString::number(p.meanFitness, 'g', 10) << "," << p.populationSize << ","
-                << QString::number(p.bestSpeed_mps, 'g', 10) << "\n";
-    return file.error() == QFile::NoError;
-}
-
-void FitnessChart::contextMenuEvent(QContextMenuEvent* event) {
-    QMenu menu(this);
-    menu.addAction(tr("Fit all"), this, [this] {
-        userZoomed_ = false;
-        replotNow();
-    });
-    QAction* band = menu.addAction(tr("Mean over runs with band"));
-    band->setCheckable(true);
-    band->setChecked(showBand_);
-    connect(band, &QAction::toggled, this, &FitnessChart::setShowMeanBand);
-    menu.addSeparator();
-    menu.addAction(tr("Export PNG\u2026"), this, [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Export chart"), "fitness.png",
-                                                       tr("PNG images (*.png)"));
-        if (!p.isEmpty())
-            exportPng(p);
-    });
-    menu.addAction(tr("Export PDF\u2026"), this, [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Export chart"), "fitness.pdf",
-                                                       tr("PDF files (*.pdf)"));
-        if (!p.isEmpty())
-            exportPdf(p);
-    });
-    menu.addAction(tr("Export CSV\u2026"), this, [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Export data"), "fitness.csv",
-                                                       tr("CSV files (*.csv)"));
-        if (!p.isEmpty())
-            exportCsv(p);
-    });
-    menu.exec(event->globalPos());
+            t.rows.push_back({QString::number(i), runs_[i].label, QString::number(p.iteration),
+                              QString::number(p.evaluations), num(p.bestFitness),
+                              num(p.meanFitness), QString::number(p.populationSize),
+                              num(p.bestSpeed_mps)});
+    return t;
 }
 
 } // namespace gs::widgets

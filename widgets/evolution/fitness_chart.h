@@ -4,8 +4,10 @@
 // mean of the best over runs (seeds) with a ±1 standard deviation band, as in the paper's
 // Fig. 14, and the paper's speed for the stage. Points arrive in batches (appendPoints);
 // redrawing is throttled to 10 Hz so a fast run never waits for the chart. Wheel zooms, drag
-// pans, double-click fits everything. Export to PNG, PDF and CSV.
+// pans, double-click fits everything. Right-click: fit, band, export to PNG, SVG, PDF and CSV
+// (plot_export.h; failures are shown).
 #include "evo/result.h"
+#include "widgets/common/plot_export.h"
 
 #include <QWidget>
 
@@ -45,13 +47,14 @@ public:
     /// The longest replot so far (ms).
     double longestReplot_ms() const { return longestReplot_ms_; }
 
+    /// Exports through the chart's PlotExporter: false (and a message shown) on failure.
     bool exportPng(const QString& path, int width_px = 0, int height_px = 0);
     bool exportPdf(const QString& path);
-    bool exportCsv(const QString& path) const;
+    bool exportCsv(const QString& path);
+    /// The plotted data: a row per run and point (run label quoted).
+    CsvTable table() const;
     QCustomPlot* plot() const { return plot_; }
-
-protected:
-    void contextMenuEvent(QContextMenuEvent* event) override;
+    PlotExporter* exporter() const { return exporter_; }
 
 private:
     struct Run {
@@ -75,6 +78,7 @@ private:
     QCPGraph* bandLower_;
     QCPItemText* emptyHint_;
     QTimer* throttle_;
+    PlotExporter* exporter_;
     std::vector<Run> runs_;
     int maxPopulation_ = 0;
     std::optional<double> paperSpeed_;

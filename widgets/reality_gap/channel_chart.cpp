@@ -1,6 +1,7 @@
 #include "widgets/reality_gap/channel_chart.h"
 
 #include "ident/score.h"
+#include "widgets/common/plot_export.h"
 
 #include <qcustomplot.h>
 
@@ -53,6 +54,15 @@ ChannelChart::ChannelChart(QWidget* parent)
     layout->addLayout(row);
     layout->addWidget(plot_, 1);
     connect(channelBox_, &QComboBox::currentIndexChanged, this, [this] { draw(); });
+    // CSV: every graph (measured, simulated, residual) with the experiment and channel.
+    PlotExporter::install(plot_, "measured-vs-simulated", [this] {
+        CsvTable t = graphsTable(plot_);
+        t.header.prepend("experiment");
+        t.text.insert(t.text.begin(), true);
+        for (QStringList& row : t.rows)
+            row.prepend(experiment_);
+        return t;
+    });
 }
 
 QString ChannelChart::channel() const {

@@ -15,6 +15,27 @@ DiagnosisView::DiagnosisView(QWidget* parent)
     table_->setObjectName("diagnosisTable");
     table_->setHorizontalHeaderLabels({tr("Effect"), tr("Joint"), tr("Held-out before"),
                                        tr("Held-out after"), tr("\u0394BIC"), tr("Note")});
+    const QString whats[] = {
+        tr("The physical effect added to the model as a candidate (backlash, a weak servo, "
+           "foot friction, a sensor offset, ...)."),
+        tr("The joint the effect is placed on, where it acts on one joint."),
+        tr("<b>Held-out before</b>: the error on the held-out experiments (weight 0, never "
+           "fitted) of the base model, without the effect."),
+        tr("<b>Held-out after</b>: the held-out error once the effect is added and the model "
+           "identified again. A real missing effect lowers it; an effect that only fits noise "
+           "does not."),
+        tr("<b>\u0394BIC</b>: the change of the Bayesian information criterion when the effect "
+           "is added, n ln(RSS with / RSS without) + k ln n, over the n residuals of the fit "
+           "experiments, k the effect's parameters. Negative: the better fit pays for the added "
+           "parameters; a candidate needs below \u221210 to count. Positive: not worth its "
+           "parameters."),
+        tr("Why a candidate was ranked as it was, or why it was set aside.")};
+    for (int c = 0; c < table_->columnCount(); ++c)
+        table_->horizontalHeaderItem(c)->setWhatsThis(whats[c]);
+    table_->setWhatsThis(
+        tr("<b>Diagnosis</b>: each candidate effect added to the model in turn and the model "
+           "identified again, ranked by the held-out error and \u0394BIC. The verdict names the "
+           "effect that explains the residual, or none."));
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->verticalHeader()->hide();
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);

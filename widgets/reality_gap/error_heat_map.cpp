@@ -1,7 +1,10 @@
 #include "widgets/reality_gap/error_heat_map.h"
 
-#include <QMouseEvent>
-#include <QPainter>
+#include "widgets/common/plot_export.h"
+
+#include <qcustomplot.h>
+
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
@@ -10,21 +13,82 @@
 namespace gs::widgets {
 
 namespace {
-QColor heat(double v) {
-    if (!std::isfinite(v))
-        return QColor(245, 245, 245);
-    const double u = std::clamp(v / 0.5, 0.0, 1.0);
-    // white -> orange -> dark red
-    if (u < 0.5)
-        return QColor::fromRgbF(1.0, 1.0 - 0.45 * u * 2, 1.0 - 0.9 * u * 2);
-    const double w = (u - 0.5) * 2;
-    return QColor::fromRgbF(1.0 - 0.45 * w, 0.55 - 0.5 * w, 0.1 - 0.05 * w);
+constexpr double kWorst = 0.5; // relative error shown darkest
+
+QCPColorGradient heatGradient() {
+    QCPColorGradient g;
+    g.clearColorStops();
+    g.setColorStopAt(0.0, QColor(255, 255, 255));
+    g.setColorStopAt(0.5, QColor::fromRgbF(1.0, 0.55, 0.1));
+    g.setColorStopAt(1.0, QColor::fromRgbF(0.55, 0.05, 0.05));
+    g.setColorInterpolation(QCPColorGradient::ciRGB);
+    g.setNanHandling(QCPColorGradient::nhNanColor);
+    g.setNanColor(QColor(235, 235, 235));
+    g.setLevelCount(256);
+    return g;
 }
 } // namespace
 
-ErrorHeatMap::ErrorHeatMap(QWidget* parent) : QWidget(parent) {
+ErrorHeatMap::ErrorHeatMap(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
     setObjectName("errorHeatMap");
-    setToolTip(tr("RMS error relative to the measured span; click a cell to plot it"));
+    plot_->setObjectName("heatMapPlot");
+    plot_->setToolTip(tr("RMS error relative to the measured span; click a cell to plot it. "
+                         "Wheel: zoom, drag: pan, double-click: fit, right-click: export"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(plot_);
+    plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    map_ = new QCPColorMap(plot_->xAxis, plot_->yAxis);
+    map_->setName(tr("relative error"));
+    map_->setGradient(heatGradient());
+    map_->setDataRange(QCPRange(0, kWorst));
+    map_->setInterpolate(false);
+    scale_ = new QCPColorScale(plot_);
+    plot_->plotLayout()->addElement(0, 1, scale_);
+    scale_->setType(QCPAxis::atRight);
+    scale_->setGradient(heatGradient());
+    scale_->setDataRange(QCPRange(0, kWorst));
+    scale_->axis()->setLabel(tr("RMS / measured span"));
+    scale_->setBarWidth(10);
+    auto* group = new QCPMarginGroup(plot_);
+    plot_->axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, group);
+    scale_->setMarginGroup(QCP::msBottom | QCP::msTop, group);
+    plot_->yAxis->setRangeReversed(true); // first experiment on top
+    plot_->xAxis->setTickLabelRotation(60);
+    plot_->xAxis->grid()->setVisible(false);
+    plot_->yAxis->grid()->setVisible(false);
+    QFont small = font();
+    small.setPixelSize(10);
+    plot_->xAxis->setTickLabelFont(small);
+    plot_->yAxis->setTickLabelFont(small);
+    plot_->xAxis->setTicker(QSharedPointer<QCPAxisTickerText>(new QCPAxisTickerText));
+    plot_->yAxis->setTicker(QSharedPointer<QCPAxisTickerText>(new QCPAxisTickerText));
+    plot_->xAxis->setSubTicks(false);
+    plot_->yAxis->setSubTicks(false);
+
+    connect(plot_, &QCustomPlot::mousePress, this,
+            [this](QMouseEvent* e) { pressPos_ = e->position().toPoint(); });
+    connect(plot_, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
+        const QPoint pos = e->position().toPoint();
+        if (e->button() == Qt::LeftButton && (pos - pressPos_).manhattanLength() <= 3)
+            clicked(pos);
+    });
+    connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] {
+        fit();
+        plot_->replot();
+    });
+    exporter_ = PlotExporter::install(plot_, "error-heat-map", [this] {
+        CsvTable t;
+        t.header = {"experiment", "channel", "relative_error", "scored"};
+        t.text = {true, true, false, false};
+        for (size_t i = 0; i < rows_.size(); ++i)
+            for (size_t j = 0; j < columns_.size(); ++j)
+                if (std::isfinite(values_[i][j]))
+                    t.rows.push_back(
+                        {QString::fromStdString(rows_[i]), QString::fromStdString(columns_[j]),
+                         QString::number(values_[i][j], 'g', 10), scored_[i][j] ? "1" : "0"});
+        return t;
+    });
 }
 
 void ErrorHeatMap::setResult(const ident::ComparisonResult* result) {
@@ -56,53 +120,62 @@ void ErrorHeatMap::setResult(const ident::ComparisonResult* result) {
             scored_.push_back(sc);
         }
     }
+    const int nx = std::max(1, columns()), ny = std::max(1, rows());
+    map_->data()->setSize(nx, ny);
+    map_->data()->setRange(QCPRange(0, nx - 1), QCPRange(0, ny - 1));
+    map_->data()->fill(std::numeric_limits<double>::quiet_NaN());
+    for (int i = 0; i < rows(); ++i)
+        for (int j = 0; j < columns(); ++j)
+            map_->data()->setCell(j, i, values_[i][j]);
+    map_->setVisible(rows() > 0 && columns() > 0);
+    auto xTicks = qSharedPointerCast<QCPAxisTickerText>(plot_->xAxis->ticker());
+    auto yTicks = qSharedPointerCast<QCPAxisTickerText>(plot_->yAxis->ticker());
+    xTicks->clear();
+    yTicks->clear();
+    for (int j = 0; j < columns(); ++j)
+        xTicks->addTick(j, QString::fromStdString(columns_[j]));
+    for (int i = 0; i < rows(); ++i)
+        yTicks->addTick(i, QString::fromStdString(rows_[i]));
+    plot_->clearItems();
+    for (int i = 0; i < rows(); ++i)
+        for (int j = 0; j < columns(); ++j) {
+            if (!scored_[i][j])
+                continue;
+            auto* outline = new QCPItemRect(plot_);
+            outline->topLeft->setCoords(j - 0.5, i - 0.5);
+            outline->bottomRight->setCoords(j + 0.5, i + 0.5);
+            outline->setPen(QPen(QColor(30, 30, 30), 1.2));
+            outline->setBrush(Qt::NoBrush);
+            outline->setSelectable(false);
+        }
+    fit();
     updateGeometry();
-    update();
+    plot_->replot();
+}
+
+void ErrorHeatMap::fit() {
+    plot_->xAxis->setRange(-0.5, std::max(1, columns()) - 0.5);
+    plot_->yAxis->setRange(-0.5, std::max(1, rows()) - 0.5);
 }
 
 double ErrorHeatMap::value(int row, int column) const {
     return values_.at(row).at(column);
 }
 
+QPoint ErrorHeatMap::cellCentre(int row, int column) const {
+    return QPointF(plot_->xAxis->coordToPixel(column), plot_->yAxis->coordToPixel(row)).toPoint();
+}
+
 QSize ErrorHeatMap::sizeHint() const {
-    return {kLabel + int(columns_.size()) * kCell + 10, kHeader + int(rows_.size()) * kCell + 10};
+    return {160 + std::max(8, columns()) * 16, 120 + std::max(6, rows()) * 16};
 }
 
-void ErrorHeatMap::paintEvent(QPaintEvent*) {
-    QPainter p(this);
-    p.fillRect(rect(), Qt::white);
-    QFont f = font();
-    f.setPixelSize(10);
-    p.setFont(f);
-    p.setPen(QColor(70, 70, 70));
-    for (size_t j = 0; j < columns_.size(); ++j) {
-        p.save();
-        p.translate(kLabel + int(j) * kCell + kCell - 4, kHeader - 4);
-        p.rotate(-60);
-        p.drawText(0, 0, QString::fromStdString(columns_[j]));
-        p.restore();
-    }
-    for (size_t i = 0; i < rows_.size(); ++i) {
-        const int y = kHeader + int(i) * kCell;
-        p.setPen(QColor(70, 70, 70));
-        p.drawText(QRect(2, y, kLabel - 6, kCell), Qt::AlignVCenter | Qt::AlignRight,
-                   QString::fromStdString(rows_[i]));
-        for (size_t j = 0; j < columns_.size(); ++j) {
-            const QRect cell(kLabel + int(j) * kCell, y, kCell - 1, kCell - 1);
-            p.fillRect(cell, heat(values_[i][j]));
-            if (scored_[i][j]) {
-                p.setPen(QPen(QColor(30, 30, 30), 1));
-                p.drawRect(cell.adjusted(0, 0, -1, -1));
-            }
-        }
-    }
-}
-
-void ErrorHeatMap::mousePressEvent(QMouseEvent* event) {
-    const QPoint pos = event->position().toPoint();
-    const int j = (pos.x() - kLabel) / kCell, i = (pos.y() - kHeader) / kCell;
-    if (pos.x() < kLabel || pos.y() < kHeader || i >= int(rows_.size()) ||
-        j >= int(columns_.size()))
+void ErrorHeatMap::clicked(const QPoint& pos) {
+    if (!plot_->axisRect()->rect().contains(pos))
+        return;
+    const int j = int(std::lround(plot_->xAxis->pixelToCoord(pos.x())));
+    const int i = int(std::lround(plot_->yAxis->pixelToCoord(pos.y())));
+    if (i < 0 || j < 0 || i >= rows() || j >= columns())
         return;
     emit cellClicked(QString::fromStdString(rows_[i]), QString::fromStdString(columns_[j]));
 }

@@ -8,6 +8,27 @@ ExperimentTable::ExperimentTable(QWidget* parent) : QTableWidget(0, 7, parent) {
     setObjectName("experimentTable");
     setHorizontalHeaderLabels({tr("Experiment"), tr("Setup"), tr("Score"), tr("Weight"),
                                tr("Error F (m)"), tr("Weighted"), tr("RMS dist. (mm)")});
+    // "What's this" (Help menu, Shift+F1) on the table and on each column.
+    const QString whats[] = {
+        tr("The experiment's id in the data set's dataset.json."),
+        tr("<b>Setup</b>: <i>floor</i>, the robot walks on the floor; <i>stand</i>, the trunk "
+           "is clamped above the floor and only the legs move."),
+        tr("<b>Score</b>: what the comparison scores for this experiment. <i>trajectory</i>: "
+           "the trunk's path over the whole run; <i>end_position</i>: only where the robot ends "
+           "up (the paper's eq. 7)."),
+        tr("<b>Weight</b> of the experiment in the fit's error (eq. 8). Weight 0 means "
+           "<i>held out</i>: the experiment is replayed and reported but never fitted, so it "
+           "checks whether an identified model predicts what it was not tuned on."),
+        tr("<b>Error F</b>: the distance (m) between the measured and the simulated trunk, eq. "
+           "7 of the paper, before weighting."),
+        tr("<b>Weighted</b>: the error times the weight, the experiment's share of eq. 8."),
+        tr("<b>RMS dist.</b>: the root-mean-square distance (mm) between the measured and the "
+           "simulated trunk over the run.")};
+    for (int c = 0; c < columnCount(); ++c)
+        horizontalHeaderItem(c)->setWhatsThis(whats[c]);
+    setWhatsThis(tr("<b>Experiments</b> of the open data set, one row each, with the score the "
+                    "comparison gives the current model. Held-out experiments (weight 0) are "
+                    "replayed but not fitted. Select a row to plot its channels and replay it."));
     horizontalHeader()->setStretchLastSection(true);
     verticalHeader()->hide();
     setSelectionBehavior(SelectRows);

@@ -1,5 +1,7 @@
 #include "widgets/reality_gap/identification_view.h"
 
+#include "widgets/common/plot_export.h"
+
 #include <qcustomplot.h>
 
 #include <QHeaderView>
@@ -37,6 +39,8 @@ IdentificationView::IdentificationView(QWidget* parent)
     plot_->xAxis->setLabel(tr("evaluations"));
     plot_->yAxis->setLabel(tr("error (eq. 8)"));
     plot_->setMinimumHeight(150);
+    plot_->graph(0)->setName(tr("error (eq. 8)"));
+    PlotExporter::install(plot_, "identification-progress");
     table1_ = makeTable({tr("Exp."), tr("Quantity"), tr("Measured"), tr("Sim. before"),
                          tr("Sim. after"), tr("Error before"), tr("Error after")},
                         this, "table1");

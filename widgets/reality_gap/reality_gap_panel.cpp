@@ -33,12 +33,9 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
     diagnosis_ = new DiagnosisView(this);
     identification_ = new IdentificationView(this);
     replay3d_ = new ExperimentReplayView(defaultViewBackend(), this);
-    auto* heatScroll = new QScrollArea(this);
-    heatScroll->setWidget(heat_);
-    heatScroll->setWidgetResizable(false);
     auto* left = new QSplitter(Qt::Vertical, this);
     left->addWidget(table_);
-    left->addWidget(heatScroll);
+    left->addWidget(heat_); // a QCustomPlot colour map: zooms and pans itself
     tabs_ = new QTabWidget(this);
     tabs_->addTab(chart_, tr("Measured vs simulated"));
     tabs_->addTab(diagnosis_, tr("Diagnosis"));

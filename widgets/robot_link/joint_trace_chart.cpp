@@ -1,6 +1,7 @@
 #include "widgets/robot_link/joint_trace_chart.h"
 
 #include "gait/validation.h"
+#include "widgets/common/plot_export.h"
 
 #include <qcustomplot.h>
 
@@ -33,6 +34,15 @@ JointTraceChart::JointTraceChart(QWidget* parent)
     plot_->legend->setVisible(true);
     plot_->legend->setFont(font());
     connect(jointBox_, &QComboBox::currentIndexChanged, this, &JointTraceChart::setJoint);
+    // CSV: the shown joint's reference and measured angle.
+    PlotExporter::install(plot_, "joint-trace", [this] {
+        CsvTable t = graphsTable(plot_);
+        t.header.prepend("joint");
+        t.text.insert(t.text.begin(), true);
+        for (QStringList& row : t.rows)
+            row.prepend(jointBox_->currentText());
+        return t;
+    });
     setJoint(joint_);
 }
 
