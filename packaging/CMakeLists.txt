@@ -5,7 +5,8 @@
 #                                                                  find it as ../share/gaitstudio
 #                                                                  next to their executable
 #   <prefix>/share/applications/<id>.desktop, metainfo/<id>.metainfo.xml,
-#   icons/hicolor/scalable/apps/<id>.svg, man/man1/<program>.1.gz
+#   icons/hicolor/scalable/apps/<id>.svg, mime/packages/<id>.xml, man/man1/<program>.1.gz and
+#   gaitstudio-cli-<subcommand>.1.gz, bash-completion/completions/gaitstudio-cli
 #
 # `cpack -G DEB` in the build folder writes gaitstudio_<version>_<arch>.deb there.
 
@@ -25,6 +26,11 @@ if(GS_BUILD_GUI)
                    @ONLY)
     configure_file(linux/gaitstudio.metainfo.xml.in
                    ${CMAKE_CURRENT_BINARY_DIR}/${GS_APP_ID}.metainfo.xml @ONLY)
+    # the project and gait file types the desktop entry opens (shared-mime-info)
+    configure_file(linux/gaitstudio.mime.xml.in ${CMAKE_CURRENT_BINARY_DIR}/mime/${GS_APP_ID}.xml
+                   @ONLY)
+    install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mime/${GS_APP_ID}.xml
+            DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
     install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${GS_APP_ID}.desktop
             DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
     install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${GS_APP_ID}.metainfo.xml
@@ -40,6 +46,7 @@ endif()
 # Not in sanitizer builds: those are never packaged, and running them at build time is slow.
 find_program(GS_HELP2MAN help2man)
 set(gs_manpages)
+set(gs_cli_stamp)
 if(NOT GS_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
     set(gs_man_gaitstudio "desktop studio for the gaits of the hexapod robot Ragno")
     set(gs_man_gaitstudio-cli "simulate, evolve, identify and diagnose gaits of the hexapod Ragno")
@@ -60,7 +67,29 @@ if(NOT GS_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
             VERBATIM)
         list(APPEND gs_manpages ${page})
     endforeach()
-    add_custom_target(gs_manpages ALL DEPENDS ${gs_manpages})
+    # gaitstudio-cli: a page per subcommand (gaitstudio-cli-diagnose.1, ...) and the bash
+    # completion, both generated from its CLI11 definition (packaging/cli_pages.cmake).
+    if(TARGET gaitstudio-cli)
+        set(gs_cli_pages ${CMAKE_CURRENT_BINARY_DIR}/man-cli)
+        set(gs_completion ${CMAKE_CURRENT_BINARY_DIR}/completion/gaitstudio-cli)
+        set(gs_cli_stamp ${CMAKE_CURRENT_BINARY_DIR}/cli_pages.stamp)
+        add_custom_command(
+            OUTPUT ${gs_cli_stamp} ${gs_completion}
+            COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/completion
+            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:gaitstudio-cli>
+                    -DVERSION=${PROJECT_VERSION} -DHELP2MAN=${GS_HELP2MAN} -DOUTDIR=${gs_cli_pages}
+                    -DCOMPLETION=${gs_completion} -DMANPAGE=${CMAKE_CURRENT_SOURCE_DIR}/manpage.cmake
+                    -DSTAMP=${gs_cli_stamp} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_pages.cmake
+            DEPENDS gaitstudio-cli ${CMAKE_CURRENT_SOURCE_DIR}/manpage.cmake
+                    ${CMAKE_CURRENT_SOURCE_DIR}/cli_pages.cmake
+            COMMENT "Man pages of the gaitstudio-cli subcommands, bash completion"
+            VERBATIM)
+        install(DIRECTORY ${gs_cli_pages}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1
+                FILES_MATCHING PATTERN "*.1.gz")
+        install(FILES ${gs_completion}
+                DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+    endif()
+    add_custom_target(gs_manpages ALL DEPENDS ${gs_manpages} ${gs_cli_stamp})
     install(FILES ${gs_manpages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endif()
 

@@ -1,6 +1,7 @@
-# Writes the gzipped man page OUT (section 1) of PROGRAM from its --help.
-#   cmake -DPROGRAM=exe -DNAME=name -DSUMMARY=text -DVERSION=x.y.z [-DHELP2MAN=path] -DOUT=x.1.gz
-#         -P manpage.cmake
+# Writes the gzipped man page OUT (section 1) of PROGRAM from its --help, or of one of its
+# subcommands from `PROGRAM SUBCOMMAND --help` (SUBCOMMAND "robot status": page NAME).
+#   cmake -DPROGRAM=exe -DNAME=name -DSUMMARY=text -DVERSION=x.y.z [-DHELP2MAN=path]
+#         [-DSUBCOMMAND=words] -DOUT=x.1.gz -P manpage.cmake
 # With help2man the page has its usual sections; without it, a plain page holds the --help text.
 cmake_minimum_required(VERSION 3.25)
 foreach(var PROGRAM NAME SUMMARY VERSION OUT)
@@ -15,17 +16,39 @@ get_filename_component(dir "${OUT}" DIRECTORY)
 file(MAKE_DIRECTORY "${dir}")
 string(REGEX REPLACE "\\.gz$" "" page "${OUT}")
 
+set(help_option --help)
+set(sub_args)
+if(DEFINED SUBCOMMAND AND NOT SUBCOMMAND STREQUAL "")
+    set(help_option "${SUBCOMMAND} --help")
+    separate_arguments(sub_args UNIX_COMMAND "${SUBCOMMAND}")
+endif()
+
 if(HELP2MAN)
     execute_process(
         COMMAND "${HELP2MAN}" --no-info --section=1 --version-string=${VERSION}
+                "--help-option=${help_option}"
                 "--name=${SUMMARY}" "--source=Gait Studio"
                 "--output=${page}" "${PROGRAM}"
         RESULT_VARIABLE rc)
     if(NOT rc EQUAL 0)
-        message(FATAL_ERROR "help2man ${PROGRAM} failed: ${rc}")
+        message(FATAL_ERROR "help2man ${PROGRAM} ${SUBCOMMAND} failed: ${rc}")
+    endif()
+    if(sub_args)
+        # help2man names the page after the program: name it after the subcommand.
+        get_filename_component(exe "${PROGRAM}" NAME)
+        string(TOUPPER "${exe}" exe_upper)
+        string(TOUPPER "${NAME}" name_upper)
+        string(REPLACE "-" "\\-" exe_roff "${exe}")
+        string(REPLACE "-" "\\-" name_roff "${NAME}")
+        file(READ "${page}" text)
+        string(REPLACE ".TH ${exe_upper} " ".TH ${name_upper} " text "${text}")
+        string(REPLACE "${exe_roff} \\- " "${name_roff} \\- " text "${text}")
+        string(REPLACE "\n${exe} \\- " "\n${NAME} \\- " text "${text}")
+        file(WRITE "${page}" "${text}")
     endif()
 else()
-    execute_process(COMMAND "${PROGRAM}" --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
+    execute_process(COMMAND "${PROGRAM}" ${sub_args} --help OUTPUT_VARIABLE help
+                    RESULT_VARIABLE rc)
     if(NOT rc EQUAL 0)
         message(FATAL_ERROR "${PROGRAM} --help failed: ${rc}")
     endif()

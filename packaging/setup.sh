@@ -19,7 +19,8 @@ PACKAGES=(
     libpagmo-dev libceres-dev
     libopenmpi-dev openmpi-bin
     clang xvfb xauth
-    help2man appstream python3
+    help2man appstream desktop-file-utils shared-mime-info python3
+    libqt6svg6-dev
 )
 
 install_packages() {

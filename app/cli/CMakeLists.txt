@@ -7,6 +7,7 @@ add_executable(gaitstudio-cli
     cmd_evolve.cpp
     cmd_ident.cpp
     cmd_check_gait.cpp
+    completion.cpp
 )
 target_link_libraries(gaitstudio-cli PRIVATE gs_evaluation gs_evo gs_ident gs_safety CLI11::CLI11
                       Threads::Threads)

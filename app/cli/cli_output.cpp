@@ -1,5 +1,6 @@
 #include "cli_output.h"
 #include "common/error.h"
+#include "common/input_error_parts.h"
 
 #include <atomic>
 #include <csignal>
@@ -40,16 +41,47 @@ void endProgress() {
     gProgressShown = false;
 }
 
-int guarded(const std::function<int()>& body) {
+Json errorJson(const std::string& message, int exitCode, const std::string& file,
+               const std::string& key, const std::string& value) {
+    const auto orNull = [](const std::string& s) { return s.empty() ? Json() : Json(s); };
+    return Json{{"error", message},
+                {"file", orNull(file)},
+                {"key", orNull(key)},
+                {"value", orNull(value)},
+                {"exit_code", exitCode}};
+}
+
+void printError(bool json, const Json& error) {
+    if (json)
+        std::cerr << error.dump() << std::endl;
+    else
+        std::cerr << "error: " << error.at("error").get<std::string>() << std::endl;
+}
+
+bool wantsJson(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--")
+            return false;
+        if (a == "--json")
+            return true;
+    }
+    return false;
+}
+
+int guarded(const std::function<int()>& body, bool json) {
     try {
         return body();
     } catch (const InputError& e) {
         endProgress();
-        std::cerr << "error: " << e.what() << std::endl;
+        const auto* parts = dynamic_cast<const InputErrorParts*>(&e);
+        printError(json, parts ? errorJson(e.what(), kExitBadInput, parts->file(), parts->key(),
+                                           parts->value())
+                               : errorJson(e.what(), kExitBadInput));
         return kExitBadInput;
     } catch (const std::exception& e) {
         endProgress();
-        std::cerr << "error: " << e.what() << std::endl;
+        printError(json, errorJson(e.what(), kExitFailure));
         return kExitFailure;
     }
 }

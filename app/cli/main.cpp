@@ -1,7 +1,10 @@
 // gaitstudio-cli: every engine capability from the command line (see README.md).
 #include "cli_output.h"
+#include "completion.h"
 
 #include <CLI/CLI.hpp>
+
+#include <iostream>
 
 int main(int argc, char** argv) {
     CLI::App app{"Gait Studio command-line tool: simulate, evolve, identify and diagnose gaits and "
@@ -23,11 +26,26 @@ int main(int argc, char** argv) {
 #ifdef GS_CLI_HAS_ROBOT
     gs::cli::addRobotCommand(app, selected);
 #endif
+    // Shell integration from the definition above (packaging: completion, man pages).
+    if (argc == 2 && std::string(argv[1]) == "--bash-completion") {
+        std::cout << gs::cli::bashCompletion(app, "gaitstudio-cli");
+        return gs::cli::kExitOk;
+    }
+    if (argc == 2 && std::string(argv[1]) == "--list-subcommands") {
+        for (const gs::cli::SubcommandInfo& s : gs::cli::subcommandPaths(app))
+            std::cout << s.path << "\t" << s.description << "\n";
+        return gs::cli::kExitOk;
+    }
+    const bool json = gs::cli::wantsJson(argc, argv);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : gs::cli::kExitBadInput;
+        if (!json || e.get_exit_code() == 0) {
+            const int code = app.exit(e);
+            return code == 0 ? 0 : gs::cli::kExitBadInput;
+        }
+        gs::cli::printError(true, gs::cli::errorJson(e.what(), gs::cli::kExitBadInput));
+        return gs::cli::kExitBadInput;
     }
-    return gs::cli::guarded(selected);
+    return gs::cli::guarded(selected, json);
 }

@@ -1,4 +1,5 @@
 #include "common/error.h"
+#include "common/input_error_parts.h"
 
 namespace gs {
 
@@ -17,7 +18,7 @@ std::string formatInputError(const std::string& file, const std::string& key,
 
 void throwInputError(const std::string& file, const std::string& key, const std::string& message,
                      const std::string& value) {
-    throw InputError(formatInputError(file, key, message, value));
+    throw InputErrorParts(file, key, message, value);
 }
 
 } // namespace gs

@@ -46,6 +46,51 @@ private slots:
         QVERIFY(o["speed_mps"].toDouble() > 0.05);
     }
 
+    /// With --json a script reads the error as a JSON object on stderr, with the exit code.
+    void jsonErrorsAreAnObjectOnStderr() {
+        const Run r = cli({"simulate", dir.filePath("missing.json"), "--json"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.out.isEmpty(), r.out.constData());
+        QJsonParseError parse;
+        const QJsonObject o = QJsonDocument::fromJson(r.err, &parse).object();
+        QVERIFY2(parse.error == QJsonParseError::NoError, r.err.constData());
+        QVERIFY2(o["error"].toString().contains("missing.json"), r.err.constData());
+        QVERIFY2(o["file"].toString().endsWith("missing.json"), r.err.constData());
+        for (const char* key : {"key", "value"})
+            QVERIFY2(o.contains(key), key);
+        QCOMPARE(o["exit_code"].toInt(), 2);
+
+        // A bad value names its key and value.
+        QByteArray g = kGoodGait;
+        g.replace("[4,1],[1,4],[4,1]]", "[4,1],[1,7],[4,1]]");
+        const Run bad = cli({"simulate", write(dir, "state7j.json", g), "--json"});
+        QCOMPARE(bad.code, 2);
+        const QJsonObject b = QJsonDocument::fromJson(bad.err).object();
+        QVERIFY2(b["key"].toString().contains("legs[4]"), bad.err.constData());
+        QCOMPARE(b["value"].toString(), QString("7"));
+
+        // An unknown option: still an object, exit code 2; without --json the usual line.
+        const Run opt = cli({"simulate", "x.json", "--json", "--no-such-option"});
+        QCOMPARE(opt.code, 2);
+        QVERIFY2(QJsonDocument::fromJson(opt.err).object().contains("error"), opt.err.constData());
+        const Run plain = cli({"simulate", dir.filePath("missing.json")});
+        QCOMPARE(plain.code, 2);
+        QVERIFY2(plain.err.startsWith("error: "), plain.err.constData());
+    }
+
+    /// The completion script and the subcommand list come from the CLI11 definition.
+    void shellCompletionFromTheOptionList() {
+        const Run list = cli({"--list-subcommands"});
+        QCOMPARE(list.code, 0);
+        QVERIFY2(list.out.contains("diagnose\t"), list.out.constData());
+        QVERIFY2(list.out.contains("robot info\t"), list.out.constData());
+        const Run bash = cli({"--bash-completion"});
+        QCOMPARE(bash.code, 0);
+        QVERIFY(bash.out.contains("complete -o filenames -F _gaitstudio_cli gaitstudio-cli"));
+        QVERIFY(bash.out.contains("--channels"));
+        QVERIFY(bash.out.contains("\"diagnose\")"));
+    }
+
     void malformedGaitFile() {
         const QString f = write(dir, "broken.json", "{ \"format\": \"gaitstudio-gait\", ");
         expectBadInput({"simulate", f}, {"broken.json"});

@@ -74,15 +74,51 @@ done
 desktop=$share/applications/$app_id.desktop
 grep -qx 'Exec=gaitstudio %f' "$desktop" || fail "desktop entry: Exec"
 grep -qx "Icon=$app_id" "$desktop" || fail "desktop entry: Icon"
-if command -v desktop-file-validate >/dev/null; then
-    desktop-file-validate "$desktop" || fail "desktop-file-validate"
-fi
+desktop-file-validate "$desktop" || fail "desktop-file-validate"
 grep -q '<svg' "$share/icons/hicolor/scalable/apps/$app_id.svg" || fail "icon is not SVG"
 if command -v appstreamcli >/dev/null; then
     appstreamcli validate --no-net "$share/metainfo/$app_id.metainfo.xml" || fail "appstreamcli validate"
 else
     echo "appstreamcli not installed: metainfo not validated"
 fi
+
+echo "== file associations"
+mime=$share/mime/packages/$app_id.xml
+[ -s "$mime" ] || fail "/usr/share/mime/packages/$app_id.xml missing"
+types=$(sed -n 's/^MimeType=//p' "$desktop" | tr ';' ' ')
+[ -n "$types" ] || fail "desktop entry: no MimeType"
+for t in $types; do
+    grep -q "<mime-type type=\"$t\">" "$mime" || fail "MIME XML does not declare $t"
+    grep -q "<mediatype>$t</mediatype>" "$share/metainfo/$app_id.metainfo.xml" ||
+        fail "metainfo does not list $t"
+done
+for t in application/x-gaitstudio-project application/x-gaitstudio-gait; do
+    grep -qw "$t" <<<"$types" || fail "desktop entry lacks $t"
+done
+# shared-mime-info compiles it, and then knows a project by its name and a gait by its content.
+mkdir -p "$work/mime/packages"
+cp "$mime" "$work/mime/packages/"
+update-mime-database "$work/mime" || fail "update-mime-database"
+grep -q '^application/x-gaitstudio-project:\*\.gaitstudio$' "$work/mime/globs" ||
+    fail "compiled globs lack *.gaitstudio"
+grep -q 'gaitstudio-gait' "$work/mime/magic" || fail "compiled magic lacks the gait format"
+
+echo "== subcommand man pages and bash completion"
+[ -s "$share/man/man1/gaitstudio-cli-diagnose.1.gz" ] || fail "no gaitstudio-cli-diagnose.1.gz"
+zcat "$share/man/man1/gaitstudio-cli-diagnose.1.gz" | grep -q -- 'channels' ||
+    fail "gaitstudio-cli-diagnose.1 lacks --channels"
+zcat "$share/man/man1/gaitstudio-cli-diagnose.1.gz" | grep -q '^\.TH GAITSTUDIO-CLI-DIAGNOSE' ||
+    fail "gaitstudio-cli-diagnose.1 is not titled after the subcommand"
+pages=$(ls "$share"/man/man1/gaitstudio-cli-*.1.gz | wc -l)
+subs=$("$root/usr/bin/gaitstudio-cli" --list-subcommands | wc -l)
+[ "$pages" -eq "$subs" ] || fail "$pages subcommand man pages for $subs subcommands"
+echo "$pages subcommand man pages"
+completion=$share/bash-completion/completions/gaitstudio-cli
+[ -s "$completion" ] || fail "no bash completion"
+bash -n "$completion" || fail "bash completion does not parse"
+words=$(bash -c "source '$completion'; COMP_WORDS=(gaitstudio-cli diagnose --ch); COMP_CWORD=2;
+    _gaitstudio_cli; echo \${COMPREPLY[*]}")
+grep -qw -- '--channels' <<<"$words" || fail "completion of 'diagnose --ch': $words"
 
 echo "== installed gaitstudio-cli on the installed data"
 cd "$work"
