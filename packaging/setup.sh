@@ -20,7 +20,7 @@ PACKAGES=(
     libopenmpi-dev openmpi-bin
     clang xvfb xauth
     help2man appstream desktop-file-utils shared-mime-info python3
-    libqt6svg6-dev
+    qt6-svg-dev
 )
 
 install_packages() {
