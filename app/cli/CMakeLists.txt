@@ -9,26 +9,20 @@ add_executable(gaitstudio-cli
     cmd_import_bench.cpp
     cmd_check_gait.cpp
     completion.cpp
+    # robot ...: the robot link (core/link/transport) and live recording of data sets
+    cmd_robot.cpp
+    robot_session.cpp
+    robot_experiments.cpp
+    robot_recording.cpp
+    # render ...: headless pictures and the renderer benchmark (core/render)
+    cmd_render.cpp
+    # evolve --seeds/--stages/--summary: several runs in one call
+    evolve_runs.cpp
 )
 target_link_libraries(gaitstudio-cli PRIVATE gs_evaluation gs_evo gs_ident gs_safety CLI11::CLI11
-                      Threads::Threads)
-target_compile_definitions(gaitstudio-cli PRIVATE GS_CLI_HAS_EVOLVE GS_CLI_HAS_IDENT)
+                      Threads::Threads gs_link_recording gs_link_transport gs_dataset gs_gait
+                      Qt6::Core gs_robot_scene gs_render)
 install(TARGETS gaitstudio-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
-# gaitstudio-cli robot ...: the robot link (core/link/transport) and live recording of data sets.
-target_sources(gaitstudio-cli PRIVATE cmd_robot.cpp robot_session.cpp robot_experiments.cpp
-               robot_recording.cpp)
-target_link_libraries(gaitstudio-cli PRIVATE gs_link_recording gs_link_transport gs_dataset gs_gait
-                      Qt6::Core)
-target_compile_definitions(gaitstudio-cli PRIVATE GS_CLI_HAS_ROBOT)
-
-# gaitstudio-cli render ...: headless pictures and the renderer benchmark (core/render).
-target_sources(gaitstudio-cli PRIVATE cmd_render.cpp)
-target_link_libraries(gaitstudio-cli PRIVATE gs_robot_scene gs_render)
-target_compile_definitions(gaitstudio-cli PRIVATE GS_CLI_HAS_RENDER)
-
-# gaitstudio-cli evolve --seeds/--stages/--summary: several runs in one call.
-target_sources(gaitstudio-cli PRIVATE evolve_runs.cpp)
 
 # gaitstudio-cli evolve|diagnose --mpi: MPI ranks (core/mpi), when MPI was found.
 if(TARGET gs_mpi)

@@ -14,19 +14,11 @@ int main(int argc, char** argv) {
     gs::cli::addSimulateCommand(app, selected);
     gs::cli::addBenchCommand(app, selected);
     gs::cli::addCheckGaitCommand(app, selected);
-#ifdef GS_CLI_HAS_EVOLVE
     gs::cli::addEvolveCommand(app, selected);
-#endif
-#ifdef GS_CLI_HAS_IDENT
     gs::cli::addIdentCommands(app, selected);
     gs::cli::addImportBenchCommand(app, selected);
-#endif
-#ifdef GS_CLI_HAS_RENDER
     gs::cli::addRenderCommand(app, selected);
-#endif
-#ifdef GS_CLI_HAS_ROBOT
     gs::cli::addRobotCommand(app, selected);
-#endif
     // Shell integration from the definition above (packaging: completion, man pages).
     if (argc == 2 && std::string(argv[1]) == "--bash-completion") {
         std::cout << gs::cli::bashCompletion(app, "gaitstudio-cli");
