@@ -3,6 +3,7 @@
 #include "sim/effects/backlash.h"
 #include "sim/effects/deadband.h"
 #include "sim/effects/foot_friction.h"
+#include "sim/effects/gear_compliance.h"
 #include "sim/effects/joint_friction.h"
 #include "sim/effects/latency.h"
 #include "sim/effects/payload.h"
@@ -26,6 +27,7 @@ const std::vector<const Effect*>& effectRegistry() {
         &payloadEffect(),
         &weakServoEffect(),
         &sensorOffsetEffect(),
+        &gearComplianceEffect(),
     };
     // clang-format on
     return effects;
