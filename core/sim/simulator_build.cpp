@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
+#include <vector>
 
 namespace gs::sim {
 
@@ -57,14 +59,42 @@ void requireBuildableModel(const SimModel& model, double h) {
         throwInputError(model.sourceFile, "solver", "erp, cfm and the step must be finite");
 }
 
+// The worlds that fatal ODE errors interrupted, kept for the process's lifetime (see ~Impl):
+// referenced from here, they are neither torn down nor reported as leaks.
+struct AbandonedWorlds {
+    std::mutex mutex;
+    std::vector<void*> handles;
+};
+AbandonedWorlds& abandonedWorlds() {
+    static AbandonedWorlds* worlds = new AbandonedWorlds; // never destroyed, on purpose
+    return *worlds;
+}
+
 } // namespace
+
+void Simulator::Impl::keepAbandonedWorld() {
+    AbandonedWorlds& kept = abandonedWorlds();
+    std::lock_guard<std::mutex> lock(kept.mutex);
+    for (void* h : {static_cast<void*>(world), static_cast<void*>(threading),
+                    static_cast<void*>(contacts), static_cast<void*>(floor)})
+        if (h)
+            kept.handles.push_back(h);
+    for (auto& l : links)
+        if (l.floorGeom)
+            kept.handles.push_back(l.floorGeom);
+    for (auto g : selfGeoms)
+        if (g)
+            kept.handles.push_back(g);
+}
 
 Simulator::Impl::~Impl() {
     // A world a fatal ODE error interrupted may be half updated (its threading job list, its
     // contact group): tearing it down could fail ODE's checks again, inside a destructor. It
     // is left allocated instead, a few kilobytes per such failure (sim/ode_thread.h).
-    if (!odeError.empty())
+    if (!odeError.empty()) {
+        keepAbandonedWorld();
         return;
+    }
     if (contacts)
         dJointGroupDestroy(contacts);
     for (auto& l : links)

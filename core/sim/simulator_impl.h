@@ -121,6 +121,8 @@ struct Simulator::Impl {
 
     // simulator_build.cpp
     void build();
+    /// After a fatal ODE error: the world is kept, not torn down (~Impl).
+    void keepAbandonedWorld();
     dBodyID makeBox(const Eigen::Vector3d& size, double mass, const Eigen::Vector3d& pos,
                     const Eigen::Matrix3d& rot);
     void connect(int joint, dBodyID parent, dBodyID child, const Eigen::Vector3d& anchor,
