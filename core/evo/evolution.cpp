@@ -246,8 +246,13 @@ void Evolution::runBatch(BatchEvaluator& pool) {
     }
 
     evaluate(newborns, pool);
+    commitBatch(removed, newborns, projected, done, events, rng);
+}
 
-    // Commit: survivors in their order, then the newborns in the order they were made.
+void Evolution::commitBatch(const std::vector<bool>& removed, std::vector<Individual>& newborns,
+                            int64_t projected, int done, const EventCounts& events,
+                            const Rng& rng) {
+    const std::vector<Individual>& pop = state_.population;
     std::vector<Individual> next;
     next.reserve(static_cast<size_t>(projected));
     for (size_t i = 0; i < pop.size(); ++i)

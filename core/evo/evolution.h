@@ -74,6 +74,9 @@ private:
 
     void initialise(BatchEvaluator& pool);
     void runBatch(BatchEvaluator& pool);
+    /// The batch's outcome becomes the state: survivors in their order, then the newborns.
+    void commitBatch(const std::vector<bool>& removed, std::vector<Individual>& newborns,
+                     int64_t projected, int done, const EventCounts& events, const Rng& rng);
     void evaluate(std::vector<Individual>& individuals, BatchEvaluator& pool);
     void recordHistory();
     StopReason limitReached() const;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 namespace gs::ident {
@@ -61,6 +62,74 @@ Dataset subset(const Dataset& data, const std::vector<std::string>& ids) {
     for (const auto& id : ids)
         d.experiments.push_back(*data.find(id));
     return d;
+}
+
+struct Simplex {
+    std::vector<double> best;
+    double bestError = 0, startError = 0;
+};
+
+// Nelder-Mead (reflection 1, expansion 2, contraction 1/2, shrink 1/2) in [0, 1]^p, from x0,
+// until `evaluations` (counted by `error`) reaches the budget or the progress callback stops.
+Simplex nelderMead(const std::vector<double>& x0,
+                   const std::function<double(const std::vector<double>&)>& error,
+                   const int& evaluations, const BenchFitOptions& o) {
+    const size_t n = x0.size();
+    std::vector<std::vector<double>> simplex(n + 1, x0);
+    for (size_t i = 0; i < n; ++i)
+        simplex[i + 1][i] = x0[i] + (x0[i] < 0.5 ? 0.1 : -0.1);
+    std::vector<double> f(n + 1);
+    for (size_t i = 0; i <= n; ++i)
+        f[i] = error(simplex[i]);
+    Simplex out;
+    out.startError = f[0];
+    std::vector<size_t> order(n + 1);
+    while (evaluations < o.maxEvaluations) {
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return f[a] < f[b]; });
+        if (o.progress && !o.progress(evaluations, f[order[0]]))
+            break;
+        const size_t worst = order[n];
+        std::vector<double> c(n, 0.0);
+        for (size_t k = 0; k < n; ++k)
+            for (size_t i = 0; i < n; ++i)
+                c[i] += simplex[order[k]][i] / static_cast<double>(n);
+        auto along = [&](double t) {
+            std::vector<double> p(n);
+            for (size_t i = 0; i < n; ++i)
+                p[i] = std::clamp(c[i] + t * (simplex[worst][i] - c[i]), 0.0, 1.0);
+            return p;
+        };
+        const std::vector<double> xr = along(-1.0);
+        const double fr = error(xr);
+        if (fr < f[order[0]]) {
+            const std::vector<double> xe = along(-2.0);
+            const double fe = error(xe);
+            simplex[worst] = fe < fr ? xe : xr;
+            f[worst] = std::min(fe, fr);
+        } else if (fr < f[order[n - 1]]) {
+            simplex[worst] = xr;
+            f[worst] = fr;
+        } else {
+            const std::vector<double> xc = along(0.5);
+            const double fc = error(xc);
+            if (fc < f[worst]) {
+                simplex[worst] = xc;
+                f[worst] = fc;
+            } else {
+                for (size_t k = 1; k <= n; ++k) {
+                    for (size_t i = 0; i < n; ++i)
+                        simplex[order[k]][i] = simplex[order[0]][i] +
+                                               0.5 * (simplex[order[k]][i] - simplex[order[0]][i]);
+                    f[order[k]] = error(simplex[order[k]]);
+                }
+            }
+        }
+    }
+    const size_t best = static_cast<size_t>(std::min_element(f.begin(), f.end()) - f.begin());
+    out.best = simplex[best];
+    out.bestError = f[best];
+    return out;
 }
 
 } // namespace
@@ -121,61 +190,11 @@ BenchFitResult identifyBench(const sim::BenchModel& start, const Dataset& data,
         return compareBench(apply(x), fit, o.threads).angleMae_rad;
     };
 
-    // Nelder-Mead (reflection 1, expansion 2, contraction 1/2, shrink 1/2) in [0, 1]^p.
+    const Simplex simplex = nelderMead(x0, error, evaluations, o);
+    r.fitBefore_rad = simplex.startError;
     const size_t n = names.size();
-    std::vector<std::vector<double>> simplex(n + 1, x0);
-    for (size_t i = 0; i < n; ++i)
-        simplex[i + 1][i] = x0[i] + (x0[i] < 0.5 ? 0.1 : -0.1);
-    std::vector<double> f(n + 1);
-    for (size_t i = 0; i <= n; ++i)
-        f[i] = error(simplex[i]);
-    r.fitBefore_rad = f[0];
-    std::vector<size_t> order(n + 1);
-    while (evaluations < o.maxEvaluations) {
-        std::iota(order.begin(), order.end(), 0);
-        std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return f[a] < f[b]; });
-        if (o.progress && !o.progress(evaluations, f[order[0]]))
-            break;
-        const size_t worst = order[n];
-        std::vector<double> c(n, 0.0);
-        for (size_t k = 0; k < n; ++k)
-            for (size_t i = 0; i < n; ++i)
-                c[i] += simplex[order[k]][i] / static_cast<double>(n);
-        auto along = [&](double t) {
-            std::vector<double> p(n);
-            for (size_t i = 0; i < n; ++i)
-                p[i] = std::clamp(c[i] + t * (simplex[worst][i] - c[i]), 0.0, 1.0);
-            return p;
-        };
-        const std::vector<double> xr = along(-1.0);
-        const double fr = error(xr);
-        if (fr < f[order[0]]) {
-            const std::vector<double> xe = along(-2.0);
-            const double fe = error(xe);
-            simplex[worst] = fe < fr ? xe : xr;
-            f[worst] = std::min(fe, fr);
-        } else if (fr < f[order[n - 1]]) {
-            simplex[worst] = xr;
-            f[worst] = fr;
-        } else {
-            const std::vector<double> xc = along(0.5);
-            const double fc = error(xc);
-            if (fc < f[worst]) {
-                simplex[worst] = xc;
-                f[worst] = fc;
-            } else {
-                for (size_t k = 1; k <= n; ++k) {
-                    for (size_t i = 0; i < n; ++i)
-                        simplex[order[k]][i] = simplex[order[0]][i] +
-                                               0.5 * (simplex[order[k]][i] - simplex[order[0]][i]);
-                    f[order[k]] = error(simplex[order[k]]);
-                }
-            }
-        }
-    }
-    const size_t best = static_cast<size_t>(std::min_element(f.begin(), f.end()) - f.begin());
-    r.model = apply(simplex[best]);
-    r.fitAfter_rad = f[best];
+    r.model = apply(simplex.best);
+    r.fitAfter_rad = simplex.bestError;
     for (size_t i = 0; i < n; ++i) {
         Bound b;
         r.parameters[i].value = *slot(r.model, names[i], b);

@@ -5,6 +5,7 @@
 #include "ident/diagnose_fit.h"
 #include "ident/objective.h"
 #include "sim/parameters.h"
+#include "sim/simulator.h"
 
 #include <algorithm>
 #include <atomic>
@@ -76,11 +77,24 @@ const sim::DiagnosisHints& hintsOf(const std::string& effect) {
     return effectOf(effect).description().diagnosis;
 }
 
+// Whether the model can carry the effect besides the ones it has: two effects that both take
+// over a joint's drive (backlash, a compliant gear) cannot sit on the same joint.
+bool combinable(const sim::SimModel& current, const std::string& effect) {
+    sim::SimModel m = current;
+    sim::setEffectEnabled(m, effect, true);
+    try {
+        sim::Simulator probe(m, sim::Setup::Stand, 0.0);
+        return true;
+    } catch (const InputError&) {
+        return false;
+    }
+}
+
 std::vector<std::string> candidatesOf(const sim::SimModel& current, const DiagnoseOptions& opt) {
     std::vector<std::string> candidates = opt.candidates;
     if (candidates.empty())
         for (const auto& e : sim::allEffects())
-            if (!sim::effectEnabled(current, e.name))
+            if (!sim::effectEnabled(current, e.name) && combinable(current, e.name))
                 candidates.push_back(e.name);
     for (const std::string& effect : candidates)
         effectOf(effect); // names an unknown one

@@ -53,6 +53,11 @@ Recording recordGait(evaluation::GaitEvaluator& evaluator, const gait::Gait& gai
     Recording rec;
     rec.period_s = framePeriod_s;
     sim::Simulator& sim = evaluator.simulator();
+    if (duration_s <= 0) { // the settled pose alone (runSchedule refuses a zero duration)
+        sim.reset();
+        rec.frames.push_back(captureFrame(sim));
+        return rec;
+    }
     sim::RunOptions options = evaluation::runOptionsFor(gait, duration_s, framePeriod_s);
     options.progress = [&](double) {
         rec.frames.push_back(captureFrame(sim));

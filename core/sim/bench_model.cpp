@@ -65,26 +65,9 @@ PendulumLoad pendulumLoad(const BenchModel& model, double mass_kg, double length
     return p;
 }
 
-BenchModel parseBenchModel(const std::string& text, const std::string& source) {
-    const Json doc = parseJsonText(text, source);
-    const JsonReader root(doc, source);
-    if (!doc.is_object())
-        root.fail("", "expected an object", jsonValueText(doc));
-    const std::string format = root.string("format");
-    if (format != kFormat)
-        root.fail("format", std::string("not a bench robot file (expected \"") + kFormat + "\")",
-                  "\"" + format + "\"");
-    if (root.integer("version") != 1)
-        root.fail("version", "unsupported version (this build reads version 1)",
-                  jsonValueText(doc.at("version")));
-    rejectUnknownKeys(root, {"format", "version", "id", "name", "pendulum", "servo", "friction",
-                             "sim", "description"});
-    BenchModel m;
-    m.sourceFile = source;
-    m.robot.id = root.string("id");
-    m.robot.name = root.string("name", m.robot.id);
-    m.name = m.robot.name;
+namespace {
 
+void readPendulum(const JsonReader& root, BenchModel& m) {
     const JsonReader pend = root.at("pendulum");
     rejectUnknownKeys(pend, {"arms", "mass_radius_m", "output_inertia_kgm2", "gravity_m_s2"});
     const JsonReader arms = pend.at("arms");
@@ -101,7 +84,9 @@ BenchModel parseBenchModel(const std::string& text, const std::string& source) {
     m.robot.outputInertia_kgm2 =
         boundedNumber(pend, "output_inertia_kgm2", 0.0, 0.0, 1.0, "kg m^2");
     m.robot.gravity_m_s2 = boundedNumber(pend, "gravity_m_s2", 9.80665, 0.0, 20.0, "m/s^2");
+}
 
+void readServo(const JsonReader& root, BenchModel& m) {
     const JsonReader servo = root.at("servo");
     std::set<std::string> servoKeys = {"model",
                                        "supply",
@@ -140,7 +125,9 @@ BenchModel parseBenchModel(const std::string& text, const std::string& source) {
     m.qOffset_rad = boundedNumber(servo, "q_offset_rad", 0.0, -0.5, 0.5, "rad");
     m.commandDelay_s = boundedNumber(servo, "command_delay_s", 0.0, 0.0, 0.1, "s");
     m.goalRateLimit_rad_s = boundedNumber(servo, "goal_rate_limit_rad_s", 0.0, 0.0, 100.0, "rad/s");
+}
 
+void readFriction(const JsonReader& root, BenchModel& m) {
     const JsonReader fr = root.at("friction");
     std::set<std::string> frictionKeys = {"model"};
     for (const auto& s : servo::frictionParameterSpecs())
@@ -154,7 +141,33 @@ BenchModel parseBenchModel(const std::string& text, const std::string& source) {
     for (const auto& s : servo::frictionParameterSpecs())
         servo::frictionParameter(m.frictionParams, s.name) =
             boundedNumber(fr, s.name, s.defaultValue, s.min, s.max, s.unit);
+}
 
+} // namespace
+
+BenchModel parseBenchModel(const std::string& text, const std::string& source) {
+    const Json doc = parseJsonText(text, source);
+    const JsonReader root(doc, source);
+    if (!doc.is_object())
+        root.fail("", "expected an object", jsonValueText(doc));
+    const std::string format = root.string("format");
+    if (format != kFormat)
+        root.fail("format", std::string("not a bench robot file (expected \"") + kFormat + "\")",
+                  "\"" + format + "\"");
+    if (root.integer("version") != 1)
+        root.fail("version", "unsupported version (this build reads version 1)",
+                  jsonValueText(doc.at("version")));
+    rejectUnknownKeys(root, {"format", "version", "id", "name", "pendulum", "servo", "friction",
+                             "sim", "description"});
+    BenchModel m;
+    m.sourceFile = source;
+    m.robot.id = root.string("id");
+    m.robot.name = root.string("name", m.robot.id);
+    m.name = m.robot.name;
+
+    readPendulum(root, m);
+    readServo(root, m);
+    readFriction(root, m);
     if (root.has("sim")) {
         const JsonReader sim = root.at("sim");
         rejectUnknownKeys(sim, {"substeps"});
