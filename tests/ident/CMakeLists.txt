@@ -38,5 +38,12 @@ gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp LIBS gs_
 gs_add_test_run(test_diagnose_effects PROGRAM test_diagnose_confusion LABELS nosan TIMEOUT 1500
                 ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo)
 # A diverging stand leg, NaN in the measurement vs in the simulation, a fatal ODE error.
-gs_add_test(test_diverging SOURCES test_diverging.cpp LIBS gs_ident TIMEOUT 600)
+gs_add_test(test_diverging SOURCES test_diverging.cpp LIBS gs_ident TIMEOUT 600
+            ARGS standLegDivergenceIsCaught compareGivesALargeError
+                 nanInTheMeasurementIsSkippedAndCounted nanInTheSimulationIsAFailedReplay
+                 odeErrorFailsOneReplay)
+# The same with whole fits (identify, diagnose, 1 vs 2 threads): too slow under the sanitizers.
+gs_add_test_run(test_diverging_fits PROGRAM test_diverging LABELS nosan TIMEOUT 900
+                ARGS identifyGivesALargeError diagnoseGivesALargeError
+                     identifyAndDiagnoseIndependentOfThreads)
 gs_add_test(test_bench_compare SOURCES test_bench_compare.cpp LIBS gs_ident)

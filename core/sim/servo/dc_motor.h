@@ -4,6 +4,8 @@
 // the motor's torque is kt x current, the back-EMF kt x speed opposes the voltage, and a
 // gearbox multiplies torque and divides speed. Torque off opens the bridge: no current, the
 // output free-wheels (friction still acts). Pure functions, SI units, output side.
+#include "sim/servo/parameter_spec.h"
+
 #include <string>
 #include <vector>
 
@@ -37,14 +39,6 @@ double motorTorque(const DcMotorParams& p, double duty, double supply_v, double 
 double outputTorqueConstant(const DcMotorParams& p);
 
 /// Name, unit, default, bounds of each parameter (for files, identification and messages).
-struct ParameterSpec {
-    std::string name;
-    std::string unit;
-    double defaultValue = 0;
-    double min = 0;
-    double max = 0;
-    std::string meaning;
-};
 const std::vector<ParameterSpec>& dcMotorParameterSpecs();
 /// Reads / writes a parameter by its spec name; throws std::out_of_range for another name.
 double& dcMotorParameter(DcMotorParams& p, const std::string& name);

@@ -15,7 +15,9 @@
 //        + s q_e tau_e^2 while the motor wins (|tau_e| < |tau_m|, driving),
 //        + s q_m tau_m^2 while the load wins (|tau_e| > |tau_m|, back-driven).
 // tau_m: the motor's torque, tau_e: the external (gravity) torque at the joint, w: speed.
+#include "sim/servo/parameter_spec.h"
 #include <optional>
+
 #include <string>
 #include <vector>
 
@@ -58,14 +60,7 @@ double frictionTorque(const FrictionBudget& budget, double omega_rad_s, double s
 
 /// The parameter specs (name as bam names it, unit, default, bounds, meaning) and which of
 /// them a model uses.
-struct FrictionParameterSpec {
-    std::string name;
-    std::string unit;
-    double defaultValue = 0;
-    double min = 0;
-    double max = 0;
-    std::string meaning;
-};
+using FrictionParameterSpec = ParameterSpec;
 const std::vector<FrictionParameterSpec>& frictionParameterSpecs();
 std::vector<std::string> frictionParameterNames(FrictionModel model);
 /// Reads / writes a parameter by name; throws std::out_of_range for another name.
