@@ -244,15 +244,15 @@ private slots:
         }
         manifest["experiments"][0].erase("bench");
         writeText(out + "/dataset.json", manifest.dump());
-        QVERIFY_EXCEPTION_THROWN(loadDataset(out), gs::InputError);
+        QVERIFY_THROWS_EXCEPTION(gs::InputError, loadDataset(out));
 
         Experiment x = importBenchLogs({logPath}).experiments[0];
         x.bench.reset();
         Dataset d;
         d.robot = "sts3215-bench";
         d.experiments.push_back(x);
-        QVERIFY_EXCEPTION_THROWN(saveDataset(d, dir.filePath("ds3").toStdString()),
-                                 std::invalid_argument);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 saveDataset(d, dir.filePath("ds3").toStdString()));
     }
 
     // All 60 shared logs import and read back exactly (only where the shared data are).
