@@ -39,6 +39,7 @@ gs_add_test_run(test_diagnose_effects PROGRAM test_diagnose_confusion LABELS nos
                 ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo)
 # A diverging stand leg, NaN in the measurement vs in the simulation, a fatal ODE error.
 gs_add_test(test_diverging SOURCES test_diverging.cpp LIBS gs_ident TIMEOUT 600
+            ENV LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-ode-abandoned-world.supp
             ARGS standLegDivergenceIsCaught compareGivesALargeError
                  nanInTheMeasurementIsSkippedAndCounted nanInTheSimulationIsAFailedReplay
                  odeErrorFailsOneReplay)
