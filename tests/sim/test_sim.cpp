@@ -132,7 +132,7 @@ private slots:
         const auto table = robot::makeLegStateTable(model.robot);
         for (int lifted : {7, 15}) { // a middle control step, and the last of 16
             sim::Simulator s(model, sim::Setup::Floor);
-            sim::RunOptions o; // 1.6 s: control steps 0..15
+            sim::RunOptions o;           // 1.6 s: control steps 0..15
             o.limits.minSupportLegs = 4; // so that lifting one tripod is a shortfall
             auto r = sim::runSchedule(
                 s,
@@ -142,9 +142,9 @@ private slots:
                                        : zero();
                 },
                 o);
-            QVERIFY2(r.minSupportLegs <= 3, qPrintable(QString("lifted in step %1: %2 legs")
-                                                           .arg(lifted)
-                                                           .arg(r.minSupportLegs)));
+            QVERIFY2(r.minSupportLegs <= 3,
+                     qPrintable(
+                         QString("lifted in step %1: %2 legs").arg(lifted).arg(r.minSupportLegs)));
             QVERIFY(!r.feasible);
             bool named = false;
             for (const std::string& why : r.reasons)
