@@ -1,5 +1,5 @@
 # --- measurement data sets (gs_dataset) ---
-foreach(t test_dataset_manifest test_dataset_csv test_dataset_recorder test_bench_log)
+foreach(t test_dataset_manifest test_dataset_csv test_dataset_recorder)
     gs_add_test(${t} SOURCES ${t}.cpp dataset_test_support.h LIBS gs_dataset)
 endforeach()
 gs_add_test(test_dataset SOURCES test_dataset.cpp dataset_test_support.h LIBS gs_dataset
@@ -7,6 +7,10 @@ gs_add_test(test_dataset SOURCES test_dataset.cpp dataset_test_support.h LIBS gs
                  saveRejectsInconsistentData knownChannels)
 gs_add_test_run(test_dataset_shared PROGRAM test_dataset NEEDS_SHARED
                 ARGS loadsBaselineExample roundTripBaseline)
+gs_add_test(test_bench_log SOURCES test_bench_log.cpp dataset_test_support.h LIBS gs_dataset
+            ARGS readsTheLogLayout roundTripKeepsEveryValue idsAreUniqueAndFileSafe
+                 malformedLogsNameFileKeyAndValue nanTokensAreNamed benchEntryNeedsItsConditions)
+gs_add_test_run(test_bench_log_shared PROGRAM test_bench_log NEEDS_SHARED ARGS allSharedLogsImport)
 # --- end gs_dataset ---
 gs_add_test(test_replay SOURCES test_replay.cpp LIBS gs_ident
             ARGS synthesizedDataReplaysExactly noiseIsSeededAndSized)
@@ -47,4 +51,8 @@ gs_add_test(test_diverging SOURCES test_diverging.cpp LIBS gs_ident TIMEOUT 600
 gs_add_test_run(test_diverging_fits PROGRAM test_diverging LABELS nosan TIMEOUT 900
                 ARGS identifyGivesALargeError diagnoseGivesALargeError
                      identifyAndDiagnoseIndependentOfThreads)
-gs_add_test(test_bench_compare SOURCES test_bench_compare.cpp LIBS gs_ident)
+gs_add_test(test_bench_compare SOURCES test_bench_compare.cpp LIBS gs_ident
+            ARGS aModelReproducesItsOwnData commandDelayShiftsTheResponse
+                 goalRateLimitTurnsAStepIntoARamp identifyRecoversAKnownServo notABenchExperiment)
+gs_add_test_run(test_bench_compare_shared PROGRAM test_bench_compare NEEDS_SHARED
+                ARGS publishedFitsOnTheSharedLogs)

@@ -173,12 +173,11 @@ private slots:
         QVERIFY(!isBenchDataset(d));
     }
 
-    // The published fits on the 60 shared logs (only where the shared data are). The data
-    // README: M1 0.0323 and M6 0.0309 on the authors' cleaned subset, M6 0.0415 on all data.
+    // The published fits on the 60 shared logs (test_*_shared, registered only where ../shared
+    // exists). The data README: M1 0.0323 and M6 0.0309 on the authors' cleaned subset, M6 0.0415
+    // on all data.
     void publishedFitsOnTheSharedLogs() {
         const fs::path bench = fs::path(GS_SHARED_DIR) / "data" / "sts3215-bench";
-        if (!fs::is_directory(bench / "logs"))
-            QSKIP("shared bench logs not present (GS_SHARED_DIR)");
         std::vector<std::string> paths;
         for (const auto& f : fs::directory_iterator(bench / "logs"))
             paths.push_back(f.path().string());

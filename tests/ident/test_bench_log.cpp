@@ -255,11 +255,10 @@ private slots:
                                  saveDataset(d, dir.filePath("ds3").toStdString()));
     }
 
-    // All 60 shared logs import and read back exactly (only where the shared data are).
+    // All 60 shared logs import and read back exactly (test_*_shared, registered only where
+    // ../shared exists).
     void allSharedLogsImport() {
         const fs::path bench = fs::path(GS_SHARED_DIR) / "data" / "sts3215-bench";
-        if (!fs::is_regular_file(bench / "index.csv"))
-            QSKIP("shared bench logs not present (GS_SHARED_DIR)");
         std::ifstream index(bench / "index.csv");
         std::string line;
         std::getline(index, line); // header
