@@ -1,5 +1,6 @@
 // gaitstudio-cli compare | identify | diagnose | synthesize: the reality-gap workbench.
 #include "cli_output.h"
+#include "cmd_bench_diagnose.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "ident/bench_compare.h"
@@ -50,8 +51,7 @@ int runCompareBench(const CommonArgs& a, const ident::Dataset& data) {
     Json experiments = Json::array();
     std::ostringstream h;
     h.precision(4);
-    h << "bench model '" << model.name << "' (friction "
-      << sim::servo::frictionModelName(model.friction) << ") vs " << data.folder
+    h << "bench model '" << model.name << "' (effects " << r.effects << ") vs " << data.folder
       << ": mean absolute angle error " << r.angleMae_rad << " rad over " << r.samples
       << " samples (mean of experiments " << r.angleMaeOfExperiments_rad << ")\n";
     for (const auto& x : r.experiments) {
@@ -71,7 +71,8 @@ int runCompareBench(const CommonArgs& a, const ident::Dataset& data) {
          {{"setup", "bench"},
           {"model", model.name},
           {"model_file", model.sourceFile},
-          {"friction", sim::servo::frictionModelName(model.friction)},
+          {"friction", r.friction},
+          {"effects", r.effects},
           {"angle_mae_rad", r.angleMae_rad},
           {"angle_mae_rad_mean_of_experiments", r.angleMaeOfExperiments_rad},
           {"samples", r.samples},
@@ -155,7 +156,8 @@ int runIdentifyBench(const IdentifyArgs& a, const ident::Dataset& data) {
     }
     emit(a.json,
          {{"setup", "bench"},
-          {"friction", sim::servo::frictionModelName(r.model.friction)},
+          {"friction", sim::bamFrictionName(r.model)},
+          {"effects", sim::benchEffectList(r.model)},
           {"fit_angle_mae_rad_before", r.fitBefore_rad},
           {"fit_angle_mae_rad_after", r.fitAfter_rad},
           {"heldout_angle_mae_rad_before", r.heldOutBefore_rad},
@@ -225,7 +227,9 @@ int runIdentify(const IdentifyArgs& a) {
 }
 
 struct DiagnoseArgs : CommonArgs {
-    std::string candidates;
+    std::string candidates, out;
+    bool loop = false;
+    int candidateEvaluations = 100, refitEvaluations = 400;
     std::string channels = "all";
     bool mpi = false;
     double mpiTimeout_s = 3600;
@@ -233,6 +237,13 @@ struct DiagnoseArgs : CommonArgs {
 
 int runDiagnose(const DiagnoseArgs& a) {
     const ident::Dataset data = ident::loadDataset(a.dataset);
+    if (ident::isBenchDataset(data))
+        return runDiagnoseBench({a.modelPath, a.out, a.candidates, a.threads, a.json, a.loop,
+                                 a.candidateEvaluations, a.refitEvaluations},
+                                data);
+    if (a.loop || !a.out.empty())
+        throwInputError("", a.loop ? "--loop" : "--out",
+                        "the diagnosis loop runs on bench data sets (setup bench) so far");
     const sim::SimModel model = modelOrDefault(a.modelPath);
     ident::DiagnoseOptions o;
     o.threads = a.threads;
@@ -350,6 +361,13 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
                      "What floor candidates are fitted and judged on: 'all' (every measured "
                      "channel in units of the sensor noise, default) or 'scored' (paper eq. 8)")
         ->check(CLI::IsMember({"scored", "all"}));
+    diag->add_flag("--loop", d->loop,
+                   "Bench data: add the winner, re-identify, diagnose again until none");
+    diag->add_option("--out", d->out, "Bench data: write the final model (a bench robot file)");
+    diag->add_option("--candidate-evaluations", d->candidateEvaluations,
+                     "Bench data: Nelder-Mead evaluations per candidate fit (default 100)");
+    diag->add_option("--refit-evaluations", d->refitEvaluations,
+                     "Bench data: evaluations of each re-identification (default 400)");
     diag->add_flag("--mpi", d->mpi,
                    "Fit the candidates on MPI ranks (mpirun -n N ... --mpi); same result");
     diag->add_option("--mpi-timeout", d->mpiTimeout_s,

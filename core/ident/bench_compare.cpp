@@ -124,7 +124,8 @@ BenchComparison compareBench(const sim::BenchModel& model, const Dataset& data, 
     const auto t0 = std::chrono::steady_clock::now();
     BenchComparison r;
     r.model = model.name;
-    r.friction = model.friction;
+    r.friction = sim::bamFrictionName(model);
+    r.effects = sim::benchEffectList(model);
     for (size_t i = 0; i < data.experiments.size(); ++i)
         if (data.experiments[i].setup != Setup::Bench)
             throwInputError(data.folder, "experiments[" + std::to_string(i) + "].setup",

@@ -41,8 +41,9 @@ struct BenchExperimentError {
 
 struct BenchComparison {
     std::string model;
-    sim::servo::FrictionModel friction = sim::servo::FrictionModel::M1;
-    double angleMae_rad = 0;              // over every sample of every experiment
+    std::string friction;    // bam's name of the model's friction effects ("m1".."m6", "custom")
+    std::string effects;     // the enabled effects, "+"-joined
+    double angleMae_rad = 0; // over every sample of every experiment
     double angleMaeOfExperiments_rad = 0; // mean of the experiments' MAE
     size_t samples = 0;
     std::vector<BenchExperimentError> experiments;

@@ -1,6 +1,7 @@
 #include "ident/bench_identify.h"
 
 #include "common/error.h"
+#include "sim/effects/registry.h"
 
 #include <algorithm>
 #include <chrono>
@@ -48,11 +49,23 @@ double* slot(sim::BenchModel& m, const std::string& name, Bound& b) {
         b = {1.0, 20.0, "rad/s"};
         return &m.goalRateLimit_rad_s;
     }
-    for (const auto& s : sim::servo::frictionParameterSpecs())
-        if (s.name == name) {
-            b = {s.min, s.max, s.unit};
-            return &sim::servo::frictionParameter(m.frictionParams, name);
-        }
+    if (name == "deadband_rad") {
+        b = {0.0, 0.05, "rad"};
+        return &m.deadband_rad;
+    }
+    // An effect's parameter: "<effect>.<key>", or the key alone (bam's names are unique).
+    const size_t dot = name.find('.');
+    for (const sim::Effect* e : sim::benchEffects()) {
+        if (dot != std::string::npos && name.substr(0, dot) != e->name())
+            continue;
+        const std::string key = dot == std::string::npos ? name : name.substr(dot + 1);
+        const auto& params = e->description().parameters;
+        for (size_t i = 0; i < params.size(); ++i)
+            if (params[i].key == key) {
+                b = {params[i].min, params[i].max, params[i].unit};
+                return &m.effects[static_cast<size_t>(sim::effectIndex(e->name()))].values[i];
+            }
+    }
     return nullptr;
 }
 
@@ -140,9 +153,20 @@ std::vector<std::string> benchFitParameterNames(const sim::BenchModel& model) {
             ? std::vector<std::string>{"gain_per_s", "omega_max_rad_s", "torque_limit_nm",
                                        "q_offset_rad"}
             : std::vector<std::string>{"kt", "R", "armature", "q_offset_rad"};
-    for (const auto& n : sim::servo::frictionParameterNames(model.friction))
-        out.push_back(n);
+    for (const sim::Effect* e : sim::enabledBenchEffects(model))
+        for (const auto& p : e->description().parameters)
+            out.push_back(e->name() + "." + p.key);
     return out;
+}
+
+void benchSplit(const Dataset& data, std::vector<std::string>& fitIds,
+                std::vector<std::string>& heldOutIds) {
+    const bool anyZero = std::any_of(data.experiments.begin(), data.experiments.end(),
+                                     [](const Experiment& e) { return e.weight == 0; });
+    for (const auto& e : data.experiments) {
+        const bool held = anyZero ? e.weight == 0 : (e.bench->kp == 12 || e.bench->kp == 32);
+        (held ? heldOutIds : fitIds).push_back(e.id);
+    }
 }
 
 BenchFitResult identifyBench(const sim::BenchModel& start, const Dataset& data,
@@ -151,12 +175,7 @@ BenchFitResult identifyBench(const sim::BenchModel& start, const Dataset& data,
     if (!isBenchDataset(data))
         throwInputError(data.folder, "experiments", "a bench fit needs bench experiments only");
     BenchFitResult r;
-    const bool anyZero = std::any_of(data.experiments.begin(), data.experiments.end(),
-                                     [](const Experiment& e) { return e.weight == 0; });
-    for (const auto& e : data.experiments) {
-        const bool held = anyZero ? e.weight == 0 : (e.bench->kp == 12 || e.bench->kp == 32);
-        (held ? r.heldOutIds : r.fitIds).push_back(e.id);
-    }
+    benchSplit(data, r.fitIds, r.heldOutIds);
     if (r.fitIds.empty())
         throwInputError(data.folder, "experiments", "no experiment left to fit on");
     const Dataset fit = subset(data, r.fitIds);

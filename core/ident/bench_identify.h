@@ -11,7 +11,10 @@
 namespace gs::ident {
 
 /// Parameter names a bench fit accepts: kt, R, armature, q_offset_rad, command_delay_s,
-/// goal_rate_limit_rad_s and the friction parameters of sim/servo/friction.h.
+/// goal_rate_limit_rad_s, deadband_rad (the velocity servo's gain_per_s, omega_max_rad_s,
+/// torque_limit_nm) and the bench effects' parameters, "<effect>.<key>" or the key alone
+/// (sim/effects/servo_friction.h). The default list: the servo law's, q_offset_rad and the
+/// enabled effects' parameters.
 std::vector<std::string> benchFitParameterNames(const sim::BenchModel& model);
 
 struct BenchFitOptions {
@@ -38,6 +41,11 @@ struct BenchFitResult {
     int evaluations = 0;
     double wall_s = 0;
 };
+
+/// The fit and held-out experiments' ids (BenchFitOptions' rule: weight 0, or if none has
+/// weight 0, kp 12 or 32).
+void benchSplit(const Dataset& data, std::vector<std::string>& fitIds,
+                std::vector<std::string>& heldOutIds);
 
 /// Throws gs::InputError for an unknown parameter name or a data set without bench data.
 BenchFitResult identifyBench(const sim::BenchModel& start, const Dataset& data,

@@ -68,6 +68,7 @@ int costRank(const std::string& effect) {
     case sim::Setups::Floor:
         return 1;
     case sim::Setups::Stand:
+    case sim::Setups::Bench:
         break;
     }
     return 2;
@@ -94,7 +95,8 @@ std::vector<std::string> candidatesOf(const sim::SimModel& current, const Diagno
     std::vector<std::string> candidates = opt.candidates;
     if (candidates.empty())
         for (const auto& e : sim::allEffects())
-            if (!sim::effectEnabled(current, e.name) && combinable(current, e.name))
+            if (hintsOf(e.name).setups != sim::Setups::Bench &&
+                !sim::effectEnabled(current, e.name) && combinable(current, e.name))
                 candidates.push_back(e.name);
     for (const std::string& effect : candidates)
         effectOf(effect); // names an unknown one

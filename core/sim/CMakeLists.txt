@@ -14,6 +14,7 @@ add_library(gs_sim STATIC
     run.cpp
     servo/dc_motor.cpp
     servo/friction.cpp
+    bench_effects.cpp
     bench_model.cpp
     bench_simulator.cpp
     ${effect_sources}

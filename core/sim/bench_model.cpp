@@ -88,14 +88,9 @@ void readPendulum(const JsonReader& root, BenchModel& m) {
 
 void readServo(const JsonReader& root, BenchModel& m) {
     const JsonReader servo = root.at("servo");
-    std::set<std::string> servoKeys = {"model",
-                                       "supply",
-                                       "q_offset_rad",
-                                       "command_delay_s",
-                                       "goal_rate_limit_rad_s",
-                                       "gain_per_s",
-                                       "omega_max_rad_s",
-                                       "torque_limit_nm"};
+    std::set<std::string> servoKeys = {
+        "model",        "supply",     "q_offset_rad",    "command_delay_s", "goal_rate_limit_rad_s",
+        "deadband_rad", "gain_per_s", "omega_max_rad_s", "torque_limit_nm"};
     for (const auto& s : servo::dcMotorParameterSpecs())
         servoKeys.insert(s.name);
     rejectUnknownKeys(servo, servoKeys);
@@ -125,22 +120,7 @@ void readServo(const JsonReader& root, BenchModel& m) {
     m.qOffset_rad = boundedNumber(servo, "q_offset_rad", 0.0, -0.5, 0.5, "rad");
     m.commandDelay_s = boundedNumber(servo, "command_delay_s", 0.0, 0.0, 0.1, "s");
     m.goalRateLimit_rad_s = boundedNumber(servo, "goal_rate_limit_rad_s", 0.0, 0.0, 100.0, "rad/s");
-}
-
-void readFriction(const JsonReader& root, BenchModel& m) {
-    const JsonReader fr = root.at("friction");
-    std::set<std::string> frictionKeys = {"model"};
-    for (const auto& s : servo::frictionParameterSpecs())
-        frictionKeys.insert(s.name);
-    rejectUnknownKeys(fr, frictionKeys);
-    const std::string fm = fr.string("model");
-    if (auto parsed = servo::parseFrictionModel(fm))
-        m.friction = *parsed;
-    else
-        fr.fail("model", "must be one of m1 .. m6", "\"" + fm + "\"");
-    for (const auto& s : servo::frictionParameterSpecs())
-        servo::frictionParameter(m.frictionParams, s.name) =
-            boundedNumber(fr, s.name, s.defaultValue, s.min, s.max, s.unit);
+    m.deadband_rad = boundedNumber(servo, "deadband_rad", 0.0, 0.0, 0.2, "rad");
 }
 
 } // namespace
@@ -158,7 +138,7 @@ BenchModel parseBenchModel(const std::string& text, const std::string& source) {
         root.fail("version", "unsupported version (this build reads version 1)",
                   jsonValueText(doc.at("version")));
     rejectUnknownKeys(root, {"format", "version", "id", "name", "pendulum", "servo", "friction",
-                             "sim", "description"});
+                             "effects", "sim", "description"});
     BenchModel m;
     m.sourceFile = source;
     m.robot.id = root.string("id");
@@ -167,7 +147,7 @@ BenchModel parseBenchModel(const std::string& text, const std::string& source) {
 
     readPendulum(root, m);
     readServo(root, m);
-    readFriction(root, m);
+    readBenchEffects(root, m);
     if (root.has("sim")) {
         const JsonReader sim = root.at("sim");
         rejectUnknownKeys(sim, {"substeps"});
@@ -209,12 +189,14 @@ std::string benchModelToJson(const BenchModel& m) {
     servo["q_offset_rad"] = m.qOffset_rad;
     servo["command_delay_s"] = m.commandDelay_s;
     servo["goal_rate_limit_rad_s"] = m.goalRateLimit_rad_s;
+    if (m.deadband_rad > 0)
+        servo["deadband_rad"] = m.deadband_rad;
     doc["servo"] = servo;
-    nlohmann::ordered_json fr;
-    fr["model"] = servo::frictionModelName(m.friction);
-    for (const auto& name : servo::frictionParameterNames(m.friction))
-        fr[name] = servo::frictionParameter(copy.frictionParams, name);
-    doc["friction"] = fr;
+    nlohmann::ordered_json effects = nlohmann::ordered_json::object();
+    for (const Effect* e : enabledBenchEffects(m))
+        effects[e->name()] =
+            nlohmann::ordered_json::parse(e->toJson(benchEffectSettings(copy, e->name())).dump());
+    doc["effects"] = effects;
     doc["sim"] = {{"substeps", m.robot.substeps}};
     return doc.dump(2) + "\n";
 }

@@ -2,9 +2,12 @@
 // The pendulum bench (docs/bench-setup.md): one servo turning an arm with a point mass at its
 // end, angle 0 = hanging down. A bench robot file (format "gaitstudio-bench-robot",
 // resources/robots/sts3215-bench.json) holds the pendulum, the servo model (the DC motor of
-// sim/servo/dc_motor.h) and the friction model (one of bam's M1-M6, sim/servo/friction.h).
+// sim/servo/dc_motor.h or the paper's velocity servo) and the servo's effects: the friction
+// terms of sim/effects/servo_friction.h (bam's M1-M6 are sets of them).
+#include "common/json_util.h"
+#include "sim/effects/effect.h"
+#include "sim/effects/effect_settings.h"
 #include "sim/servo/dc_motor.h"
-#include "sim/servo/friction.h"
 
 #include <string>
 #include <vector>
@@ -40,6 +43,9 @@ struct VelocityServoParams {
     double torqueLimit_nm = 0.9;
 };
 
+/// Every effect off but Coulomb + viscous friction at its defaults.
+EffectSet defaultBenchEffects();
+
 struct BenchModel {
     std::string name = "bench";
     std::string sourceFile;
@@ -55,9 +61,25 @@ struct BenchModel {
     /// The firmware moves its internal goal towards the commanded one at most this fast
     /// [rad/s]; 0 = no limit (the goal steps as commanded).
     double goalRateLimit_rad_s = 0.0;
-    servo::FrictionModel friction = servo::FrictionModel::M1;
-    servo::FrictionParams frictionParams;
+    /// The servo's dead band [rad]: no drive while |goal - q| is below it, the error beyond
+    /// it drives (the firmware's insensitive zone); 0 = none.
+    double deadband_rad = 0.0;
+    /// The effects of the model (the registry's; a bench carries only its bench effects,
+    /// Setups::Bench): by default Coulomb + viscous friction (bam's M1) at its defaults.
+    EffectSet effects = defaultBenchEffects();
 };
+
+/// The registry's effects that a bench model carries (Setups::Bench), in registry order.
+std::vector<const Effect*> benchEffects();
+/// The enabled ones of a model, in registry order.
+std::vector<const Effect*> enabledBenchEffects(const BenchModel& model);
+/// An effect's settings in the model (throws gs::InputError for a name that is no bench
+/// effect).
+EffectSettings& benchEffectSettings(BenchModel& model, const std::string& effect);
+/// The names of the enabled effects, "+"-joined ("coulomb_viscous+stribeck"), and bam's name
+/// for the set ("m1".."m6", or "custom").
+std::string benchEffectList(const BenchModel& model);
+std::string bamFrictionName(const BenchModel& model);
 
 /// The rigid load about the axis for one experiment's mass and arm length (arm matched to
 /// within 1 mm; throws gs::InputError naming the file and the lengths it has otherwise).
@@ -70,6 +92,9 @@ struct PendulumLoad {
 PendulumLoad pendulumLoad(const BenchModel& model, double mass_kg, double length_m);
 
 BenchModel loadBenchModel(const std::string& path);
+/// The file's `effects` object (bench effects only) or bam's `friction` object (the model
+/// "m1".."m6" and its parameters by bam's names) into the model's effects.
+void readBenchEffects(const JsonReader& root, BenchModel& model);
 BenchModel parseBenchModel(const std::string& jsonText, const std::string& sourceName);
 std::string benchModelToJson(const BenchModel& model);
 /// The bundled bench (resources/robots/sts3215-bench.json).

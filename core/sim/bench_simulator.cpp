@@ -1,6 +1,8 @@
 #include "sim/bench_simulator.h"
+#include "sim/servo/friction.h"
 
 #include "common/error.h"
+#include "sim/effects/registry.h"
 #include "sim/ode_thread.h"
 
 #include <algorithm>
@@ -11,7 +13,16 @@ namespace gs::sim {
 
 namespace {
 constexpr double kMaxRate_rad_s = 100.0; // far beyond any servo: the run is unstable
+
+/// The position error the servo acts on: within the dead band none, beyond it the excess.
+double servoError(double error, double deadband) {
+    if (deadband <= 0)
+        return error;
+    if (std::abs(error) <= deadband)
+        return 0.0;
+    return error > 0 ? error - deadband : error + deadband;
 }
+} // namespace
 
 struct BenchSimulator::Ode {
     dWorldID world = nullptr;
@@ -29,6 +40,11 @@ struct BenchSimulator::Ode {
 BenchSimulator::BenchSimulator(const BenchModel& model, double mass_kg, double length_m)
     : model_(model), load_(pendulumLoad(model, mass_kg, length_m)), ode_(std::make_unique<Ode>()) {
     ensureOdeReadyForThisThread();
+    for (const Effect* e : enabledBenchEffects(model_)) {
+        auto r = e->instantiate(model_.effects[static_cast<size_t>(effectIndex(e->name()))], 0.0);
+        if (r && (r->hooks() & EffectRuntime::OnFriction))
+            friction_.push_back(std::move(r));
+    }
     inertia_ = load_.inertia_kgm2 + model_.motor.armature_kgm2;
     const double c = load_.com_m;
     // About the centre of mass: what is left of the axis inertia after the parallel-axis
@@ -95,8 +111,9 @@ void BenchSimulator::step(const BenchStepInput& in, double dt_s) {
         const double pendulum = q + model_.qOffset_rad;
         const double w = rate_rad_s();
         const bool dc = model_.servoLaw == BenchServo::DcMotor;
+        const double err = servoError(in.goal_rad - q, model_.deadband_rad);
         const double duty =
-            dc && in.torqueEnabled ? servo::dutyCycle(model_.motor, in.kp, in.goal_rad - q) : 0.0;
+            dc && in.torqueEnabled ? servo::dutyCycle(model_.motor, in.kp, err) : 0.0;
         // The velocity servo is ODE's hinge motor (a constraint torque the solver finds); its
         // torque is not known before the step, so friction sees the load only.
         const double tm =
@@ -104,13 +121,18 @@ void BenchSimulator::step(const BenchStepInput& in, double dt_s) {
         if (!dc) {
             const VelocityServoParams& v = model_.velocityServo;
             const double target =
-                std::clamp(v.gain_per_s * (in.goal_rad - q), -v.omegaMax_rad_s, v.omegaMax_rad_s);
+                std::clamp(v.gain_per_s * err, -v.omegaMax_rad_s, v.omegaMax_rad_s);
             dJointSetHingeParam(ode_->hinge, dParamVel, in.torqueEnabled ? target : 0.0);
             dJointSetHingeParam(ode_->hinge, dParamFMax, in.torqueEnabled ? v.torqueLimit_nm : 0.0);
         }
         const double te = -load_.gravityMoment_nm * std::sin(pendulum);
-        const servo::FrictionBudget budget =
-            servo::frictionBudget(model_.friction, model_.frictionParams, tm, te, w);
+        FrictionContext fc;
+        fc.motorTorque_nm = tm;
+        fc.externalTorque_nm = te;
+        fc.omega_rad_s = w;
+        for (const auto& r : friction_)
+            r->friction(fc);
+        const servo::FrictionBudget budget{fc.coulomb_nm, fc.viscous_nms_per_rad};
         // The torque that would bring the joint to rest within this step.
         const double stop = inertia_ / h * w + tm + te;
         const double tf = servo::frictionTorque(budget, w, stop);

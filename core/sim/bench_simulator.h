@@ -1,11 +1,13 @@
 #pragma once
 // The pendulum bench in ODE: a world with one fixed base and one hinge (the servo's output
 // axis, along x) carrying the pendulum; gravity along -z, angle 0 = hanging down. Each step
-// applies the DC motor's torque and the friction model's torque to the hinge
-// (sim/servo/*), ODE integrates the rigid body with gravity.
+// applies the servo's torque and the friction torque of the model's friction effects
+// (sim/effects/servo_friction.h, applied by sim/servo/friction.h) to the hinge, ODE
+// integrates the rigid body with gravity.
 #include "sim/bench_model.h"
 
 #include <memory>
+#include <vector>
 
 namespace gs::sim {
 
@@ -46,6 +48,7 @@ private:
     double inertia_ = 0;
     double motorTorque_ = 0, frictionTorque_ = 0;
     bool blewUp_ = false;
+    std::vector<std::unique_ptr<EffectRuntime>> friction_; // the OnFriction hooks, in order
     std::unique_ptr<Ode> ode_;
 };
 

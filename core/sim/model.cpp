@@ -101,8 +101,12 @@ void readEffects(const Json& doc, const JsonReader& root, SimModel& m) {
         const int index = effectIndex(it.key());
         if (index < 0)
             effects.fail(it.key(), "unknown effect (known: " + effectNameList() + ")");
-        effectRegistry()[static_cast<size_t>(index)]->readJson(
-            effects.at(it.key()), m.effects[static_cast<size_t>(index)]);
+        const Effect& effect = *effectRegistry()[static_cast<size_t>(index)];
+        effect.readJson(effects.at(it.key()), m.effects[static_cast<size_t>(index)]);
+        if (effect.description().diagnosis.setups == Setups::Bench &&
+            m.effects[static_cast<size_t>(index)].enabled)
+            effects.fail(it.key(), "an effect of the servo bench's model (a bench robot file), "
+                                   "not of the robot's");
     }
 }
 

@@ -129,7 +129,7 @@ private slots:
     void identifyRecoversAKnownServo() {
         sim::BenchModel truth = sim::loadDefaultBenchModel();
         truth.motor.kt_nm_per_a = 3.0;
-        truth.frictionParams.base_nm = 0.09;
+        sim::benchEffectSettings(truth, "coulomb_viscous").values[0] = 0.09;
         Dataset d;
         d.folder = "synthetic";
         int n = 0;
@@ -156,8 +156,9 @@ private slots:
         QCOMPARE(r.heldOutIds, std::vector<std::string>{"k2"});
         QVERIFY2(std::abs(r.model.motor.kt_nm_per_a / 3.0 - 1) < 0.02,
                  std::to_string(r.model.motor.kt_nm_per_a).c_str());
-        QVERIFY2(std::abs(r.model.frictionParams.base_nm / 0.09 - 1) < 0.1,
-                 std::to_string(r.model.frictionParams.base_nm).c_str());
+        sim::BenchModel fitted = r.model;
+        const double base = sim::benchEffectSettings(fitted, "coulomb_viscous").values[0];
+        QVERIFY2(std::abs(base / 0.09 - 1) < 0.1, std::to_string(base).c_str());
         QVERIFY(r.fitAfter_rad < 0.2 * r.fitBefore_rad);
         QVERIFY(r.heldOutAfter_rad < 0.2 * r.heldOutBefore_rad);
         o.parameters = {"kv"};

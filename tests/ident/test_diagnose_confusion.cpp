@@ -109,7 +109,9 @@ private slots:
         std::vector<std::string> effects = splitList(std::getenv("GS_CONFUSION_EFFECTS"));
         if (effects.empty()) {
             for (const auto& e : sim::allEffects())
-                effects.push_back(e.name);
+                if (sim::effectNamed(e.name)->description().diagnosis.setups !=
+                    sim::Setups::Bench) // the servo bench's effects: test_bench_diagnose
+                    effects.push_back(e.name);
             effects.push_back("none");
         }
         const int seeds = envInt("GS_CONFUSION_SEEDS", 3);

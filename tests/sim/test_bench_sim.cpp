@@ -16,9 +16,8 @@ namespace {
 
 BenchModel frictionless() {
     BenchModel m = loadDefaultBenchModel();
-    m.friction = servo::FrictionModel::M1;
-    m.frictionParams.base_nm = 0;
-    m.frictionParams.viscous_nms_per_rad = 0;
+    m.effects = defaultBenchEffects(); // Coulomb + viscous only (bam's M1), both 0
+    benchEffectSettings(m, "coulomb_viscous").values = {0.0, 0.0};
     m.qOffset_rad = 0;
     return m;
 }
@@ -43,7 +42,7 @@ private slots:
     void bundledBenchMatchesTheAuthorsLoadFigures() {
         const BenchModel m = loadDefaultBenchModel();
         QCOMPARE(m.robot.id, std::string("sts3215-bench"));
-        QCOMPARE(m.friction, servo::FrictionModel::M1);
+        QCOMPARE(bamFrictionName(m), std::string("m1"));
         // README: 0.535 kg at 0.100 m: 0.006745 kg m^2, -0.5422 N m; 1.168 kg at 0.150 m:
         // 0.029472 kg m^2, -1.7549 N m.
         const PendulumLoad a = pendulumLoad(m, 0.535, 0.1);
@@ -94,7 +93,7 @@ private slots:
 
     void coulombFrictionHoldsATiltedPendulum() {
         BenchModel m = frictionless();
-        m.frictionParams.base_nm = 0.1;
+        benchEffectSettings(m, "coulomb_viscous").values[0] = 0.1;
         BenchSimulator s(m, 0.535, 0.1);
         const double held = std::asin(0.09 / s.load().gravityMoment_nm); // gravity 0.09 < 0.1
         s.reset(held, 0.0);
@@ -113,7 +112,7 @@ private slots:
 
     void servoHoldsAgainstGravityWithTheExpectedError() {
         BenchModel m = frictionless();
-        m.frictionParams.viscous_nms_per_rad = 0.2; // settles
+        benchEffectSettings(m, "coulomb_viscous").values[1] = 0.2; // settles
         BenchSimulator s(m, 1.1682, 0.15);
         s.reset(0.0, 0.0);
         BenchStepInput in{0.8, true, 16, 15.0};
@@ -173,8 +172,14 @@ private slots:
                 qFatal("test text not found: %s", from.c_str());
             return s.replace(at, from.size(), to);
         };
-        expectError(replaced("\"model\": \"m1\"", "\"model\": \"m9\""),
-                    {"bench.json", "friction.model", "m9"});
+        expectError(replaced("\"coulomb_viscous\"", "\"stiction\""),
+                    {"bench.json", "effects.stiction", "not an effect of the bench"});
+        expectError(replaced("\"coulomb_viscous\"", "\"backlash\""),
+                    {"bench.json", "effects.backlash", "not an effect of the bench"});
+        expectError(replaced("\"friction_base\": 0.05283", "\"friction_base\": 0.9"),
+                    {"bench.json", "effects.coulomb_viscous.friction_base"});
+        expectError(replaced("\"effects\": {", "\"friction\": {\"model\": \"m1\"}, \"effects\": {"),
+                    {"bench.json", "friction", "not both"});
         expectError(replaced("\"model\": \"dc_motor\"", "\"model\": \"stepper\""),
                     {"servo.model", "stepper"});
         expectError(replaced("\"kt\": 3.607", "\"kt\": -1"), {"servo.kt", "-1"});

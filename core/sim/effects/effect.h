@@ -32,8 +32,10 @@ struct ParameterSpec {
 /// "leg2_femur"), or a list ("joints": [...], absent or empty = all 18).
 enum class JointSelector { None, One, List };
 
-/// Which setups' experiments see the effect (and so fit it).
-enum class Setups { Stand, Floor, Both };
+/// Which setups' experiments see the effect (and so fit it). Bench: an effect of the servo
+/// bench's model only (sim/bench_model.h, the friction family of servo_friction.h); the
+/// robot's model and its diagnosis do not carry it.
+enum class Setups { Stand, Floor, Both, Bench };
 
 /// In which measure a diagnosis fits and judges the effect: paper eq. 8 on the scored
 /// channels; every measured channel unless the diagnosis asks for the scored ones
@@ -100,19 +102,31 @@ struct BuildContext {
         addBody;
 };
 
+/// What a servo friction effect (OnFriction, the bench's servo) sees and adds to: the motor's
+/// and the external (gravity) torque at the joint, its speed, the Stribeck factor s(w) that
+/// the Stribeck effect sets for the effects after it in registry order (0 without it), and
+/// the friction budget: the largest torque friction opposes the motion with is
+/// coulomb_nm + viscous_nms_per_rad |w| (sim/servo/friction.h applies it, stick or slip).
+struct FrictionContext {
+    double motorTorque_nm = 0, externalTorque_nm = 0, omega_rad_s = 0;
+    double stribeck = 0;
+    double coulomb_nm = 0, viscous_nms_per_rad = 0;
+};
+
 /// The hooks of one effect in one simulator, made when the world is built. Each overrides
 /// the hooks it needs and names them in hooks(); the simulator calls only those (resolved
 /// once at build time: no look-ups per step). Called in registry order.
 class EffectRuntime {
 public:
     enum Hook : unsigned {
-        OnBuild = 1u << 0,   // build(): add bodies
-        OnCommand = 1u << 1, // command(): the references the servo acts on
-        OnServo = 1u << 2,   // servoSpeed(): eq. 1's commanded speed from the angle error
-        OnDrive = 1u << 3,   // drives()/drive()/...: takes over a joint's drive
-        OnTorque = 1u << 4,  // addTorques(): extra joint torques before each step
-        OnContact = 1u << 5, // contact(): surface of a floor contact
-        OnSensors = 1u << 6, // sense(): what the sensors read
+        OnBuild = 1u << 0,    // build(): add bodies
+        OnCommand = 1u << 1,  // command(): the references the servo acts on
+        OnServo = 1u << 2,    // servoSpeed(): eq. 1's commanded speed from the angle error
+        OnDrive = 1u << 3,    // drives()/drive()/...: takes over a joint's drive
+        OnTorque = 1u << 4,   // addTorques(): extra joint torques before each step
+        OnContact = 1u << 5,  // contact(): surface of a floor contact
+        OnSensors = 1u << 6,  // sense(): what the sensors read
+        OnFriction = 1u << 7, // friction(): the servo's friction budget (bench)
     };
     virtual ~EffectRuntime() = default;
     virtual unsigned hooks() const = 0;
@@ -142,6 +156,7 @@ public:
     virtual void addTorques(const std::array<dJointID, robot::kJoints>& /*hinges*/) const {}
     virtual void contact(dContact& /*c*/, bool /*foot*/) const {}
     virtual void sense(SensorFrame& /*s*/) const {}
+    virtual void friction(FrictionContext& /*c*/) const {}
 };
 
 class Effect {

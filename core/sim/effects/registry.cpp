@@ -8,6 +8,7 @@
 #include "sim/effects/latency.h"
 #include "sim/effects/payload.h"
 #include "sim/effects/sensor_offset.h"
+#include "sim/effects/servo_friction.h"
 #include "sim/effects/soft_floor.h"
 #include "sim/effects/weak_servo.h"
 #include "sim/model.h"
@@ -28,6 +29,12 @@ const std::vector<const Effect*>& effectRegistry() {
         &weakServoEffect(),
         &sensorOffsetEffect(),
         &gearComplianceEffect(),
+        &coulombViscousEffect(),
+        &stribeckEffect(),
+        &loadFrictionEffect(),
+        &loadStribeckEffect(),
+        &driveAsymmetryEffect(),
+        &quadraticLoadEffect(),
     };
     // clang-format on
     return effects;
