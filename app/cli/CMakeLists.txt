@@ -6,6 +6,7 @@ add_executable(gaitstudio-cli
     bench_reference.cpp
     cmd_evolve.cpp
     cmd_ident.cpp
+    cmd_bench_diagnose.cpp
     cmd_import_bench.cpp
     cmd_check_gait.cpp
     completion.cpp

@@ -30,6 +30,8 @@ add_library(gs_ident STATIC
     diagnose_candidate.cpp
     diagnose_explain.cpp
     bench_identify.cpp
+    bench_diagnose.cpp
+    bench_diagnose_terms.cpp
 )
 find_package(Ceres REQUIRED)
 find_package(Pagmo REQUIRED)

@@ -94,8 +94,8 @@ private slots:
                              32;
         QVERIFY(std::abs(total - co["angle_mae_rad"].toDouble()) < 1e-12);
 
-        // identify fits the bench model (a few evaluations here), diagnose does not handle
-        // bench data yet and says so on one line.
+        // identify fits the bench model (a few evaluations here); diagnose runs on bench data
+        // and needs held-out experiments (these two logs are both kp 16, none has weight 0).
         const Run id = cli({"identify", out, "--max-evaluations", "12", "--json", "--out",
                             dir.filePath("fitted.json")});
         QVERIFY2(id.code == 0, id.err.constData());
@@ -104,7 +104,9 @@ private slots:
                 io["fit_angle_mae_rad_before"].toDouble());
         QVERIFY(QFile::exists(dir.filePath("fitted.json")));
         QVERIFY(cli({"compare", out, "--model", dir.filePath("fitted.json")}).code == 0);
-        clitest::expectBadInput({"diagnose", out}, {"experiments[0].setup", "bench"});
+        clitest::expectBadInput(
+            {"diagnose", out, "--loop", "--candidate-evaluations", "3", "--refit-evaluations", "3"},
+            {"held-out experiments"});
     }
 
     void malformedLogs_data() {

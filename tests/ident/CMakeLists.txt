@@ -56,3 +56,4 @@ gs_add_test(test_bench_compare SOURCES test_bench_compare.cpp LIBS gs_ident
                  goalRateLimitTurnsAStepIntoARamp identifyRecoversAKnownServo notABenchExperiment)
 gs_add_test_run(test_bench_compare_shared PROGRAM test_bench_compare NEEDS_SHARED
                 ARGS publishedFitsOnTheSharedLogs)
+gs_add_test(test_bench_diagnose SOURCES test_bench_diagnose.cpp LIBS gs_ident)

@@ -1,0 +1,271 @@
+#include "ident/bench_diagnose.h"
+
+#include "common/error.h"
+#include "common/units.h"
+#include "ident/bench_diagnose_terms.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace gs::ident {
+
+namespace {
+
+using bench::Term;
+
+double since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The parameters a model's fit refits: the servo law's and those of every term it has.
+std::vector<std::string> modelParameters(const sim::BenchModel& m) {
+    std::vector<std::string> out = bench::servoLawParameters(m);
+    const std::set<std::string> present = bench::presentTerms(m);
+    for (const Term& t : bench::allTerms())
+        if (present.count(t.name))
+            for (const auto& p : bench::termParameters(t))
+                out.push_back(p);
+    return out;
+}
+
+BenchFitResult fit(const sim::BenchModel& m, const Dataset& data,
+                   const std::vector<std::string>& parameters, int evaluations, int threads) {
+    BenchFitOptions o;
+    o.parameters = parameters;
+    o.maxEvaluations = evaluations;
+    o.threads = threads;
+    return identifyBench(m, data, o);
+}
+
+bool significant(double candidate, double current, const BenchDiagnoseOptions& o) {
+    return candidate < current * (1 - o.minRelativeGain) && current - candidate >= o.minGain_rad;
+}
+
+BenchCandidateResult tryTerm(const Term& t, const sim::BenchModel& model, const Dataset& data,
+                             const BenchDiagnoseOptions& o, sim::BenchModel& fitted) {
+    sim::BenchModel m = model;
+    bench::addTerm(t, m);
+    const std::vector<std::string> law = bench::servoLawParameters(m);
+    std::vector<std::string> params = law;
+    for (const auto& p : bench::termParameters(t))
+        params.push_back(p);
+    const BenchFitResult r = fit(m, data, params, o.candidateEvaluations, o.threads);
+    fitted = r.model;
+    BenchCandidateResult c;
+    c.name = t.name;
+    c.physics = t.physics;
+    for (const auto& p : r.parameters)
+        if (std::find(law.begin(), law.end(), p.name) == law.end())
+            c.parameters.push_back(p);
+    c.fit_rad = r.fitAfter_rad;
+    c.heldOut_rad = r.heldOutAfter_rad;
+    return c;
+}
+
+Dataset subsetOf(const Dataset& data, const std::vector<std::string>& ids) {
+    Dataset d;
+    d.folder = data.folder;
+    for (const auto& id : ids)
+        d.experiments.push_back(*data.find(id));
+    return d;
+}
+
+/// Absolute angle error per row [rad] of one replay.
+std::vector<double> absoluteErrors(const Experiment& e, const BenchReplay& r) {
+    const auto& measured = e.table.column(angleColumnName(0));
+    std::vector<double> out(measured.size(), std::nan(""));
+    for (size_t i = 0; i < measured.size() && i < r.simulated_deg.size(); ++i)
+        if (!std::isnan(measured[i]))
+            out[i] = std::abs(r.simulated_deg[i] - measured[i]) * kRadPerDeg;
+    return out;
+}
+
+void describeWindow(const Experiment& e, size_t i0, size_t i1, BenchEvidenceWindow& w) {
+    const auto& t = e.table.t_s;
+    const auto& q = e.table.column(angleColumnName(0));
+    const auto* enable =
+        e.table.has(kBenchTorqueEnable) ? &e.table.column(kBenchTorqueEnable) : nullptr;
+    double lastRate = 0;
+    for (size_t i = i0 + 1; i < i1; ++i) {
+        const double dt = t[i] - t[i - 1];
+        const double goalRate = (e.table.refs_deg[i][0] - e.table.refs_deg[i - 1][0]) / dt;
+        w.maxGoalRate_rad_s = std::max(w.maxGoalRate_rad_s, std::abs(goalRate) * kRadPerDeg);
+        const double rate = (q[i] - q[i - 1]) / dt;
+        if (std::abs(rate) > 5.0) { // deg/s: above the encoder's noise
+            w.reversals += lastRate * rate < 0;
+            lastRate = rate;
+        }
+        w.torqueOff = w.torqueOff || (enable && (*enable)[i] < 0.5);
+    }
+}
+
+/// The window (options.window_s, half-overlapping) of a held-out experiment where the new
+/// model lowers the summed absolute error most.
+BenchEvidenceWindow evidence(const sim::BenchModel& before, const sim::BenchModel& after,
+                             const Dataset& held, const BenchDiagnoseOptions& o) {
+    const BenchComparison a = compareBench(before, held, o.threads);
+    const BenchComparison b = compareBench(after, held, o.threads);
+    BenchEvidenceWindow best;
+    double bestGain = -1;
+    for (size_t k = 0; k < held.experiments.size(); ++k) {
+        const Experiment& e = held.experiments[k];
+        const std::vector<double> ea = absoluteErrors(e, a.replays[k]);
+        const std::vector<double> eb = absoluteErrors(e, b.replays[k]);
+        const auto& t = e.table.t_s;
+        for (size_t i0 = 0; i0 < t.size();) {
+            size_t i1 = i0;
+            double sa = 0, sb = 0;
+            int n = 0;
+            for (; i1 < t.size() && t[i1] < t[i0] + o.window_s; ++i1)
+                if (!std::isnan(ea[i1]) && !std::isnan(eb[i1])) {
+                    sa += ea[i1];
+                    sb += eb[i1];
+                    ++n;
+                }
+            if (n > 0 && sa - sb > bestGain) {
+                bestGain = sa - sb;
+                best = {e.id, t[i0], t[i1 - 1], sa / n, sb / n, 0, 0, false};
+                describeWindow(e, i0, i1, best);
+            }
+            size_t next = i0;
+            while (next < t.size() && t[next] < t[i0] + o.window_s / 2)
+                ++next;
+            if (i1 >= t.size())
+                break;
+            i0 = std::max(next, i0 + 1);
+        }
+    }
+    return best;
+}
+
+std::string explain(const BenchCandidateResult& c, const BenchDiagnoseStep& s) {
+    std::ostringstream out;
+    out.precision(4);
+    out << c.physics;
+    if (!c.parameters.empty()) {
+        out << " (";
+        for (size_t i = 0; i < c.parameters.size(); ++i)
+            out << (i ? ", " : "") << c.parameters[i].name << " = " << c.parameters[i].value << " "
+                << c.parameters[i].unit;
+        out << ")";
+    }
+    const double gain = 100 * (1 - s.heldOutAfter_rad / s.heldOutBefore_rad);
+    out << ": the held-out angle error falls from " << s.heldOutBefore_rad << " to "
+        << s.heldOutAfter_rad << " rad (" << std::lround(gain) << " % less). ";
+    const BenchEvidenceWindow& w = s.window;
+    out << "The improvement concentrates in " << w.experiment << ", t = " << w.t0_s << " .. "
+        << w.t1_s << " s (error " << w.before_rad << " -> " << w.after_rad << " rad there";
+    out << "; the goal moves at up to " << w.maxGoalRate_rad_s << " rad/s";
+    if (w.reversals > 0)
+        out << ", the pendulum reverses " << w.reversals << " times";
+    if (w.torqueOff)
+        out << ", the torque is switched off";
+    out << ").";
+    return out.str();
+}
+
+} // namespace
+
+std::vector<std::string> benchCandidateNames() {
+    std::vector<std::string> out;
+    for (const Term& t : bench::allTerms())
+        out.push_back(t.name);
+    return out;
+}
+
+namespace {
+
+/// One step: every addable candidate fitted and ranked; the winner added and re-identified.
+BenchDiagnoseStep runStep(sim::BenchModel& model, double& heldOut, double& fitError,
+                          const Dataset& data, const Dataset& held, const BenchDiagnoseOptions& o) {
+    const auto t0 = std::chrono::steady_clock::now();
+    BenchDiagnoseStep step;
+    step.heldOutBefore_rad = step.heldOutAfter_rad = heldOut;
+    step.fitBefore_rad = step.fitAfter_rad = fitError;
+    const std::set<std::string> present = bench::presentTerms(model);
+    std::vector<std::pair<BenchCandidateResult, sim::BenchModel>> tried;
+    for (const Term& t : bench::allTerms()) {
+        const bool wanted =
+            o.candidates.empty() ||
+            std::find(o.candidates.begin(), o.candidates.end(), t.name) != o.candidates.end();
+        if (!wanted || !bench::addable(t, present))
+            continue;
+        if (o.progress)
+            o.progress("candidate " + t.name);
+        sim::BenchModel fitted;
+        BenchCandidateResult c = tryTerm(t, model, data, o, fitted);
+        c.significant = significant(c.heldOut_rad, heldOut, o);
+        tried.push_back({c, fitted});
+    }
+    std::stable_sort(tried.begin(), tried.end(), [](const auto& a, const auto& b) {
+        return a.first.heldOut_rad < b.first.heldOut_rad;
+    });
+    for (const auto& [c, m] : tried)
+        step.ranking.push_back(c);
+    if (tried.empty() || !tried.front().first.significant) {
+        step.added = "none";
+        step.wall_s = since(t0);
+        return step;
+    }
+    const BenchCandidateResult& winner = tried.front().first;
+    if (o.progress)
+        o.progress("re-identifying with " + winner.name);
+    const sim::BenchModel& candidate = tried.front().second;
+    BenchFitResult refit =
+        fit(candidate, data, modelParameters(candidate), o.refitEvaluations, o.threads);
+    // The full refit starts from the candidate's fit; should it end worse on the held-out
+    // experiments (Nelder-Mead in more dimensions), the candidate's own fit stays.
+    const bool keepRefit = refit.heldOutAfter_rad <= winner.heldOut_rad;
+    const sim::BenchModel next = keepRefit ? refit.model : candidate;
+    step.added = winner.name;
+    step.parameters = refit.parameters;
+    if (!keepRefit) // the refit started from the candidate: its start values are the candidate's
+        for (auto& p : step.parameters)
+            p.value = p.start;
+    step.heldOutAfter_rad = keepRefit ? refit.heldOutAfter_rad : winner.heldOut_rad;
+    step.fitAfter_rad = keepRefit ? refit.fitAfter_rad : winner.fit_rad;
+    step.window = evidence(model, next, held, o);
+    step.explanation = explain(winner, step);
+    model = next;
+    heldOut = step.heldOutAfter_rad;
+    fitError = step.fitAfter_rad;
+    step.wall_s = since(t0);
+    return step;
+}
+
+} // namespace
+
+BenchDiagnoseResult diagnoseBench(const sim::BenchModel& start, const Dataset& data,
+                                  const BenchDiagnoseOptions& o) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const auto& name : o.candidates)
+        if (!bench::findTerm(name))
+            throwInputError("", "--candidates", "not a bench diagnosis candidate", name);
+    BenchDiagnoseResult r;
+    if (!isBenchDataset(data))
+        throwInputError(data.folder, "experiments", "a bench diagnosis needs bench experiments");
+    benchSplit(data, r.fitIds, r.heldOutIds);
+    if (r.heldOutIds.empty() || r.fitIds.empty())
+        throwInputError(data.folder, "experiments",
+                        "a bench diagnosis needs fit and held-out experiments (held out: weight "
+                        "0, or kp 12 or 32)");
+    if (o.progress)
+        o.progress("identifying the start model");
+    r.startFit = fit(start, data, modelParameters(start), o.refitEvaluations, o.threads);
+    r.start = r.startFit.model;
+    const Dataset held = subsetOf(data, r.heldOutIds);
+    sim::BenchModel model = r.start;
+    double heldOut = r.startFit.heldOutAfter_rad, fitError = r.startFit.fitAfter_rad;
+    for (int k = 0; k < o.maxSteps; ++k) {
+        r.steps.push_back(runStep(model, heldOut, fitError, data, held, o));
+        if (r.steps.back().added == "none")
+            break;
+    }
+    r.model = model;
+    r.wall_s = since(t0);
+    return r;
+}
+
+} // namespace gs::ident

@@ -1,0 +1,95 @@
+// The diagnosis loop on bench data (ident/bench_diagnose.h): data synthesized by a servo with
+// a known hidden friction term (load-dependent friction) beside the bundled model's; the loop
+// started from the bundled model (Coulomb + viscous, bam's M1) names that term first, finds
+// its parameter, lowers the held-out error, cites a window of a held-out experiment, and
+// stops at `none`.
+#include "common/error.h"
+#include "ident/bench_diagnose.h"
+#include "ident/bench_log.h"
+
+#include <QTest>
+#include <cmath>
+
+using namespace gs;
+using namespace gs::ident;
+
+namespace {
+
+constexpr double kHiddenMu = 0.15;
+
+/// Short logs on the heavy arm: a chirp and steps at kp 8, 16 and 32 (kp 32 held out).
+Dataset synthesized(const sim::BenchModel& truth) {
+    Dataset d;
+    d.folder = "synthetic-bench";
+    int n = 0;
+    for (double kp : {8.0, 16.0, 32.0})
+        for (int shape = 0; shape < 2; ++shape) {
+            BenchLog log;
+            log.file = "s.json";
+            log.mass_kg = 1.1682;
+            log.length_m = 0.15;
+            log.kp = kp;
+            log.vin_v = 15;
+            for (int i = 0; i < 400; ++i) {
+                const double t = 0.005 * i;
+                const double goal =
+                    shape == 0 ? 1.2 * std::sin(1.5 * t * t) : (i % 200 < 100 ? 1.0 : -0.6);
+                log.entries.push_back({t, 0.0, goal, true, 0, 0, 12, 37});
+            }
+            Experiment e = benchExperiment(log, "s" + std::to_string(n++));
+            e.table.measured["q1_1"] = replayBench(truth, e).simulated_deg;
+            d.experiments.push_back(e);
+        }
+    return d;
+}
+
+} // namespace
+
+class TestBenchDiagnose : public QObject {
+    Q_OBJECT
+private slots:
+    void loopNamesTheHiddenFrictionTerm() {
+        sim::BenchModel truth = sim::loadDefaultBenchModel();
+        sim::EffectSettings& load = sim::benchEffectSettings(truth, "load_friction");
+        load.enabled = true;
+        load.values[0] = kHiddenMu;
+        const Dataset data = synthesized(truth);
+        BenchDiagnoseOptions o;
+        o.threads = 2;
+        o.candidateEvaluations = 60;
+        o.refitEvaluations = 150;
+        o.maxSteps = 3;
+        const BenchDiagnoseResult r = diagnoseBench(sim::loadDefaultBenchModel(), data, o);
+        QCOMPARE(r.heldOutIds.size(), size_t(2));
+        QVERIFY(r.steps.size() >= 2);
+        const BenchDiagnoseStep& first = r.steps.front();
+        QCOMPARE(first.added, std::string("load_friction"));
+        QVERIFY2(first.heldOutAfter_rad < 0.5 * first.heldOutBefore_rad,
+                 std::to_string(first.heldOutAfter_rad).c_str());
+        double mu = -1;
+        for (const auto& p : first.parameters)
+            if (p.name == "load_friction.load_friction_base")
+                mu = p.value;
+        QVERIFY2(std::abs(mu / kHiddenMu - 1) < 0.2, std::to_string(mu).c_str());
+        QCOMPARE(first.window.experiment.substr(0, 1), std::string("s"));
+        QVERIFY(first.window.after_rad < first.window.before_rad);
+        QVERIFY(first.explanation.find(first.window.experiment) != std::string::npos);
+        QCOMPARE(r.steps.back().added, std::string("none"));
+        for (const auto& s : r.steps)
+            QVERIFY(s.heldOutAfter_rad <= s.heldOutBefore_rad);
+        // every candidate is ranked in the one measure, best first
+        for (size_t i = 1; i < first.ranking.size(); ++i)
+            QVERIFY(first.ranking[i - 1].heldOut_rad <= first.ranking[i].heldOut_rad);
+        QVERIFY(first.ranking.size() >= 6);
+    }
+
+    void unknownCandidateIsNamed() {
+        BenchDiagnoseOptions o;
+        o.candidates = {"backlash_x"};
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 diagnoseBench(sim::loadDefaultBenchModel(), Dataset{}, o));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestBenchDiagnose)
+#include "test_bench_diagnose.moc"
