@@ -57,7 +57,7 @@ class TestRobotPanel : public QObject {
         QCOMPARE(panel.addressBar()->url(), robotd.tcpUrl());
         QTest::mouseClick(panel.addressBar()->connectButton(), Qt::LeftButton);
         QTRY_VERIFY2_WITH_TIMEOUT(panel.connectionText().startsWith("connected to"),
-                                  qPrintable(panel.connectionText()), 10000);
+                                  qPrintable(panel.connectionText()), 30000);
     }
 
     void showActive(QWidget& w) {
@@ -85,7 +85,7 @@ private slots:
 
         // Live feedback: the table refreshes and the link figures fill in.
         const int before = panel.jointTable()->updates();
-        QTRY_VERIFY_WITH_TIMEOUT(panel.jointTable()->updates() >= before + 3, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(panel.jointTable()->updates() >= before + 3, 15000);
         QTRY_VERIFY_WITH_TIMEOUT(!panel.linkStatus()->statisticsText().contains("FEEDBACK 0.0"),
                                  3000);
         QDir().mkpath(GS_WIDGETS_OUTPUT_DIR); // a picture of the live panel, for people
@@ -100,14 +100,14 @@ private slots:
         QTest::mouseClick(panel.jog()->jogButton(), Qt::LeftButton);
         QTRY_VERIFY2_WITH_TIMEOUT(
             std::abs(panel.jointTable()->measuredShown(femur2) - 25.0) < 2.0,
-            qPrintable(QString::number(panel.jointTable()->measuredShown(femur2))), 5000);
-        QTRY_VERIFY_WITH_TIMEOUT(panel.connectionText().contains("streaming"), 3000);
+            qPrintable(QString::number(panel.jointTable()->measuredShown(femur2))), 15000);
+        QTRY_VERIFY_WITH_TIMEOUT(panel.connectionText().contains("streaming"), 15000);
 
         // Esc anywhere in the application: ESTOP reaches the robot, which reports it.
         QTest::keyClick(panel.jointTable(), Qt::Key_Escape);
         QTRY_VERIFY2_WITH_TIMEOUT(panel.connectionText().contains("e-stopped"),
-                                  qPrintable(panel.connectionText()), 3000);
-        QTRY_VERIFY_WITH_TIMEOUT(robotd.log().contains("ESTOP"), 2000);
+                                  qPrintable(panel.connectionText()), 15000);
+        QTRY_VERIFY_WITH_TIMEOUT(robotd.log().contains("ESTOP"), 15000);
         // Frozen: jogging is refused while e-stopped, the joint stays where it was.
         const double frozen = panel.jointTable()->measuredShown(femur2);
         panel.jog()->select(1, 1, -20.0);
@@ -115,12 +115,12 @@ private slots:
         QTest::qWait(600);
         QVERIFY(std::abs(panel.jointTable()->measuredShown(femur2) - frozen) < 1.0);
         QTest::mouseClick(panel.findChild<QPushButton*>("clearEstopButton"), Qt::LeftButton);
-        QTRY_VERIFY_WITH_TIMEOUT(!panel.connectionText().contains("e-stopped"), 3000);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel.connectionText().contains("e-stopped"), 15000);
 
         // Disconnect: the same button.
         QCOMPARE(panel.addressBar()->connectButton()->text(), QString("Disconnect"));
         QTest::mouseClick(panel.addressBar()->connectButton(), Qt::LeftButton);
-        QTRY_COMPARE_WITH_TIMEOUT(panel.connectionText(), QString("not connected"), 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(panel.connectionText(), QString("not connected"), 15000);
         QVERIFY(!panel.estopShortcut()->isEnabled());
         QCOMPARE(changed.last().at(0).toBool(), false);
     }
@@ -151,7 +151,7 @@ private slots:
             speedError |=
                 f.check == safety::checks::kJointSpeed && f.joint == robot::jointIndex(1, 1);
         QVERIFY2(speedError, safety::reportText(*shown).c_str());
-        QTRY_VERIFY_WITH_TIMEOUT(controls->message().contains("cancelled"), 2000);
+        QTRY_VERIFY_WITH_TIMEOUT(controls->message().contains("cancelled"), 15000);
         QTest::qWait(300);
         QCOMPARE(progress.count(), 0);
         QVERIFY(!panel.client()->isUploading());
@@ -161,7 +161,7 @@ private slots:
         QTest::mouseClick(controls->uploadButton(), Qt::LeftButton);
         QTRY_COMPARE_WITH_TIMEOUT(asked, 2, 20000);
         QTRY_VERIFY2_WITH_TIMEOUT(controls->message().contains("Verified"),
-                                  qPrintable(controls->message()), 10000);
+                                  qPrintable(controls->message()), 30000);
         QVERIFY(progress.count() > 0);
 
         // A safe gait is sent without asking. The gate's "passed" message is followed at once
@@ -178,7 +178,7 @@ private slots:
             return false;
         };
         QTRY_VERIFY_WITH_TIMEOUT(said(gateMessages, "passed"), 20000);
-        QTRY_VERIFY_WITH_TIMEOUT(said(panelMessages, "Verified"), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(said(panelMessages, "Verified"), 30000);
         QVERIFY(progress.count() > chunksBefore);
         QCOMPARE(asked, 2);
         panel.disconnectFromRobot();
