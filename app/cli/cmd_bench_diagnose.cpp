@@ -76,7 +76,7 @@ int runDiagnoseBench(const BenchDiagnoseArgs& a, const ident::Dataset& data) {
     endProgress();
     if (!a.out.empty()) {
         sim::BenchModel m = r.model;
-        m.name = "diagnosed from " + data.folder;
+        m.name = m.robot.name = start.robot.name + ", diagnosed from " + data.folder;
         writeFileAtomically(a.out, sim::benchModelToJson(m));
     }
     Json steps = Json::array();

@@ -157,9 +157,12 @@ std::string explain(const BenchCandidateResult& c, const BenchDiagnoseStep& s) {
     const BenchEvidenceWindow& w = s.window;
     out << "The improvement concentrates in " << w.experiment << ", t = " << w.t0_s << " .. "
         << w.t1_s << " s (error " << w.before_rad << " -> " << w.after_rad << " rad there";
-    out << "; the goal moves at up to " << w.maxGoalRate_rad_s << " rad/s";
+    if (w.maxGoalRate_rad_s > 0.01)
+        out << "; the goal moves at up to " << w.maxGoalRate_rad_s << " rad/s";
+    else
+        out << "; the goal holds still";
     if (w.reversals > 0)
-        out << ", the pendulum reverses " << w.reversals << " times";
+        out << ", the pendulum reverses " << w.reversals << (w.reversals == 1 ? " time" : " times");
     if (w.torqueOff)
         out << ", the torque is switched off";
     out << ").";
