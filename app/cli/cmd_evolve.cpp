@@ -113,7 +113,8 @@ std::unique_ptr<evo::Evolution> makeRun(const EvolveArgs& a, const RunContext& c
 // is being torn down (the state of the last complete batch is saved when it can be).
 bool runWithProgress(evo::Evolution& run, const EvolveArgs& a, evo::EvolutionResult& r) {
     int64_t lastCheckpoint = 0;
-    auto progress = [&](const evo::EvolutionProgress& p) {
+    auto progress = [&](const Progress&) {
+        const evo::EvolutionStatus p = run.status();
         std::ostringstream s;
         s.precision(4);
         s << "evolve: " << p.simulations << " new evaluations (" << p.evaluations

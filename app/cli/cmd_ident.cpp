@@ -124,9 +124,9 @@ int runIdentifyBench(const IdentifyArgs& a, const ident::Dataset& data) {
     o.parameters = splitList(a.parameters);
     o.maxEvaluations = a.maxEvaluations < 0 ? 400 : a.maxEvaluations;
     o.threads = a.threads;
-    o.progress = [](int evaluations, double best) {
-        progressLine("identify (bench): " + std::to_string(evaluations) +
-                     " evaluations, best angle error " + std::to_string(best) + " rad");
+    o.progress = [](const Progress& p) {
+        progressLine("identify (bench): " + std::to_string(p.done) +
+                     " evaluations, best angle error " + std::to_string(p.best) + " rad");
         return !interrupted();
     };
     installInterruptHandler();
@@ -193,9 +193,9 @@ int runIdentify(const IdentifyArgs& a) {
     o.refineIterations = a.refine;
     o.seed = a.seed;
     o.threads = a.threads;
-    o.progress = [](const ident::SearchProgress& p) {
-        progressLine("identify: " + p.stage + ", " + std::to_string(p.evaluations) +
-                     " evaluations, best error " + std::to_string(p.bestError));
+    o.progress = [](const Progress& p) {
+        progressLine("identify: " + p.stage + ", " + std::to_string(p.done) +
+                     " evaluations, best error " + std::to_string(p.best));
         return !interrupted();
     };
     installInterruptHandler();
@@ -238,8 +238,9 @@ int runDiagnose(const DiagnoseArgs& a) {
     o.threads = a.threads;
     o.candidates = splitList(a.candidates);
     o.allChannels = a.channels == "all";
-    o.progress = [](const std::string& stage, double f) {
-        progressLine("diagnose: " + std::to_string(static_cast<int>(100 * f)) + " % " + stage);
+    o.progress = [](const Progress& p) {
+        progressLine("diagnose: " + std::to_string(static_cast<int>(100 * p.fraction)) + " % " +
+                     p.stage);
         return !interrupted();
     };
     installInterruptHandler();

@@ -287,8 +287,8 @@ StopReason Evolution::limitReached() const {
     return StopReason::NotStarted;
 }
 
-EvolutionProgress Evolution::progress() const {
-    EvolutionProgress p;
+EvolutionStatus Evolution::status() const {
+    EvolutionStatus p;
     p.iterations = state_.iterations;
     p.evaluations = state_.evaluations;
     p.simulations = state_.simulations;
@@ -309,6 +309,21 @@ EvolutionProgress Evolution::progress() const {
     return p;
 }
 
+namespace {
+
+Progress progressOf(const EvolutionStatus& status) {
+    Progress p;
+    p.stage = "evolve";
+    p.done = status.simulations;
+    p.total = status.maxEvaluations;
+    p.fraction = status.fractionDone;
+    if (status.populationSize > 0 || status.iterations > 0)
+        p.best = status.best.fitness;
+    return p;
+}
+
+} // namespace
+
 EvolutionResult Evolution::run(const ProgressCallback& callback) {
     std::unique_ptr<WorkerPool> threads;
     if (!backend_)
@@ -325,7 +340,7 @@ EvolutionResult Evolution::run(const ProgressCallback& callback) {
             break;
         }
         runBatch(pool);
-        if (callback && !callback(progress())) {
+        if (callback && !callback(progressOf(status()))) {
             stop = StopReason::Cancelled;
             break;
         }

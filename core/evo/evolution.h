@@ -19,6 +19,7 @@
 // evaluated in parallel (cache first), and the batch is committed in order. A batch ends early
 // when fewer than two such individuals remain. Stop conditions and the progress callback are
 // checked between batches only; a batch is never shortened by a limit.
+#include "common/progress.h"
 #include "evo/batch_evaluator.h"
 #include "evo/cache.h"
 #include "evo/config.h"
@@ -41,6 +42,9 @@ public:
 
     /// Runs until a stop condition (or cancel) and returns the result. May be called again to
     /// continue, e.g. after setLimits(); the initial population is made on the first call.
+    /// `progress` is called after each batch (stage "evolve"; done: new evaluations, total:
+    /// maxEvaluations or 0, fraction: status().fractionDone, best: the best fitness); false
+    /// cancels at that batch boundary. status() tells the rest (population, best speed, ...).
     EvolutionResult run(const ProgressCallback& progress = {});
 
     /// Writes the full state as JSON (atomically): config, population with fitness, Rng state,
@@ -67,6 +71,8 @@ public:
     const EvaluationCache& cache() const { return cache_; }
     /// The current state as a result value (valid at any time between runs).
     EvolutionResult result() const;
+    /// Counters, limits and the best so far (valid at any time, also inside the callback).
+    EvolutionStatus status() const;
 
 private:
     Evolution(EvolutionConfig config, FitnessFactory factory, EvaluationCache cache,
@@ -80,7 +86,6 @@ private:
     void evaluate(std::vector<Individual>& individuals, BatchEvaluator& pool);
     void recordHistory();
     StopReason limitReached() const;
-    EvolutionProgress progress() const;
     gait::Gait phenotypeOf(const Individual& individual, const std::string& name) const;
 
     EvolutionConfig config_;

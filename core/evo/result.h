@@ -1,9 +1,8 @@
 #pragma once
-// What a run reports: progress after each batch, and the result value at the end.
+// What a run reports: its status between batches, and the result value at the end.
 #include "evo/fitness.h"
 
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,7 +43,8 @@ struct EventCounts {
     bool operator==(const EventCounts&) const = default;
 };
 
-struct EvolutionProgress {
+/// Where a run stands (Evolution::status()): what the studio and the CLI show between batches.
+struct EvolutionStatus {
     int64_t iterations = 0;
     int64_t evaluations = 0;
     int64_t simulations = 0;
@@ -57,8 +57,6 @@ struct EvolutionProgress {
     /// 0..1, the larger of iterations/maxIterations and simulations/maxEvaluations.
     double fractionDone = 0;
 };
-/// Called after each batch; returning false cancels the run at that batch boundary.
-using ProgressCallback = std::function<bool(const EvolutionProgress&)>;
 
 struct ScoredGait {
     gait::Gait gait;

@@ -87,7 +87,13 @@ Simplex nelderMead(const std::vector<double>& x0,
     while (evaluations < o.maxEvaluations) {
         std::iota(order.begin(), order.end(), 0);
         std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return f[a] < f[b]; });
-        if (o.progress && !o.progress(evaluations, f[order[0]]))
+        Progress p;
+        p.stage = "bench fit";
+        p.done = evaluations;
+        p.total = o.maxEvaluations;
+        p.fraction = fractionOf(evaluations, o.maxEvaluations);
+        p.best = f[order[0]];
+        if (!reportProgress(o.progress, p))
             break;
         const size_t worst = order[n];
         std::vector<double> c(n, 0.0);

@@ -2,6 +2,7 @@
 // Identification of the bench model's servo and friction parameters from bench experiments
 // (Nelder-Mead in the parameters' normalised bounds; error = mean absolute angle error over
 // every sample of the fit experiments, ident/bench_compare.h).
+#include "common/progress.h"
 #include "ident/bench_compare.h"
 
 #include <functional>
@@ -14,14 +15,15 @@ namespace gs::ident {
 /// goal_rate_limit_rad_s and the friction parameters of sim/servo/friction.h.
 std::vector<std::string> benchFitParameterNames(const sim::BenchModel& model);
 
+/// Experiments held out of the fit: weight 0; if no experiment has weight 0, those with kp 12
+/// or 32 (a third of a bench series of kp 4, 8, 12, 16, 24, 32).
 struct BenchFitOptions {
     std::vector<std::string> parameters; // empty: kt, R, armature, q_offset_rad + the friction
                                          // model's parameters
     int maxEvaluations = 400;
     int threads = 0;
-    /// Experiments held out of the fit: weight 0; if no experiment has weight 0, those with
-    /// kp 12 or 32 (a third of a bench series of kp 4, 8, 12, 16, 24, 32).
-    std::function<bool(int evaluations, double best)> progress;
+    /// done: evaluations; total: maxEvaluations; best: the best mean angle error (rad).
+    ProgressCallback progress;
 };
 
 struct BenchFitParameter {

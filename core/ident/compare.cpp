@@ -288,11 +288,15 @@ ComparisonResult compareModel(const sim::SimModel& model, const Dataset& data,
         !replayAll(model, list, opt.threads, ro, [&](size_t i, ExperimentReplay&& r) {
             result.replays[i] = std::move(r);
             result.experiments[i] = scoreExperiment(*list[i], result.replays[i]);
-            const int d = ++done;
             if (!opt.progress)
                 return true;
-            std::lock_guard<std::mutex> lock(progressMutex);
-            return opt.progress(static_cast<double>(d) / static_cast<double>(list.size()));
+            std::lock_guard<std::mutex> lock(progressMutex); // reports in order of `done`
+            Progress p;
+            p.stage = "comparing";
+            p.done = ++done;
+            p.total = static_cast<int64_t>(list.size());
+            p.fraction = fractionOf(p.done, p.total);
+            return opt.progress(p);
         });
     std::vector<std::pair<double, WorstWindow>> windows;
     for (size_t i = 0; i < list.size(); ++i) {

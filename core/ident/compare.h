@@ -4,6 +4,7 @@
 // Ljung-style adequacy tests on the residuals (whiteness, cross-correlation with the
 // commands and the joint velocities).
 #include "common/json_util.h"
+#include "common/progress.h"
 #include "ident/score.h"
 #include "sim/model.h"
 
@@ -47,8 +48,8 @@ struct CompareOptions {
     double window_s = 0.1;
     int maxLag = 20;
     bool allLegs = false; // simulate static stand legs too
-    /// fraction done (0..1); return false to cancel
-    std::function<bool(double)> progress;
+    /// done/total: experiments replayed; return false to cancel
+    ProgressCallback progress;
     /// Experiments to include (empty: all).
     std::vector<std::string> only;
 };

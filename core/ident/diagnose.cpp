@@ -101,13 +101,22 @@ std::vector<std::string> candidatesOf(const sim::SimModel& current, const Diagno
     return candidates;
 }
 
+Progress stageAt(std::string stage, double fraction, int64_t done = 0, int64_t total = 0) {
+    Progress p;
+    p.stage = std::move(stage);
+    p.fraction = fraction;
+    p.done = done;
+    p.total = total;
+    return p;
+}
+
 /// What the stages of a diagnosis share.
 struct Run {
     const Dataset& data;
     const DiagnoseOptions& opt;
     int threads;
     Lists lists;
-    std::function<bool(const std::string&, double)> report;
+    ProgressCallback report;
     const std::atomic<bool>& cancelled;
 
     /// The measure of the candidates that act on the floor (and of the base's trunk mass
@@ -230,9 +239,11 @@ std::vector<CandidateResult> fitHere(const Run& run, const std::vector<Candidate
         if (run.cancelled)
             return;
         results[order[k]] = fitCandidate(tasks[order[k]], run.data, inner);
-        run.report("fitted candidate " + tasks[order[k]].effect + " (" +
-                       std::to_string(static_cast<int>(elapsed())) + " s)",
-                   0.15 + 0.8 * (++done) / static_cast<double>(tasks.size()));
+        const int n = ++done;
+        run.report(stageAt("fitted candidate " + tasks[order[k]].effect + " (" +
+                               std::to_string(static_cast<int>(elapsed())) + " s)",
+                           0.15 + 0.8 * n / static_cast<double>(tasks.size()), n,
+                           static_cast<int64_t>(tasks.size())));
     });
     return results;
 }
@@ -246,7 +257,7 @@ void refitWinnerOnFloor(const Run& run, DiagnoseResult& out) {
     const sim::DiagnosisHints& hints = hintsOf(out.ranking[0].effect);
     if (hints.setups != sim::Setups::Stand || hints.measurementOnly)
         return;
-    run.report("re-identifying " + out.ranking[0].effect + " on the floor", 0.95);
+    run.report(stageAt("re-identifying " + out.ranking[0].effect + " on the floor", 0.95));
     CandidateResult& best = out.ranking[0];
     best.model = fitParameters(best.model, run.data, {"trunk_mass"}, run.lists.floor, run.threads,
                                2, grid1({0.8, 1.0, 1.2, 1.4}))
@@ -264,9 +275,9 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     DiagnoseResult out;
     std::mutex reportMutex;
     std::atomic<bool> cancelled{false};
-    auto report = [&](const std::string& stage, double fraction) {
+    auto report = [&](const Progress& p) {
         std::lock_guard<std::mutex> lock(reportMutex);
-        if (opt.progress && !cancelled && !opt.progress(stage, fraction))
+        if (!cancelled && !reportProgress(opt.progress, p))
             cancelled = true;
         return !cancelled.load();
     };
@@ -279,7 +290,7 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
         throwInputError(data.folder, "experiments", "no experiment with weight > 0 to fit");
     const std::vector<std::string> candidates = candidatesOf(current, opt);
 
-    report("re-identifying the base model", 0.02);
+    report(stageAt("re-identifying the base model", 0.02));
     std::vector<std::string> servo = {"k", "omega_max"};
     for (const auto& e : sim::enabledEffects(current))
         for (const auto& p : sim::findEffect(e)->parameters)
@@ -287,7 +298,7 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     out.baseModel = reidentify(run, current, servo);
     const BaseFigures figures = baseFigures(run, candidates, servo, out);
 
-    report("comparing the base model with the data", 0.1);
+    report(stageAt("comparing the base model with the data", 0.1));
     CompareOptions co;
     co.threads = run.threads;
     const ComparisonResult baseCompare = compareModel(out.baseModel, data, co);
@@ -296,7 +307,7 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     const std::vector<CandidateTask> tasks =
         makeTasks(run, candidates, servo, figures, out.baseModel, baseCompare);
     if (opt.candidateBackend && !cancelled) {
-        if (report("fitting " + std::to_string(tasks.size()) + " candidates", 0.15))
+        if (report(stageAt("fitting " + std::to_string(tasks.size()) + " candidates", 0.15)))
             out.ranking = opt.candidateBackend(tasks);
     } else if (!cancelled) {
         out.ranking = fitHere(run, tasks, elapsed);
@@ -321,7 +332,7 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     out.verdict =
         !out.ranking.empty() && out.ranking[0].significant ? out.ranking[0].effect : "none";
     out.explanation = verdictExplanation(out, baseCompare, data);
-    report("done", 1.0);
+    report(stageAt("done", 1.0));
     out.wall_s = elapsed();
     return out;
 }

@@ -50,8 +50,9 @@ struct DiagnoseOptions {
     /// which only the joint's own angle shows, on every channel either way.
     bool allChannels = true;
     NoiseLevels sensorNoise;
-    /// Progress: a stage text and the fraction of the diagnosis done; false cancels.
-    std::function<bool(const std::string& stage, double fraction)> progress;
+    /// Progress: a stage text and the fraction of the diagnosis done (while candidates are
+    /// fitted here, done/total count them); false cancels.
+    ProgressCallback progress;
     /// Fits the candidates elsewhere: one result per task, in order, each equal to
     /// fitCandidate(task, data, threads). Empty: fitted here, in parallel on `threads`.
     std::function<std::vector<CandidateResult>(const std::vector<CandidateTask>&)> candidateBackend;

@@ -141,8 +141,8 @@ std::vector<ParameterEstimate> estimates(const Objective& f, const std::vector<s
 
 // The global search (CMA-ES or the paper's EA), staged as the paper's: half the budget over
 // the full box, then the other half in the narrowed box. Moves `best` and `bestError`.
-void globalSearch(Objective& f, const IdentifyOptions& opt, std::vector<double>& best,
-                  double& bestError, IdentifyResult& r) {
+void globalSearch(Objective& f, const IdentifyOptions& opt, const ProgressCallback& progress,
+                  std::vector<double>& best, double& bestError, IdentifyResult& r) {
     auto track = [&](const SearchResult& s) {
         r.history.insert(r.history.end(), s.history.begin(), s.history.end());
         if (s.bestError < bestError) {
@@ -152,8 +152,8 @@ void globalSearch(Objective& f, const IdentifyOptions& opt, std::vector<double>&
         r.cancelled = r.cancelled || s.cancelled;
     };
     auto search = [&](int budget, uint64_t seed) {
-        return opt.optimizer == Optimizer::EA ? searchEA(f, best, budget, 40, seed, opt.progress)
-                                              : searchCMAES(f, best, budget, seed, opt.progress);
+        return opt.optimizer == Optimizer::EA ? searchEA(f, best, budget, 40, seed, progress)
+                                              : searchCMAES(f, best, budget, seed, progress);
     };
     if (opt.maxEvaluations <= 0)
         return;
@@ -174,6 +174,20 @@ void globalSearch(Objective& f, const IdentifyOptions& opt, std::vector<double>&
     track(search(opt.maxEvaluations - opt.maxEvaluations / 2, opt.seed + 1));
 }
 
+// The searches' progress as the whole call's: done/total over the global budget plus about four
+// simulations per refinement iteration (below 1 until the call returns).
+ProgressCallback wholeCallProgress(const IdentifyOptions& opt) {
+    if (!opt.progress)
+        return {};
+    const int64_t total = std::max(1, opt.maxEvaluations + opt.refineIterations * 4);
+    return [&opt, total](const Progress& p) {
+        Progress whole = p;
+        whole.total = total;
+        whole.fraction = std::min(0.99, fractionOf(p.done, total));
+        return opt.progress(whole);
+    };
+}
+
 } // namespace
 
 IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
@@ -191,10 +205,11 @@ IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
     r.history.push_back(r.errorBefore);
     std::vector<double> best = u0;
     double bestError = r.errorBefore;
-    globalSearch(f, opt, best, bestError, r);
+    const ProgressCallback progress = wholeCallProgress(opt);
+    globalSearch(f, opt, progress, best, bestError, r);
     RefineResult refined;
     if (!r.cancelled && opt.refineIterations > 0) {
-        refined = refineLM(f, best, opt.refineIterations, opt.progress);
+        refined = refineLM(f, best, opt.refineIterations, progress);
         const double e = f.error(refined.best);
         if (e <= bestError) {
             bestError = e;

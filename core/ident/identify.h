@@ -19,7 +19,9 @@ struct IdentifyOptions {
     bool staged = true; // narrow the bounds of fast-converging parameters
     uint64_t seed = 1;
     int threads = 0;
-    SearchCallback progress;
+    /// done: simulations so far; total and fraction over the global search's budget plus
+    /// about four simulations per refinement iteration; best: the best error.
+    ProgressCallback progress;
 };
 
 struct ParameterEstimate {

@@ -31,10 +31,21 @@ struct Individual {
     double f;
 };
 
+// `steps` of `budget` done (evaluations, iterations); done = the objective's evaluations.
+Progress searchProgress(const char* stage, const Objective& f, int64_t steps, int64_t budget,
+                        double best) {
+    Progress p;
+    p.stage = stage;
+    p.fraction = fractionOf(steps, budget);
+    p.done = f.evaluations();
+    p.best = best;
+    return p;
+}
+
 } // namespace
 
 SearchResult searchEA(const Objective& f, const std::vector<double>& start, int maxEvaluations,
-                      int maxPopulation, uint64_t seed, const SearchCallback& progress) {
+                      int maxPopulation, uint64_t seed, const ProgressCallback& progress) {
     Rng rng(seed);
     const size_t p = f.dimension();
     SearchResult out;
@@ -90,7 +101,7 @@ SearchResult searchEA(const Objective& f, const std::vector<double>& start, int 
         if (now.f < best.f)
             best = now;
         out.history.push_back(best.f);
-        if (progress && !progress({f.evaluations(), best.f, "ea"})) {
+        if (!reportProgress(progress, searchProgress("ea", f, evals, maxEvaluations, best.f))) {
             out.cancelled = true;
             break;
         }
@@ -116,7 +127,7 @@ struct PagmoProblem {
 } // namespace
 
 SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, int maxEvaluations,
-                         uint64_t seed, const SearchCallback& progress) {
+                         uint64_t seed, const ProgressCallback& progress) {
     SearchResult out;
     const size_t p = f.dimension();
     const unsigned lambda = 4 + static_cast<unsigned>(3 * std::log(static_cast<double>(p)));
@@ -137,7 +148,8 @@ SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, i
         pop = algo.evolve(pop);
         used += static_cast<int>(lambda);
         out.history.push_back(pop.champion_f()[0]);
-        if (progress && !progress({f.evaluations(), pop.champion_f()[0], "cmaes"})) {
+        if (!reportProgress(
+                progress, searchProgress("cmaes", f, used, maxEvaluations, pop.champion_f()[0]))) {
             out.cancelled = true;
             break;
         }
@@ -203,20 +215,22 @@ private:
     mutable Eigen::VectorXd lastX_, lastR_;
 };
 
-class ProgressCallback : public ceres::IterationCallback {
+class CeresProgress : public ceres::IterationCallback {
 public:
-    ProgressCallback(const Objective& f, const SearchCallback& cb, std::vector<double>* history)
-        : f_(f), cb_(cb), history_(history) {}
+    CeresProgress(const Objective& f, const ProgressCallback& cb, int maxIterations,
+                  std::vector<double>* history)
+        : f_(f), cb_(cb), maxIterations_(maxIterations), history_(history) {}
     ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
         history_->push_back(s.cost);
-        if (cb_ && !cb_({f_.evaluations(), s.cost, "refine"}))
+        if (!reportProgress(cb_, searchProgress("refine", f_, s.iteration, maxIterations_, s.cost)))
             return ceres::SOLVER_ABORT;
         return ceres::SOLVER_CONTINUE;
     }
 
 private:
     const Objective& f_;
-    const SearchCallback& cb_;
+    const ProgressCallback& cb_;
+    int maxIterations_;
     std::vector<double>* history_;
 };
 
@@ -278,7 +292,7 @@ void estimateCovariance(ceres::Problem& problem, RefineResult& out) {
 } // namespace
 
 RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
-                      const SearchCallback& progress, bool computeCovariance,
+                      const ProgressCallback& progress, bool computeCovariance,
                       JacobianUpdate jacobian) {
     RefineResult out;
     const size_t p = f.dimension();
@@ -299,7 +313,7 @@ RefineResult refineLM(const Objective& f, const std::vector<double>& start, int 
     options.parameter_tolerance = 1e-4;
     options.num_threads = 1;
     options.logging_type = ceres::SILENT;
-    ProgressCallback callback(f, progress, &out.history);
+    CeresProgress callback(f, progress, maxIterations, &out.history);
     options.callbacks.push_back(&callback);
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);

@@ -2,20 +2,15 @@
 // Optimisers over an Objective's normalised box [0, 1]^p: the paper's population-level EA,
 // CMA-ES from pagmo2, and a local Levenberg-Marquardt refinement with the parameter
 // covariance from Ceres Solver.
+#include "common/progress.h"
 #include "ident/objective.h"
 
 #include <cstdint>
-#include <functional>
 
 namespace gs::ident {
 
-struct SearchProgress {
-    int evaluations = 0;
-    double bestError = 0;
-    std::string stage;
-};
-using SearchCallback = std::function<bool(const SearchProgress&)>;
-
+// Progress: stage "ea", "cmaes" or "refine"; done = the objective's evaluations so far; best =
+// the best error; fraction = this search's share of its budget (iterations for "refine").
 struct SearchResult {
     std::vector<double> best;
     double bestError = 0;
@@ -26,11 +21,11 @@ struct SearchResult {
 /// The paper's population-level EA on real vectors: meet with Pm = Cp/Mp, reproduce
 /// (two-point crossover) with Pr = 1 - Cp/Mp or fight; otherwise clone and mutate one gene.
 SearchResult searchEA(const Objective& f, const std::vector<double>& start, int maxEvaluations,
-                      int maxPopulation, uint64_t seed, const SearchCallback& progress);
+                      int maxPopulation, uint64_t seed, const ProgressCallback& progress);
 
 /// CMA-ES (pagmo2), one generation per call so that progress and cancel work.
 SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, int maxEvaluations,
-                         uint64_t seed, const SearchCallback& progress);
+                         uint64_t seed, const ProgressCallback& progress);
 
 struct RefineResult {
     std::vector<double> best;
@@ -51,7 +46,7 @@ enum class JacobianUpdate {
 /// Levenberg-Marquardt (Ceres) from `start`, finite-difference Jacobian, then the covariance
 /// of the estimate (pseudo-inverse of JᵀJ times the residual variance).
 RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
-                      const SearchCallback& progress, bool computeCovariance = true,
+                      const ProgressCallback& progress, bool computeCovariance = true,
                       JacobianUpdate jacobian = JacobianUpdate::FiniteDifferences);
 
 } // namespace gs::ident

@@ -1,5 +1,8 @@
 #include "render/robot_recording.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace gs::render {
 
 namespace {
@@ -48,8 +51,7 @@ PlaybackFrame captureFrame(const sim::Simulator& sim) {
 }
 
 Recording recordGait(evaluation::GaitEvaluator& evaluator, const gait::Gait& gait,
-                     double duration_s, double framePeriod_s,
-                     const std::function<bool()>& keepGoing) {
+                     double duration_s, double framePeriod_s, const ProgressCallback& progress) {
     Recording rec;
     rec.period_s = framePeriod_s;
     sim::Simulator& sim = evaluator.simulator();
@@ -59,9 +61,15 @@ Recording recordGait(evaluation::GaitEvaluator& evaluator, const gait::Gait& gai
         return rec;
     }
     sim::RunOptions options = evaluation::runOptionsFor(gait, duration_s, framePeriod_s);
-    options.progress = [&](double) {
+    const int64_t frames = std::max(1L, std::lround(duration_s / framePeriod_s));
+    options.progress = [&](const Progress& run) {
         rec.frames.push_back(captureFrame(sim));
-        return !keepGoing || keepGoing();
+        Progress p;
+        p.stage = "recording";
+        p.done = static_cast<int64_t>(rec.frames.size());
+        p.total = frames;
+        p.fraction = run.fraction;
+        return reportProgress(progress, p);
     };
     rec.run = sim::runSchedule(sim, evaluation::scheduleFor(gait, evaluator.legStates()), options);
     rec.run.trace.clear(); // the frames carry what playback needs

@@ -37,10 +37,11 @@ using RecordingPtr = std::shared_ptr<const Recording>;
 inline constexpr double kSupportHeight_m = 0.004;
 
 /// Walks `gait` for duration_s in the evaluator's simulator and samples a frame every
-/// framePeriod_s. `keepGoing` (optional) is polled every frame; false stops early.
+/// framePeriod_s. `progress` (optional) is called every frame (done/total: frames); false
+/// stops early (rec.run.cancelled).
 Recording recordGait(evaluation::GaitEvaluator& evaluator, const gait::Gait& gait,
                      double duration_s, double framePeriod_s = 0.02,
-                     const std::function<bool()>& keepGoing = {});
+                     const ProgressCallback& progress = {});
 
 /// One frame from the simulator's current state (masses from its model).
 PlaybackFrame captureFrame(const sim::Simulator& sim);

@@ -184,9 +184,9 @@ SafetyReport checkGait(const gait::Gait& gait, const sim::SimModel& model, const
     run.duration_s = report.duration_s;
     run.samplePeriod_s = o.samplePeriod_s;
     run.limits = o.limits;
-    run.progress = [&](double t_s) {
+    run.progress = [&](const Progress& p) {
         watch.sample(sim, o.limits, o.samplePeriod_s);
-        return !o.progress || o.progress(t_s);
+        return reportProgress(o.progress, p);
     };
     const sim::RunResult result = sim::runSchedule(
         sim, [&](int k) { return gait.referencesAt(k, table); }, run);

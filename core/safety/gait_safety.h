@@ -9,8 +9,6 @@
 #include "sim/model.h"
 #include "sim/run.h"
 
-#include <functional>
-
 namespace gs::safety {
 
 struct SafetyOptions {
@@ -23,8 +21,9 @@ struct SafetyOptions {
     /// and lifting off) before it is an error; any negative margin is at least a warning.
     double unstableGrace_s = 0.1;
     sim::FeasibilityLimits limits;
-    /// Called every sample with the simulated time; false cancels (report.cancelled).
-    std::function<bool(double t_s)> progress;
+    /// Called every sample (sim::RunOptions::progress: done/total simulation steps); false
+    /// cancels (report.cancelled).
+    ProgressCallback progress;
 };
 
 /// Simulated time the check uses for `gait` with `options`.

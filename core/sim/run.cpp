@@ -122,6 +122,15 @@ void judge(Simulator& sim, const RunOptions& opt, bool floor, RunResult& r) {
     r.feasible = r.reasons.empty() && !r.cancelled;
 }
 
+Progress runProgress(long steps, long totalSteps) {
+    Progress p;
+    p.stage = "simulating";
+    p.done = steps;
+    p.total = totalSteps;
+    p.fraction = fractionOf(steps, totalSteps);
+    return p;
+}
+
 } // namespace
 
 RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const RunOptions& opt) {
@@ -149,7 +158,7 @@ RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const R
             monitor.closeControlStep(r);
             refs = schedule(static_cast<int>(i / stepsPerControl));
             sim.setReferences(refs);
-            if (!stepsPerSample && opt.progress && !opt.progress(sim.time_s())) {
+            if (!stepsPerSample && !reportProgress(opt.progress, runProgress(i, totalSteps))) {
                 r.cancelled = true;
                 break;
             }
@@ -164,7 +173,7 @@ RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const R
             recorder.afterStep();
             if ((i + 1) % stepsPerSample == 0) {
                 r.trace.push_back(recorder.sample(refs));
-                if (opt.progress && !opt.progress(sim.time_s())) {
+                if (!reportProgress(opt.progress, runProgress(i + 1, totalSteps))) {
                     r.cancelled = true;
                     break;
                 }

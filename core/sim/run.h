@@ -3,6 +3,7 @@
 // judges the run the way the paper's learner needs: distance, speed and feasibility.
 // RunResult is the one result type of a gait run (the simulator, the gait evaluator, the
 // studio); the EA keeps a compact copy of it per phenotype (evo::FitnessResult).
+#include "common/progress.h"
 #include "sim/recorder.h"
 
 #include <functional>
@@ -45,8 +46,9 @@ struct RunOptions {
     /// The fewest legs in support over the gait grid's control steps (discrete gaits), judged
     /// with the run; -1: no grid (continuous gaits, raw schedules).
     int gridMinSupportLegs = -1;
-    /// Called every sample (or every control step without a trace); false cancels.
-    std::function<bool(double t_s)> progress;
+    /// Called after every sample (or every control step without a trace): done/total are
+    /// simulation steps, fraction the share of duration_s simulated; false cancels.
+    ProgressCallback progress;
 };
 
 struct RunResult {

@@ -391,7 +391,7 @@ private slots:
         const EvolutionResult whole = runWith(c, 1, matchFactory(16));
         Evolution evo(c, matchFactory(16), "analytic-match");
         int batches = 0;
-        evo.run([&](const EvolutionProgress&) -> bool {
+        evo.run([&](const Progress&) -> bool {
             if (++batches == 10)
                 evo.saveCheckpoint(path);
             return batches < 25; // "Ctrl-C" later on
@@ -430,8 +430,10 @@ private slots:
         bool fractionOk = true;
         Evolution evo(c, matchFactory(16), "analytic-match");
         const EvolutionResult stopped =
-            evo.run([&batches, &fractionOk](const EvolutionProgress& p) -> bool {
-                fractionOk = fractionOk && p.fractionDone >= 0 && p.fractionDone <= 1;
+            evo.run([&batches, &fractionOk, &evo](const Progress& p) -> bool {
+                fractionOk = fractionOk && p.fraction >= 0 && p.fraction <= 1 &&
+                             p.fraction == evo.status().fractionDone && p.stage == "evolve" &&
+                             p.done == evo.status().simulations;
                 return ++batches < 3;
             });
         QVERIFY(fractionOk);

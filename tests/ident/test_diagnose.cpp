@@ -81,8 +81,26 @@ private slots:
         ident::IdentifyOptions o;
         o.parameters = {"k", "omega_max"};
         o.maxEvaluations = 24;
+        std::vector<Progress> reports;
+        o.progress = [&reports](const Progress& p) {
+            reports.push_back(p);
+            return true;
+        };
         const ident::IdentifyResult r = ident::identify(sim::defaultModel(), d, o);
         QVERIFY(r.errorAfter < 0.5 * r.errorBefore);
+        // the searches' reports as the whole call's: simulations counted up, the global
+        // search's best error never above the start's, the fraction below 1 until the end
+        QVERIFY(!reports.empty());
+        QCOMPARE(reports.front().stage, std::string("cmaes"));
+        QCOMPARE(reports.back().stage, std::string("refine"));
+        for (size_t i = 0; i < reports.size(); ++i) {
+            QVERIFY(reports[i].fraction >= 0 && reports[i].fraction <= 0.99);
+            QCOMPARE(reports[i].total, int64_t(24 + o.refineIterations * 4));
+            if (reports[i].stage == "cmaes")
+                QVERIFY(reports[i].best <= r.errorBefore * (1 + 1e-12));
+            if (i > 0)
+                QVERIFY(reports[i].done >= reports[i - 1].done);
+        }
         for (const auto& p : r.parameters) {
             const double want = p.name == "k" ? 11.0 : 5.2;
             QVERIFY2(std::abs(p.value - want) < 0.05 * want,

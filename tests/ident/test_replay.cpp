@@ -95,7 +95,20 @@ private slots:
         QTemporaryDir dir;
         ident::saveDataset(d, dir.path().toStdString());
         const ident::Dataset back = ident::loadDataset(dir.path().toStdString());
-        const ident::ComparisonResult c = ident::compareModel(model, back);
+        ident::CompareOptions co;
+        std::vector<Progress> reports;
+        co.progress = [&reports](const Progress& p) {
+            reports.push_back(p);
+            return true;
+        };
+        const ident::ComparisonResult c = ident::compareModel(model, back, co);
+        // one report per replayed experiment, counted up to the total
+        QCOMPARE(reports.size(), back.experiments.size());
+        for (size_t i = 0; i < reports.size(); ++i) {
+            QCOMPARE(reports[i].done, int64_t(i + 1));
+            QCOMPARE(reports[i].total, int64_t(back.experiments.size()));
+        }
+        QCOMPARE(reports.back().fraction, 1.0);
         for (const auto& s : c.experiments)
             QVERIFY2(s.rmsDistance < 1e-5,
                      qPrintable(QString("%1 %2").arg(s.id.c_str()).arg(s.rmsDistance)));

@@ -132,9 +132,14 @@ private slots:
     void cancelStopsTheCheck() {
         const gait::Gait g = gait::loadGait(resourcePath("gaits/hand-tripod.json"));
         safety::SafetyOptions o;
-        o.progress = [](double t) { return t < 0.3; };
+        double lastFraction = 0;
+        o.progress = [&lastFraction](const Progress& p) {
+            lastFraction = p.fraction;
+            return p.fraction < 0.25;
+        };
         const safety::SafetyReport r = safety::checkGait(g, model, o);
         QVERIFY(r.cancelled);
+        QVERIFY(lastFraction >= 0.25 && lastFraction < 0.3);
         QVERIFY(!r.passes());
     }
 };

@@ -60,7 +60,8 @@ void EvolutionRunner::work(ExperimentPlan plan, std::shared_ptr<Shared> shared) 
         }
         try {
             evo::Evolution evolution(configs[i], factory, key);
-            outcome->result = evolution.run([&](const evo::EvolutionProgress& p) {
+            outcome->result = evolution.run([&](const Progress&) {
+                const evo::EvolutionStatus p = evolution.status();
                 Event e{Event::Point, int(i), {}, nullptr};
                 e.point.iteration = p.iterations;
                 e.point.evaluations = p.simulations; // new work, as in the history

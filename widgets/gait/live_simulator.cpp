@@ -78,7 +78,8 @@ void LiveSimulator::launch() {
             std::shared_ptr<render::Recording> rec;
             if (current())
                 rec = std::make_shared<render::Recording>(
-                    render::recordGait(evaluator, gait, recordDuration, 0.02, current));
+                    render::recordGait(evaluator, gait, recordDuration, 0.02,
+                                       [&current](const Progress&) { return current(); }));
             QMetaObject::invokeMethod(this, [this, rec, generation] {
                 if (rec && !rec->run.cancelled && latest_.load() == generation)
                     emit recorded(rec);

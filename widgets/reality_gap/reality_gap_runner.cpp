@@ -50,7 +50,9 @@ bool RealityGapRunner::compare(const sim::SimModel& model, DatasetPtr data) {
     return launch([this, model, data] {
         ident::CompareOptions options;
         options.threads = threads_;
-        options.progress = [this](double f) { return postProgress(tr("Comparing"), f); };
+        options.progress = [this](const Progress& p) {
+            return postProgress(tr("Comparing"), p.fraction);
+        };
         auto result = std::make_shared<const ident::ComparisonResult>(
             ident::compareModel(model, *data, options));
         QMetaObject::invokeMethod(this, [this, result] { emit compared(result); });
@@ -62,8 +64,8 @@ bool RealityGapRunner::diagnose(const sim::SimModel& model, DatasetPtr data, boo
         ident::DiagnoseOptions options;
         options.threads = threads_;
         options.allChannels = allChannels;
-        options.progress = [this](const std::string& stage, double f) {
-            return postProgress(QString::fromStdString(stage), f);
+        options.progress = [this](const Progress& p) {
+            return postProgress(QString::fromStdString(p.stage), p.fraction);
         };
         auto result =
             std::make_shared<const ident::DiagnoseResult>(ident::diagnose(model, *data, options));
@@ -75,13 +77,12 @@ bool RealityGapRunner::identify(const sim::SimModel& model, DatasetPtr data,
                                 ident::IdentifyOptions options) {
     return launch([this, model, data, options]() mutable {
         options.threads = threads_;
-        const int budget = std::max(1, options.maxEvaluations + options.refineIterations * 4);
-        options.progress = [this, budget](const ident::SearchProgress& p) {
-            const int n = p.evaluations;
-            const double e = p.bestError;
+        options.progress = [this](const Progress& p) {
+            const int n = static_cast<int>(p.done);
+            const double e = p.best;
             QMetaObject::invokeMethod(this, [this, n, e] { emit errorPoint(n, e); });
             return postProgress(tr("Identifying (%1)").arg(QString::fromStdString(p.stage)),
-                                std::min(0.99, double(n) / budget));
+                                p.fraction);
         };
         auto result =
             std::make_shared<const ident::IdentifyResult>(ident::identify(model, *data, options));
