@@ -6,6 +6,7 @@
 #include "robot/robot.h"
 
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -111,6 +112,16 @@ struct Dataset {
 /// gs::InputError on the first error ("FILE: line N, column C: MESSAGE (value V)" for CSV
 /// files, "FILE: experiments[2].setup: MESSAGE (value V)" for dataset.json).
 Dataset loadDataset(const std::string& path);
+
+/// Where parseDataset gets an experiment's CSV text: called with the file's path as the
+/// manifest names it, resolved against the folder; std::nullopt when there is no such file.
+using CsvSource = std::function<std::optional<std::string>(const std::string& path)>;
+
+/// loadDataset without the disk: `jsonText` is the dataset.json text, `sourceName` names it
+/// in messages, `folder` resolves the experiments' relative file names, `csvText` supplies
+/// the CSV texts. Same checks, errors and warnings as loadDataset.
+Dataset parseDataset(const std::string& jsonText, const std::string& sourceName,
+                     const std::string& folder, const CsvSource& csvText);
 
 /// Parses one experiment CSV text; `sourceName` is used in messages. Warnings are appended.
 /// With `tolerateTruncatedLastLine` (an experiment marked incomplete) a last line without a

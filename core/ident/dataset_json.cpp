@@ -75,9 +75,13 @@ OrderedJson newDatasetDocument(const std::string& robot, const std::string& desc
 }
 
 OrderedJson readDatasetDocument(const std::string& jsonPath) {
+    return parseDatasetDocument(readWholeFile(jsonPath), jsonPath);
+}
+
+OrderedJson parseDatasetDocument(const std::string& text, const std::string& jsonPath) {
     OrderedJson doc;
     try {
-        doc = OrderedJson::parse(readWholeFile(jsonPath));
+        doc = OrderedJson::parse(text);
     } catch (const OrderedJson::parse_error& e) {
         throwInputError(jsonPath, "",
                         std::string("not valid JSON at byte ") + std::to_string(e.byte) + ": " +

@@ -18,6 +18,8 @@ OrderedJson newDatasetDocument(const std::string& robot, const std::string& desc
 /// Reads an existing dataset.json keeping every key (and its order) for rewriting; checks
 /// format and version. Throws gs::InputError naming the file and key.
 OrderedJson readDatasetDocument(const std::string& jsonPath);
+/// The same from the text; `sourceName` names it in messages.
+OrderedJson parseDatasetDocument(const std::string& text, const std::string& sourceName);
 
 /// Replaces the entry with the same id (keeping its position) or appends it.
 void putExperimentEntry(OrderedJson& doc, const Experiment& experiment);

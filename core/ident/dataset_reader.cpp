@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 namespace fs = std::filesystem;
 
@@ -41,7 +42,7 @@ BenchConditions readBenchConditions(const JsonReader& b) {
     return c;
 }
 
-Experiment readExperiment(const JsonReader& e, const fs::path& folder,
+Experiment readExperiment(const JsonReader& e, const fs::path& folder, const CsvSource& csvText,
                           std::vector<std::string>& warnings) {
     Experiment x;
     x.id = e.string("id");
@@ -89,11 +90,11 @@ Experiment readExperiment(const JsonReader& e, const fs::path& folder,
     if (csv.is_relative())
         csv = folder / csv;
     x.path = csv.string();
-    std::error_code ec;
-    if (!fs::is_regular_file(csv, ec))
+    const std::optional<std::string> text = csvText(x.path);
+    if (!text)
         e.fail("file", "file not found: " + x.path, inQuotes(x.file));
 
-    x.table = parseExperimentCsv(readWholeFile(x.path), x.path, &warnings, x.incomplete);
+    x.table = parseExperimentCsv(*text, x.path, &warnings, x.incomplete);
 
     for (size_t j = 0; j < x.channels.size(); ++j) {
         const std::string& name = x.channels[j];
@@ -174,10 +175,21 @@ Dataset loadDataset(const std::string& path) {
         throwInputError(jsonPath.string(), "",
                         std::string("missing: a data set folder holds ") + kDatasetFileName);
 
+    return parseDataset(readWholeFile(jsonPath.string()), jsonPath.string(), folder.string(),
+                        [](const std::string& csvPath) -> std::optional<std::string> {
+                            std::error_code ec;
+                            if (!fs::is_regular_file(csvPath, ec))
+                                return std::nullopt;
+                            return readWholeFile(csvPath);
+                        });
+}
+
+Dataset parseDataset(const std::string& jsonText, const std::string& sourceName,
+                     const std::string& folder, const CsvSource& csvText) {
     Dataset ds;
-    ds.folder = folder.string();
-    const std::string jsonFile = jsonPath.string();
-    const Json doc = loadJsonFile(jsonFile);
+    ds.folder = folder;
+    const std::string& jsonFile = sourceName;
+    const Json doc = parseJsonText(jsonText, jsonFile);
     const JsonReader root(doc, jsonFile);
 
     ds.format = root.string("format");
@@ -204,7 +216,7 @@ Dataset loadDataset(const std::string& path) {
         const JsonReader e = experiments.at(i);
         if (!e.node().is_object())
             e.fail("", "expected an object", jsonValueText(e.node()));
-        Experiment x = readExperiment(e, folder, ds.warnings);
+        Experiment x = readExperiment(e, fs::path(folder), csvText, ds.warnings);
         if (auto [it, fresh] = ids.emplace(x.id, i); !fresh)
             e.fail("id",
                    "duplicate experiment id (also experiments[" + std::to_string(it->second) + "])",
