@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <system_error>
 
@@ -75,7 +76,8 @@ std::string formatValue(double value) {
 }
 
 std::string formatTime(double t_s) {
-    char buf[64];
+    // Any finite double in fixed notation: up to 309 integer digits, the point, 6 decimals.
+    char buf[std::numeric_limits<double>::max_exponent10 + 16];
     auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, t_s, std::chars_format::fixed, 6);
     if (ec != std::errc())
         throw std::runtime_error("formatTime: cannot format a time");

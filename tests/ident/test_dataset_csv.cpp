@@ -255,6 +255,22 @@ private slots:
         QVERIFY(ds.warnings[0].find(s.path("exp1.csv") + ": line 1, column temperature") == 0);
         QVERIFY(ds.warnings[1].find("column Foot1_x") != std::string::npos);
     }
+
+    // fuzz_dataset_csv's round trip: a t the reader takes (any finite value) made the writer
+    // throw "formatTime: cannot format a time" beyond 1e57 s (a 64-byte buffer).
+    void hugeTimesAreWrittenAndReadBack() {
+        const ExperimentTable t = parseExperimentCsv(
+            lines({kHeader, row("0"), row("1e300"), row("1.7976931348623157e308")}), "huge.csv");
+        Experiment x;
+        x.id = "huge";
+        x.file = "huge.csv";
+        x.table = t;
+        const ExperimentTable back = parseExperimentCsv(experimentCsvText(x), "written.csv");
+        QCOMPARE(back.rows(), size_t(3));
+        QCOMPARE(back.t_s[1], 1e300);
+        QCOMPARE(back.t_s[2], std::numeric_limits<double>::max());
+        QCOMPARE(back.column("foot1_z"), t.column("foot1_z"));
+    }
 };
 
 QTEST_APPLESS_MAIN(TestDatasetCsv)
