@@ -15,6 +15,7 @@
 #include "robot_server.h"
 #include "robotd_options.h"
 #include "sim/model.h"
+#include "virtual_robot.h"
 
 #include <CLI/CLI.hpp>
 #include <QCoreApplication>

@@ -29,7 +29,7 @@ constexpr int64_t kSecondLook_ms = 100;
 
 } // namespace
 
-RobotController::RobotController(VirtualRobot& robot, AuthGuard& auth, ControllerConfig config,
+RobotController::RobotController(RobotHardware& robot, AuthGuard& auth, ControllerConfig config,
                                  Log log)
     : robot_(robot), auth_(auth), config_(std::move(config)), log_(std::move(log)),
       store_(config_.store, log_) {
@@ -373,7 +373,9 @@ void RobotController::stepOnce() {
         log_("the simulation became unstable: robot reset to rest in the neutral pose");
         robot_.recover();
         player_.stop();
-        setState(RobotState::Idle);
+        // An ESTOP stays latched through the reset: motion is refused until CLEAR_ESTOP.
+        if (state_ != RobotState::EStopped)
+            setState(RobotState::Idle);
         sendToActive(Error{ErrorCode::Internal, "simulation unstable; robot reset to neutral"});
     }
     if (moving() && now_ms_ - lastHostFrame_ms_ > config_.watchdog_ms)

@@ -11,7 +11,7 @@
 #include "gait_store.h"
 #include "host_link.h"
 #include "link/frame.h"
-#include "virtual_robot.h"
+#include "robot_hardware.h"
 
 #include <algorithm>
 #include <functional>
@@ -36,7 +36,7 @@ class RobotController {
 public:
     using Log = std::function<void(const std::string&)>;
 
-    RobotController(VirtualRobot& robot, AuthGuard& auth, ControllerConfig config, Log log);
+    RobotController(RobotHardware& robot, AuthGuard& auth, ControllerConfig config, Log log);
 
     void linkOpened(HostLink* link);
     /// The connection is gone: forget it (never touched again).
@@ -121,7 +121,7 @@ private:
     bool moving() const;
     HostLink* active() const { return active_; }
 
-    VirtualRobot& robot_;
+    RobotHardware& robot_;
     AuthGuard& auth_;
     ControllerConfig config_;
     Log log_;

@@ -3,6 +3,7 @@
 // stepped 1 ms at a time, with what the real robot adds around its servos (a safe-speed ramp
 // for moves the host did not ask for, holding the present pose on ESTOP) and what its sensors
 // and a motion-capture system would measure. Plain C++ (no Qt).
+#include "robot_hardware.h"
 #include "sim/recorder.h"
 #include "sim/simulator.h"
 
@@ -10,18 +11,7 @@
 
 namespace gs::robotd {
 
-/// One reading of the sensors and of the (simulated) motion capture.
-struct RobotSample {
-    robot::JointArray q_deg{}; // measured joint angles, degrees relative to neutral
-    double accX = 0, accY = 0; // specific force in the trunk frame, m/s², averaged since the
-                               // previous sample
-    Eigen::Vector3d gyro_deg_s = Eigen::Vector3d::Zero(); // trunk frame
-    std::array<Eigen::Vector3d, robot::kLegs> foot_trunk_m{};
-    Eigen::Vector3d trunk_m = Eigen::Vector3d::Zero(); // world, since the last setSetup()
-    double roll_deg = 0, pitch_deg = 0, yaw_deg = 0;
-};
-
-class VirtualRobot {
+class VirtualRobot : public RobotHardware {
 public:
     /// Builds the floor and the stand worlds (each settled in the neutral pose); starts on
     /// the floor. Throws gs::InputError for an unusable model.
@@ -29,31 +19,31 @@ public:
 
     /// Puts the robot at rest in the neutral pose in `setup` (the settled state of that world;
     /// the world frame restarts there).
-    void setSetup(sim::Setup setup);
+    void setSetup(sim::Setup setup) override;
     sim::Setup setup() const { return setup_; }
 
     /// New references (degrees relative to neutral). With `safeSpeed` the servos' references
     /// move there at the safe speed; otherwise they jump there (the servos' own dynamics
     /// remain).
-    void command(const robot::JointArray& refs_deg, bool safeSpeed);
+    void command(const robot::JointArray& refs_deg, bool safeSpeed) override;
     /// ESTOP: every joint holds the angle it has now, at once.
-    void holdPresentPose();
+    void holdPresentPose() override;
     /// True while a safe-speed move has not reached its references.
     bool approaching() const { return safe_; }
 
     /// One step of the simulation (1 ms for Ragno).
-    void step();
+    void step() override;
     double step_s() const;
     /// The sensors now; the accelerometer is averaged since the previous sample().
-    RobotSample sample();
+    RobotSample sample() override;
 
-    const robot::RobotDescription& robot() const { return model_.robot; }
+    const robot::RobotDescription& robot() const override { return model_.robot; }
     const sim::SimModel& model() const { return model_; }
     /// The references the servos act on now, degrees.
     const robot::JointArray& servoReferences_deg() const { return applied_; }
     /// True when the simulation became unusable; recover() puts the robot back at rest.
-    bool blewUp() const;
-    void recover();
+    bool blewUp() const override;
+    void recover() override;
 
 private:
     sim::Simulator& sim();

@@ -1,23 +1,24 @@
 foreach(t test_link_protocol test_link_malformed)
     gs_add_test(${t} SOURCES ${t}.cpp link_test_support.h LIBS gs_link_protocol)
 endforeach()
+# The daemon's protocol logic in-process (regressions found by tests/fuzz).
+gs_add_test(test_robot_controller SOURCES test_robot_controller.cpp LIBS gs_robotd_core)
 
-# Fuzzing the decoder (libFuzzer + ASan + UBSan). With clang as the project compiler the
-# target is built here; otherwise (the usual g++ build) run_fuzz.sh compiles it with
-# clang++ directly from the sources. CTest runs it for GS_FUZZ_SECONDS as `fuzz_link_decoder`
-# (label "fuzz", in CI) and for GS_FUZZ_LONG_SECONDS as `fuzz_link_decoder_long` (labels
-# "fuzz;long"); exclude both with `ctest -LE fuzz`.
-set(GS_FUZZ_SECONDS 20 CACHE STRING "Seconds the fuzz_link_decoder test fuzzes")
-set(GS_FUZZ_LONG_SECONDS 300 CACHE STRING "Seconds the fuzz_link_decoder_long test fuzzes")
+# Fuzzing the decoder (libFuzzer + ASan + UBSan). With GS_FUZZ (a clang tree with the
+# sanitizers, see tests/fuzz/CMakeLists.txt) the target is built here against gs_link_protocol,
+# which tests/fuzz instruments for coverage; otherwise (the usual g++ build) run_fuzz.sh
+# compiles it with clang++ directly from the sources. CTest runs it for GS_FUZZ_SECONDS as
+# `fuzz_link_decoder` (label "fuzz", in CI) and for GS_FUZZ_LONG_SECONDS as
+# `fuzz_link_decoder_long` (labels "fuzz;long"); exclude both with `ctest -LE fuzz`.
+set(GS_FUZZ_SECONDS 20 CACHE STRING "Seconds each short fuzz test (label fuzz) fuzzes")
+set(GS_FUZZ_LONG_SECONDS 300 CACHE STRING "Seconds each long fuzz test (fuzz;long) fuzzes")
 set(fuzz_dir "${CMAKE_CURRENT_BINARY_DIR}/fuzz")
-if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
-    get_property(link_sources GLOBAL PROPERTY GS_LINK_PROTOCOL_SOURCES)
-    add_executable(fuzz_link_decoder fuzz_link_decoder.cpp ${link_sources})
-    target_include_directories(fuzz_link_decoder PRIVATE ${PROJECT_SOURCE_DIR}/core)
+if(GS_FUZZ)
+    add_executable(fuzz_link_decoder fuzz_link_decoder.cpp)
+    target_link_libraries(fuzz_link_decoder PRIVATE gs_link_protocol)
     set_target_properties(fuzz_link_decoder PROPERTIES AUTOMOC OFF)
-    target_compile_options(fuzz_link_decoder PRIVATE -fsanitize=fuzzer,address,undefined
-                           -fno-sanitize-recover=undefined)
-    target_link_options(fuzz_link_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_compile_options(fuzz_link_decoder PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_link_decoder PRIVATE -fsanitize=fuzzer)
 endif()
 # A fuzz run of SECONDS keeping its corpus in WORKDIR, killed after TIMEOUT s.
 function(gs_add_fuzz_test name seconds workdir timeout labels)
