@@ -32,6 +32,25 @@ if(GS_SANITIZE)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
+# GS_FUZZ: the libFuzzer targets of tests/fuzz and tests/link are CMake targets, linked against
+# the engine libraries they fuzz (instrumented for coverage there). Only in a clang tree with
+# the sanitizers on (the CI's build/asan) and a clang with its libFuzzer runtime; elsewhere
+# the fuzz tests compile themselves with clang++ (tests/fuzz/run_fuzz_target.sh).
+set(GS_FUZZ OFF)
+if(GS_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES Clang)
+    include(CheckCXXSourceCompiles)
+    set(CMAKE_REQUIRED_FLAGS -fsanitize=fuzzer)
+    check_cxx_source_compiles([[
+#include <cstddef>
+#include <cstdint>
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }
+]] GS_HAVE_LIBFUZZER)
+    unset(CMAKE_REQUIRED_FLAGS)
+    if(GS_HAVE_LIBFUZZER)
+        set(GS_FUZZ ON)
+    endif()
+endif()
+
 # Where the bundled robots, gaits and examples live in the build tree and after install.
 set(GS_RESOURCE_DIR_BUILD "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 include(GNUInstallDirs)

@@ -3,13 +3,15 @@
 #   packaging/setup.sh run    install what is missing, build, start the studio
 #   packaging/setup.sh test   install what is missing, build, run all tests (as CI does)
 #   packaging/setup.sh deps   only install the Debian packages
-# Environment: BUILD_DIR (default build/release), JOBS (default 2).
+# Environment: BUILD_DIR (default build/release), JOBS (default 2), TEST_EXCLUDE (labels the
+# test mode leaves out, default long; CI's .ci/run adds fuzz, which it runs in its clang tree).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 mode=${1:-test}
 BUILD_DIR=${BUILD_DIR:-build/release}
 JOBS=${JOBS:-2}
+TEST_EXCLUDE=${TEST_EXCLUDE:-long}
 
 PACKAGES=(
     build-essential cmake pkg-config git
@@ -57,7 +59,7 @@ test)
     install_packages
     build
     cd "$BUILD_DIR"
-    ctest --output-on-failure -j"$JOBS" -LE long --timeout 1200
+    ctest --output-on-failure -j"$JOBS" -LE "$TEST_EXCLUDE" --timeout 1200
     ;;
 *)
     echo "usage: $0 run|test|deps" >&2

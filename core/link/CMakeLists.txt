@@ -14,9 +14,5 @@ add_library(gs_link_protocol STATIC ${GS_LINK_PROTOCOL_SOURCES})
 target_link_libraries(gs_link_protocol PUBLIC gs_common)
 set_target_properties(gs_link_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# Absolute source paths, for the libFuzzer build in tests/link that compiles them itself.
-list(TRANSFORM GS_LINK_PROTOCOL_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
-set_property(GLOBAL PROPERTY GS_LINK_PROTOCOL_SOURCES "${GS_LINK_PROTOCOL_SOURCES}")
-
 add_subdirectory(transport)
 add_subdirectory(recording)

@@ -2,7 +2,9 @@
 # Builds one fuzz target of tests/fuzz with clang++ (libFuzzer, ASan, UBSan) straight from the
 # sources and runs it, seeded from tests/fuzz/corpus/NAME.
 #   tests/fuzz/run_fuzz_target.sh NAME SECONDS [WORKDIR]
-# NAME: gait_store. WORKDIR (default: a fresh
+# NAME: gait_store, gait_parser, robot_controller, dataset_csv, dataset_manifest (tests/fuzz/
+# CMakeLists.txt says what each fuzzes; a clang tree with GS_SANITIZE builds them as CMake
+# targets instead and does not use this script). WORKDIR (default: a fresh
 # temporary folder) keeps the binary, the corpus between runs, and any crash-* reproducer.
 # Exit 0: no crash; 77: skipped (no clang++ or no libFuzzer); anything else: build failure or
 # a crash, leak or sanitizer report (the reproducer is in WORKDIR).
@@ -21,10 +23,23 @@ if ! command -v "$cxx" >/dev/null 2>&1; then
 fi
 
 common="$src/core/common/*.cpp"
+maxlen=65536
 case "$name" in
 gait_store)
     sources="$common $src/core/robot/*.cpp $src/core/gait/*.cpp $src/core/link/*.cpp"
     sources="$sources $src/core/link/transport/link_text.cpp $src/app/robotd/gait_store.cpp" ;;
+gait_parser)
+    sources="$common $src/core/robot/*.cpp $src/core/gait/*.cpp"
+    maxlen=262144 ;;
+robot_controller)
+    sources="$common $src/core/robot/*.cpp $src/core/gait/*.cpp $src/core/link/*.cpp"
+    sources="$sources $src/core/link/transport/link_text.cpp $src/core/link/transport/link_stats.cpp"
+    for f in gait_store gait_player auth_guard robot_controller; do
+        sources="$sources $src/app/robotd/$f.cpp"
+    done
+    maxlen=16384 ;;
+dataset_csv | dataset_manifest)
+    sources="$common $src/core/ident/dataset*.cpp $src/core/ident/bench_log.cpp" ;;
 *)
     echo "run_fuzz_target.sh: unknown target $name"
     exit 2 ;;
@@ -61,5 +76,5 @@ fi
 
 echo "run_fuzz_target.sh: fuzzing $name for $seconds s in $work"
 cd "$work"
-exec "$binary" -max_total_time="$seconds" -print_final_stats=1 -max_len=65536 -rss_limit_mb=2048 \
+exec "$binary" -max_total_time="$seconds" -print_final_stats=1 -max_len="$maxlen" -rss_limit_mb=2048 \
     -timeout=10 corpus "$here/corpus/$name"
