@@ -77,25 +77,19 @@ const sim::DiagnosisHints& hintsOf(const std::string& effect) {
     return effectOf(effect).description().diagnosis;
 }
 
-// Whether the model can carry the effect besides the ones it has: two effects that both take
-// over a joint's drive (backlash, a compliant gear) cannot sit on the same joint.
-bool combinable(const sim::SimModel& current, const std::string& effect) {
-    sim::SimModel m = current;
-    sim::setEffectEnabled(m, effect, true);
-    try {
-        sim::Simulator probe(m, sim::Setup::Stand, 0.0);
-        return true;
-    } catch (const InputError&) {
-        return false;
-    }
-}
-
-std::vector<std::string> candidatesOf(const sim::SimModel& current, const DiagnoseOptions& opt) {
+std::vector<std::string> candidatesOf(const sim::SimModel& current, const DiagnoseOptions& opt,
+                                      std::vector<std::string>& warnings) {
     std::vector<std::string> candidates = opt.candidates;
     if (candidates.empty())
-        for (const auto& e : sim::allEffects())
-            if (!sim::effectEnabled(current, e.name) && combinable(current, e.name))
+        for (const auto& e : sim::allEffects()) {
+            if (sim::effectEnabled(current, e.name))
+                continue;
+            if (sim::canActTogether(current, e.name))
                 candidates.push_back(e.name);
+            else
+                warnings.push_back(e.name + ": not a candidate, it would drive a joint that an "
+                                            "effect of the model drives already");
+        }
     for (const std::string& effect : candidates)
         effectOf(effect); // names an unknown one
     return candidates;
@@ -288,7 +282,7 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
                   listsOf(data), report, cancelled};
     if (run.lists.fit.empty())
         throwInputError(data.folder, "experiments", "no experiment with weight > 0 to fit");
-    const std::vector<std::string> candidates = candidatesOf(current, opt);
+    const std::vector<std::string> candidates = candidatesOf(current, opt, out.warnings);
 
     report(stageAt("re-identifying the base model", 0.02));
     std::vector<std::string> servo = {"k", "omega_max"};
@@ -303,6 +297,8 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     co.threads = run.threads;
     const ComparisonResult baseCompare = compareModel(out.baseModel, data, co);
     out.evidence = baseCompare.worstWindows;
+    for (const std::string& w : baseCompare.warnings)
+        out.warnings.push_back("base model: " + w);
 
     const std::vector<CandidateTask> tasks =
         makeTasks(run, candidates, servo, figures, out.baseModel, baseCompare);
@@ -366,7 +362,8 @@ Json diagnoseToJson(const DiagnoseResult& r) {
         base[name] = sim::getParameter(r.baseModel, name);
     return {{"verdict", r.verdict},    {"base_error", r.baseError}, {"base_heldout", r.baseHeldout},
             {"base_parameters", base}, {"ranking", ranking},        {"explanation", r.explanation},
-            {"evidence", evidence},    {"wall_s", r.wall_s},        {"cancelled", r.cancelled}};
+            {"evidence", evidence},    {"warnings", r.warnings},    {"wall_s", r.wall_s},
+            {"cancelled", r.cancelled}};
 }
 
 } // namespace gs::ident

@@ -83,6 +83,10 @@ struct DiagnoseResult {
     std::vector<CandidateResult> ranking; // best first
     std::string explanation;
     std::vector<WorstWindow> evidence; // the base model's worst windows
+    /// What the diagnosis did other than asked, one line each: candidates left out because
+    /// they cannot act together with the model's effects, the base comparison's warnings
+    /// (replays that could not start, non-finite samples skipped).
+    std::vector<std::string> warnings;
     double wall_s = 0;
     bool cancelled = false;
 };

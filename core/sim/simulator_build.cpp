@@ -128,6 +128,10 @@ void Simulator::Impl::build() {
     contacts = dJointGroupCreate(0);
     floor = dCreatePlane(nullptr, 0, 0, 1, 0);
     makeEffectHooks();
+    if (const int joint = jointDrivenTwice(model); joint >= 0)
+        throwInputError(model.sourceFile, "effects",
+                        "two effects drive the same joint; enable one of them for it",
+                        jointName(joint));
 
     const Eigen::Vector3d neutralFoot = robot::footPosition(r, 0, robot::LegAngles::Zero());
     const double height = setup == Setup::Stand ? r.standHeight_m : -neutralFoot.z();
@@ -206,15 +210,9 @@ void Simulator::Impl::connect(int joint, dBodyID parent, dBodyID child,
     d.parent = parent;
     d.torqueLimit_nm = servoTorqueLimit_nm(model, joint);
     d.axisLocalParent = rotationOf(parent).transpose() * axis;
-    for (EffectRuntime* e : effects.onDrive) {
-        if (!e->drives(joint))
-            continue;
-        if (d.owner)
-            throwInputError(model.sourceFile, "effects",
-                            "two effects drive the same joint; enable one of them for it",
-                            jointName(joint));
-        d.owner = e;
-    }
+    for (EffectRuntime* e : effects.onDrive)
+        if (!d.owner && e->drives(joint)) // one at most (build() refused a joint driven twice)
+            d.owner = e;
     auto hinge = [&](dBodyID a, dBodyID b) {
         dJointID j = dJointCreateHinge(world, nullptr);
         dJointAttach(j, a, b);

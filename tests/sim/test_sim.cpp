@@ -1,6 +1,7 @@
 // The ODE model: settling on point feet, servo response, determinism, effects, bad models.
 #include "common/error.h"
 #include "robot/leg_states.h"
+#include "sim/effects/registry.h"
 #include "sim/parameters.h"
 #include "sim/run.h"
 
@@ -165,6 +166,27 @@ private slots:
             } catch (const InputError& e) {
                 QVERIFY(std::string(e.what()).find("duration") != std::string::npos);
             }
+        }
+    }
+
+    void effectsDrivingOneJointCannotActTogether() {
+        sim::SimModel m = sim::defaultModel();
+        sim::setEffectEnabled(m, "backlash", true); // every joint
+        QCOMPARE(sim::jointDrivenTwice(m), -1);
+        QVERIFY(!sim::canActTogether(m, "gear_compliance"));
+        QVERIFY(sim::canActTogether(m, "latency"));         // acts on the command, not the drive
+        sim::effectSettings(m, "backlash").joints = {4, 5}; // leg2 femur and tibia
+        sim::effectSettings(m, "gear_compliance").joints = {1, 2};
+        QVERIFY(sim::canActTogether(m, "gear_compliance"));
+        sim::effectSettings(m, "gear_compliance").joints = {2, 5};
+        QVERIFY(!sim::canActTogether(m, "gear_compliance"));
+        sim::setEffectEnabled(m, "gear_compliance", true);
+        QCOMPARE(sim::jointDrivenTwice(m), 5);
+        try { // the simulator refuses what jointDrivenTwice names
+            sim::Simulator s(m, sim::Setup::Stand);
+            QFAIL("no error");
+        } catch (const InputError& e) {
+            QVERIFY2(std::string(e.what()).find("leg2_tibia") != std::string::npos, e.what());
         }
     }
 

@@ -70,6 +70,31 @@ void setEffectJoint(SimModel& model, const std::string& effect, int joint) {
     effectSettings(model, effect).joint = joint;
 }
 
+int jointDrivenTwice(const SimModel& model) {
+    std::array<int, robot::kJoints> drivers{};
+    const auto& all = effectRegistry();
+    for (size_t i = 0; i < all.size(); ++i) {
+        if (!model.effects[i].enabled)
+            continue;
+        const std::unique_ptr<EffectRuntime> r =
+            all[i]->instantiate(model.effects[i], model.step_s());
+        if (!r || !(r->hooks() & EffectRuntime::OnDrive))
+            continue;
+        for (int j = 0; j < robot::kJoints; ++j)
+            drivers[static_cast<size_t>(j)] += r->drives(j) ? 1 : 0;
+    }
+    for (int j = 0; j < robot::kJoints; ++j)
+        if (drivers[static_cast<size_t>(j)] > 1)
+            return j;
+    return -1;
+}
+
+bool canActTogether(const SimModel& model, const std::string& effect) {
+    SimModel m = model;
+    effectSettings(m, effect).enabled = true;
+    return jointDrivenTwice(m) < 0;
+}
+
 double servoTorqueLimit_nm(const SimModel& model, int joint) {
     double limit = model.robot.servo.torque_limit_nm;
     const auto& all = effectRegistry();

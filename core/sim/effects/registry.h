@@ -28,6 +28,14 @@ void setEffectJoint(SimModel& model, const std::string& effect, int joint);
 /// A joint's servo torque limit with the model's effects.
 double servoTorqueLimit_nm(const SimModel& model, int joint);
 
+/// The first joint that more than one of the model's enabled effects drives (effects that take
+/// over a joint's drive, like backlash and a compliant gear, cannot share a joint), -1 if none:
+/// the model's effects can act together. The simulator refuses a model with such a joint.
+int jointDrivenTwice(const SimModel& model);
+/// Whether `effect`, enabled with its settings in `model`, can act together with the model's
+/// other enabled effects (no joint driven twice).
+bool canActTogether(const SimModel& model, const std::string& effect);
+
 /// The names of every effect, comma-separated ("backlash, latency, ...").
 std::string effectNameList();
 
