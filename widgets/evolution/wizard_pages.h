@@ -1,6 +1,7 @@
 #pragma once
 // The pages of the ExperimentWizard, one QWizardPage subclass per step. Each writes its part
 // of the wizard's ExperimentPlan when the user goes on.
+#include <QStringList>
 #include <QWizardPage>
 
 class QCheckBox;
@@ -69,6 +70,7 @@ private:
     FitnessChart* chart_;
     QProgressBar* progress_;
     QLabel* status_;
+    QStringList warnings_; // the runs' warnings, shown when all have finished
     QPushButton* cancel_;
     bool done_ = false;
 };

@@ -55,14 +55,17 @@ RunPage::RunPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard_(wizard
     connect(runner, &EvolutionRunner::runFinished, this, [this](const RunOutcome& o) {
         if (o.run < chart_->runCount())
             chart_->setRunHistory(o.run, o.result.history);
+        for (const std::string& w : o.result.warnings)
+            warnings_ << tr("%1: %2").arg(o.label, QString::fromStdString(w));
     });
     connect(runner, &EvolutionRunner::finished, this, [this](bool cancelled) {
         done_ = true;
         progress_->setValue(1000);
         cancel_->setEnabled(false);
-        status_->setText(cancelled
-                             ? tr("Cancelled; %1 run(s) finished.").arg(wizard_->outcomes().size())
-                             : tr("All runs finished."));
+        status_->setText((cancelled
+                              ? tr("Cancelled; %1 run(s) finished.").arg(wizard_->outcomes().size())
+                              : tr("All runs finished.")) +
+                         (warnings_.isEmpty() ? QString() : "\n" + warnings_.join("\n")));
         chart_->replotNow();
         emit completeChanged();
     });
@@ -77,6 +80,7 @@ void RunPage::initializePage() {
                     .arg(plan.runs)
                     .arg(plan.maxEvaluations));
     chart_->clear();
+    warnings_.clear();
     chart_->setMaxPopulation(plan.maxPopulation);
     chart_->setPaperSpeed(preset.paperSpeed_mps);
     done_ = false;

@@ -71,12 +71,16 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
                 diagnosis_->setResult(r);
                 tabs_->setCurrentWidget(diagnosis_);
                 status_->setText(tr("Diagnosis: %1").arg(QString::fromStdString(r->verdict)));
+                for (const std::string& w : r->warnings)
+                    emit message(QString::fromStdString(w));
             });
     connect(runner_, &RealityGapRunner::errorPoint, identification_,
             &IdentificationView::addErrorPoint);
     connect(runner_, &RealityGapRunner::identified, this,
             [this](std::shared_ptr<const ident::IdentifyResult> r) {
                 identification_->setResult(r);
+                for (const std::string& w : r->warnings)
+                    emit message(QString::fromStdString(w));
                 if (!r->cancelled && r->errorAfter <= r->errorBefore) {
                     model_ = r->model;
                     emit modelIdentified(model_, r);
