@@ -15,23 +15,29 @@ int stepsFor(double cycleTime_s, double controlPeriod_s) {
     return static_cast<int>(std::ceil(cycleTime_s / controlPeriod_s - 1e-9));
 }
 
-Gait Gait::makeDiscrete(int steps, double controlPeriod_s) {
+namespace {
+
+// A gait of `steps` columns, all of them played; its cells are not set.
+Gait sizedGait(Encoding encoding, int steps, double controlPeriod_s) {
     Gait g;
-    g.encoding = Encoding::Discrete;
+    g.encoding = encoding;
     g.steps = steps;
     g.cycleLength = steps;
     g.controlPeriod_s = controlPeriod_s;
+    return g;
+}
+
+} // namespace
+
+Gait Gait::makeDiscrete(int steps, double controlPeriod_s) {
+    Gait g = sizedGait(Encoding::Discrete, steps, controlPeriod_s);
     for (auto& row : g.states)
         row.assign(static_cast<size_t>(steps), 0);
     return g;
 }
 
 Gait Gait::makeContinuous(int steps, double controlPeriod_s) {
-    Gait g;
-    g.encoding = Encoding::Continuous;
-    g.steps = steps;
-    g.cycleLength = steps;
-    g.controlPeriod_s = controlPeriod_s;
+    Gait g = sizedGait(Encoding::Continuous, steps, controlPeriod_s);
     g.refs_deg.assign(static_cast<size_t>(steps), robot::JointArray{});
     return g;
 }

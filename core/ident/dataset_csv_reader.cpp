@@ -14,19 +14,13 @@ namespace gs::ident {
 
 namespace {
 
+using detail::trimmed;
+
 struct Line {
     std::string_view text; // without the line break (and a '\r' before it)
     int number = 0;        // 1-based, counting every physical line
     bool endsWithNewline = false;
 };
-
-std::string_view trimmed(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-        s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
-        s.remove_suffix(1);
-    return s;
-}
 
 /// Splits at commas. A cell may be double-quoted (a spreadsheet's habit): commas inside the
 /// quotes belong to the cell, "" stands for one quote, the quotes are removed. Cells are

@@ -8,8 +8,6 @@
 
 namespace gs::ident::detail {
 
-namespace {
-
 std::string_view trimmed(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
         s.remove_prefix(1);
@@ -17,6 +15,8 @@ std::string_view trimmed(std::string_view s) {
         s.remove_suffix(1);
     return s;
 }
+
+namespace {
 
 bool isDigit(char c) {
     return c >= '0' && c <= '9';

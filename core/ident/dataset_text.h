@@ -11,6 +11,9 @@ namespace gs::ident::detail {
 
 enum class CellParse { Ok, Empty, NotANumber, NotFinite };
 
+/// `s` without leading and trailing spaces and tabs.
+std::string_view trimmed(std::string_view s);
+
 /// Parses one CSV cell (surrounding spaces/tabs ignored): '.' decimal point, optional sign
 /// and exponent, nothing else; "nan"/"inf" are NotFinite, "" is Empty.
 CellParse parseCell(std::string_view cell, double& out);

@@ -13,6 +13,15 @@ EffectSettings Effect::defaults() const {
     return s;
 }
 
+DiagnosisHints floorOnlyHints(std::vector<std::string> fittedWith) {
+    DiagnosisHints h;
+    h.setups = Setups::Floor;
+    h.channels = Channels::AllByDefault;
+    h.fittedWithAllChannels = std::move(fittedWith);
+    h.evidence = Evidence::Activity;
+    return h;
+}
+
 namespace {
 
 int readJointName(const JsonReader& at, const std::string& key, const std::string& name) {

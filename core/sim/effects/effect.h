@@ -63,6 +63,10 @@ struct DiagnosisHints {
     Evidence evidence = Evidence::Activity;
 };
 
+/// The hints of an effect that acts on the floor only: judged on every channel by default,
+/// named by where the worst windows lie; `fittedWith`: base parameters fitted together with it.
+DiagnosisHints floorOnlyHints(std::vector<std::string> fittedWith = {});
+
 struct EffectDescription {
     std::string name;     // "backlash": the key in the model file
     std::string physics;  // one sentence; the diagnosis explanation starts with it

@@ -27,12 +27,7 @@ public:
                   true,
                   // fitted with the trunk's own mass, which stands in for the slip of the
                   // feet (a heavier trunk is slower too)
-                  {Setups::Floor,
-                   Channels::AllByDefault,
-                   false,
-                   JointPick::None,
-                   {"trunk_mass"},
-                   Evidence::Activity}}) {}
+                  floorOnlyHints({"trunk_mass"})}) {}
 
     std::unique_ptr<EffectRuntime> instantiate(const EffectSettings& s, double) const override {
         return std::make_unique<FootFrictionRuntime>(s.values[0]);

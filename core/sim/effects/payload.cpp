@@ -40,12 +40,7 @@ public:
                   -1,
                   true,
                   // fitted with the trunk's own mass: the base's has absorbed the payload
-                  {Setups::Floor,
-                   Channels::AllByDefault,
-                   false,
-                   JointPick::None,
-                   {"trunk_mass"},
-                   Evidence::Activity}}) {}
+                  floorOnlyHints({"trunk_mass"})}) {}
 
     std::unique_ptr<EffectRuntime> instantiate(const EffectSettings& s, double) const override {
         if (!(s.values[0] > 0))

@@ -35,12 +35,7 @@ public:
                   JointSelector::None,
                   -1,
                   true,
-                  {Setups::Floor,
-                   Channels::AllByDefault,
-                   false,
-                   JointPick::None,
-                   {},
-                   Evidence::Activity}}) {}
+                  floorOnlyHints()}) {}
 
     std::unique_ptr<EffectRuntime> instantiate(const EffectSettings& s, double h) const override {
         return std::make_unique<SoftFloorRuntime>(s.values[0], s.values[1], h);
