@@ -68,6 +68,7 @@ int costRank(const std::string& effect) {
     case sim::Setups::Floor:
         return 1;
     case sim::Setups::Stand:
+    case sim::Setups::Bench:
         break;
     }
     return 2;
@@ -82,7 +83,7 @@ std::vector<std::string> candidatesOf(const sim::SimModel& current, const Diagno
     std::vector<std::string> candidates = opt.candidates;
     if (candidates.empty())
         for (const auto& e : sim::allEffects()) {
-            if (sim::effectEnabled(current, e.name))
+            if (hintsOf(e.name).setups == sim::Setups::Bench || sim::effectEnabled(current, e.name))
                 continue;
             if (sim::canActTogether(current, e.name))
                 candidates.push_back(e.name);
