@@ -13,6 +13,8 @@ Json parseJsonText(const std::string& text, const std::string& sourceName) {
         throwInputError(sourceName, "",
                         std::string("not valid JSON at byte ") + std::to_string(e.byte) + ": " +
                             e.what());
+    } catch (const Json::out_of_range& e) { // a number beyond double (1e400)
+        throwInputError(sourceName, "", std::string("not valid JSON: ") + e.what());
     }
 }
 

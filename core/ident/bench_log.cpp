@@ -55,15 +55,19 @@ std::string quoteNonFiniteTokens(const std::string& text) {
 
 Json parseLogJson(const std::string& text, const std::string& source) {
     try {
-        return Json::parse(text);
-    } catch (const Json::parse_error& first) {
         try {
-            return Json::parse(quoteNonFiniteTokens(text));
-        } catch (const Json::parse_error&) {
-            throwInputError(source, "",
-                            "not valid JSON at byte " + std::to_string(first.byte) + ": " +
-                                first.what());
+            return Json::parse(text);
+        } catch (const Json::parse_error& first) {
+            try {
+                return Json::parse(quoteNonFiniteTokens(text));
+            } catch (const Json::parse_error&) {
+                throwInputError(source, "",
+                                "not valid JSON at byte " + std::to_string(first.byte) + ": " +
+                                    first.what());
+            }
         }
+    } catch (const Json::out_of_range& e) { // a number beyond double (1e400)
+        throwInputError(source, "", std::string("not valid JSON: ") + e.what());
     }
 }
 

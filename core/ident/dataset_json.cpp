@@ -86,6 +86,8 @@ OrderedJson parseDatasetDocument(const std::string& text, const std::string& jso
         throwInputError(jsonPath, "",
                         std::string("not valid JSON at byte ") + std::to_string(e.byte) + ": " +
                             e.what());
+    } catch (const OrderedJson::out_of_range& e) { // a number beyond double (1e400)
+        throwInputError(jsonPath, "", std::string("not valid JSON: ") + e.what());
     }
     if (!doc.is_object())
         throwInputError(jsonPath, "", "expected an object", inlineText(doc).substr(0, 60));

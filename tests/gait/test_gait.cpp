@@ -474,6 +474,17 @@ private slots:
         }
     }
 
+    // A number beyond double (found by fuzz_dataset_manifest in the shared JSON reader).
+    void numberBeyondDoubleNamesTheSource() {
+        try {
+            parseGait("{\"format\": \"gaitstudio-gait\", \"version\": 1e400}", "upload");
+            QFAIL("no error");
+        } catch (const InputError& e) {
+            const std::string message = e.what();
+            QVERIFY2(message.rfind("upload: not valid JSON", 0) == 0, message.c_str());
+        }
+    }
+
     void syntaxErrorNamesTheFile() {
         QTemporaryDir dir;
         const std::string path = dir.filePath("broken.json").toStdString();

@@ -203,6 +203,7 @@ private slots:
 
         expectLogError("[1, 2]", {"expected a JSON object"});
         expectLogError("{\"mass\": ", {"not valid JSON"});
+        expectLogError("{\"mass\": 1e400}", {"not valid JSON", "1e400"}); // beyond double
     }
 
     void nanTokensAreNamed() {

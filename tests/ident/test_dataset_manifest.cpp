@@ -1,6 +1,7 @@
 // Every malformed dataset.json case of shared/spec/measurement-format.md: each message must
 // name the file and the JSON key, and the value.
 #include "common/json_util.h"
+#include "ident/dataset_json.h"
 #include "dataset_test_support.h"
 
 using namespace gs::ident;
@@ -152,6 +153,17 @@ private slots:
         s.json("{\n  \"format\": \"gait-measurements\",\n  \"version\": 1,\n  \"experiments\": [\n"
                "    {\"id\": \"exp1\" \"file\": \"exp1.csv\"}\n  ]\n}\n");
         EXPECT_LOAD_ERROR(s.folder(), s.path("dataset.json"), "not valid JSON", "line 5");
+    }
+
+    // fuzz_dataset_manifest: a number beyond double (1e400) escaped as nlohmann's
+    // out_of_range 406 instead of an InputError naming the file.
+    void numberBeyondDoubleNamesTheFile() {
+        Scratch s;
+        s.good();
+        s.json("{\"format\": \"gait-measurements\", \"version\": 1e400, \"experiments\": []}");
+        EXPECT_LOAD_ERROR(s.folder(), s.path("dataset.json"), "not valid JSON", "1e400");
+        QVERIFY_THROWS_EXCEPTION(gs::InputError,
+                                 detail::parseDatasetDocument("{\"version\": 1e400}", "d.json"));
     }
 
     void missingFolderOrJson() {
