@@ -7,6 +7,7 @@
 #include "ident/diagnose.h"
 #include "ident/identify.h"
 #include "ident/synthesize.h"
+#include "ident/table1.h"
 #include "sim/bench_model.h"
 #include "sim/parameters.h"
 
@@ -113,6 +114,8 @@ struct IdentifyArgs : CommonArgs {
     int maxEvaluations = -1; // -1: 60 for the robot, 400 for a bench data set
     int refine = 10;
     uint64_t seed = 1;
+    bool table = false;
+    int repetitions = 1;
 };
 
 /// identify on a data set of bench experiments: the bench model's servo and friction
@@ -194,13 +197,27 @@ int runIdentify(const IdentifyArgs& a) {
     o.seed = a.seed;
     o.threads = a.threads;
     o.progress = [](const ident::SearchProgress& p) {
-        progressLine("identify: " + p.stage + ", " + std::to_string(p.evaluations) +
-                     " evaluations, best error " + std::to_string(p.bestError));
+        progressLine(
+            "identify: " + p.stage + ", " + std::to_string(p.evaluations) + " evaluations" +
+            (p.fraction >= 0 ? " (" + std::to_string(static_cast<int>(100 * p.fraction)) + " %)"
+                             : std::string()) +
+            ", best error " + std::to_string(p.bestError));
         return !interrupted();
     };
+    if (a.repetitions < 1)
+        throwInputError("", "--repetitions", "must be at least 1", std::to_string(a.repetitions));
     installInterruptHandler();
-    const ident::IdentifyResult r = ident::identify(model, data, o);
+    std::vector<uint64_t> seeds;
+    const std::vector<ident::IdentifyResult> runs =
+        ident::identifyRepeated(model, data, o, a.repetitions, &seeds);
     endProgress();
+    // The run with the lowest fit error is the one reported in full and written by --out.
+    size_t bestRun = 0;
+    for (size_t k = 1; k < runs.size(); ++k)
+        if (runs[k].errorAfter < runs[bestRun].errorAfter)
+            bestRun = k;
+    const ident::IdentifyResult& r = runs[bestRun];
+    const ident::Table1 table = ident::paperTable1(runs, seeds);
     if (!a.out.empty()) {
         sim::SimModel m = r.model;
         m.name = "identified from " + data.folder;
@@ -209,18 +226,40 @@ int runIdentify(const IdentifyArgs& a) {
     std::ostringstream h;
     h.precision(4);
     h << "error " << r.errorBefore << " -> " << r.errorAfter << " (held-out " << r.heldOutBefore
-      << " -> " << r.heldOutAfter << "), " << r.evaluations << " evaluations, " << r.wall_s
-      << " s\n";
+      << " -> " << r.heldOutAfter << "), " << r.evaluations << " evaluations, " << r.wall_s << " s"
+      << (runs.size() > 1 ? " (best of " + std::to_string(runs.size()) + " runs, seed " +
+                                std::to_string(seeds[bestRun]) + ")"
+                          : std::string())
+      << "\n";
     for (const auto& p : r.parameters)
         h << "  " << p.name << " = " << p.value << " " << p.unit << "  [" << p.ciLow << ", "
           << p.ciHigh << "]" << (p.identifiable ? "" : "  (not identifiable from these data)")
           << "\n";
-    h << "experiment        measured  before   after   error% before -> after\n";
-    for (const auto& t : r.table)
-        h << "  " << t.id << "  " << t.measured << "  " << t.simulatedBefore << "  "
-          << t.simulatedAfter << "  " << t.errorPercentBefore << " -> " << t.errorPercentAfter
-          << "\n";
-    emit(a.json, ident::identifyToJson(r), h.str());
+    if (a.table) {
+        h << ident::table1Text(table);
+    } else {
+        h << "experiment        measured  before   after   error% before -> after\n";
+        for (const auto& t : r.table)
+            h << "  " << t.id << "  " << t.measured << "  " << t.simulatedBefore << "  "
+              << t.simulatedAfter << "  " << t.errorPercentBefore << " -> " << t.errorPercentAfter
+              << "\n";
+    }
+    Json out = ident::identifyToJson(r);
+    out["table1"] = ident::table1ToJson(table);
+    Json perRun = Json::array();
+    for (size_t k = 0; k < runs.size(); ++k) {
+        Json params = Json::object();
+        for (const auto& p : runs[k].parameters)
+            params[p.name] = p.value;
+        perRun.push_back({{"seed", seeds[k]},
+                          {"error_after", runs[k].errorAfter},
+                          {"heldout_after", runs[k].heldOutAfter},
+                          {"evaluations", runs[k].evaluations},
+                          {"wall_s", runs[k].wall_s},
+                          {"parameters", params}});
+    }
+    out["runs"] = perRun;
+    emit(a.json, out, h.str());
     return kExitOk;
 }
 
@@ -337,7 +376,15 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
     identify->add_option("--refine-iterations", i->refine,
                          "Levenberg-Marquardt iterations (default 10)");
     identify->add_option("--seed", i->seed, "Random seed");
-    identify->add_option("--out", i->out, "Write the identified model here");
+    identify->add_option("--out", i->out,
+                         "Write the identified model here (of several repetitions: the one with "
+                         "the lowest fit error)");
+    identify->add_flag("--table", i->table,
+                       "Print the paper's Table 1: per gait experiment the measured forward "
+                       "speed, simulated before and after, relative error % (always in --json)");
+    identify->add_option("--repetitions", i->repetitions,
+                         "Identification runs (seeds --seed, --seed + 1, ...) Table 1 averages "
+                         "over, with the standard deviation (default 1; the paper: 10)");
     identify->callback([i, &selected] { selected = [i] { return runIdentify(*i); }; });
 
     auto d = std::make_shared<DiagnoseArgs>();

@@ -230,6 +230,7 @@ void MainWindow::buildMenus() {
 
 void MainWindow::buildStatusBar() {
     modelLabel_ = new QLabel(this);
+    modelLabel_->setObjectName("modelLabel");
     robotLabel_ = new QLabel(tr("\u25cf Robot: not connected"), this);
     robotLabel_->setStyleSheet("color: #888;");
     robotLabel_->setToolTip(tr("Connection to the robot (gaitstudio-robotd)"));
@@ -261,10 +262,15 @@ void MainWindow::projectReplaced() {
     if (!p.datasets.empty())
         realityGap_->openDataset(QString::fromStdString(p.datasets.front()), nullptr, false);
     gait_->loadGait(p.gaits[p.currentGait]);
+    showModelName();
+    updateTitle();
+}
+
+void MainWindow::showModelName() {
+    const sim::SimModel& m = document_->project().model;
     modelLabel_->setText(
         tr("Model: %1 \u00b7 %2")
-            .arg(QString::fromStdString(p.model.name), QString::fromStdString(p.model.robot.name)));
-    updateTitle();
+            .arg(QString::fromStdString(m.name), QString::fromStdString(m.robot.name)));
 }
 
 void MainWindow::connectRealityGap() {
@@ -288,6 +294,7 @@ void MainWindow::connectRealityGap() {
     connect(document_, &ProjectDocument::modelChanged, this, [this] {
         gait_->setModel(document_->project().model);
         realityGap_->setModel(document_->project().model);
+        showModelName(); // the status bar names the model in use
     });
 }
 

@@ -63,6 +63,7 @@ private:
     void buildStatusBar();
     void projectReplaced();
     void updateTitle();
+    void showModelName();
     void log(const QString& message);
     void connectRealityGap();
     void connectRobotConnection();

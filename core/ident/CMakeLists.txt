@@ -24,6 +24,8 @@ add_library(gs_ident STATIC
     objective.cpp
     optimizers.cpp
     identify.cpp
+    table1.cpp
+    interval_check.cpp
     diagnose.cpp
     diagnose_fit.cpp
     bench_compare.cpp

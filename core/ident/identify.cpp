@@ -2,6 +2,8 @@
 #include "common/error.h"
 #include "common/parallel.h"
 #include "ident/compare.h"
+#include "ident/interval_check.h"
+#include "ident/table1.h"
 #include "sim/parameters.h"
 
 #include <algorithm>
@@ -79,6 +81,13 @@ std::vector<TableRow> makeTable(const Dataset& data, const sim::SimModel& before
         row.id = e.id;
         row.errorBefore = a.experiments[i].error;
         row.errorAfter = b.experiments[i].error;
+        row.gait = isGaitExperiment(e);
+        row.heldOut = e.weight == 0;
+        row.speedMeasured_mps = row.gait ? forwardSpeed(e.table.t_s, e.table.measured) : NAN;
+        row.speedBefore_mps =
+            row.gait ? forwardSpeed(a.replays[i].t_s, a.replays[i].simulated) : NAN;
+        row.speedAfter_mps =
+            row.gait ? forwardSpeed(b.replays[i].t_s, b.replays[i].simulated) : NAN;
         if (e.score == Score::EndPosition) {
             row.quantity = "distance covered (m)";
             row.measured = endDistance(e.table.measured);
@@ -103,12 +112,13 @@ std::vector<TableRow> makeTable(const Dataset& data, const sim::SimModel& before
 
 namespace {
 
-// The parameters' values with 95 % intervals from the refinement's curvature; a parameter
-// whose interval is wide (or undetermined) is flagged and a warning says so.
+// The parameters' values with 95 % intervals from the refinement's curvature, checked
+// (interval_check.h): a parameter is identifiable only if its interval can be trusted and is
+// narrow; otherwise a warning says why.
 std::vector<ParameterEstimate> estimates(const Objective& f, const std::vector<std::string>& names,
                                          const sim::SimModel& start,
                                          const std::vector<double>& best,
-                                         const RefineResult& refined,
+                                         const std::vector<IntervalVerdict>& verdicts,
                                          std::vector<std::string>& warnings) {
     std::vector<ParameterEstimate> out;
     for (size_t i = 0; i < f.dimension(); ++i) {
@@ -119,21 +129,24 @@ std::vector<ParameterEstimate> estimates(const Objective& f, const std::vector<s
         p.initial = sim::getParameter(start, names[i]);
         p.value = f.physical(i, best[i]);
         const double range = f.bounds()[i].hi - f.bounds()[i].lo;
-        const double sd = i < refined.stddev.size() ? refined.stddev[i] * range : NAN;
+        const double sd = i < verdicts.size() ? verdicts[i].sd * range : NAN;
+        std::string why = i < verdicts.size() ? verdicts[i].problem : "not refined";
         if (std::isfinite(sd)) {
-            p.ciLow = p.value - 1.96 * sd;
-            p.ciHigh = p.value + 1.96 * sd;
+            p.ciLow = std::max(info.min, p.value - 1.96 * sd);
+            p.ciHigh = std::min(info.max, p.value + 1.96 * sd);
             const double scale = std::max(std::abs(p.value), 0.05 * (info.max - info.min));
-            p.identifiable = 1.96 * sd < 0.1 * scale;
+            if (why.empty() && !(1.96 * sd < 0.1 * scale))
+                why = "the interval is wide";
         } else {
             p.ciLow = info.min;
             p.ciHigh = info.max;
-            p.identifiable = false;
         }
+        p.identifiable = why.empty();
+        p.problem = why;
         if (!p.identifiable)
-            warnings.push_back(
-                p.name + ": the data cannot pin this parameter down (95 % interval " +
-                std::to_string(p.ciLow) + " .. " + std::to_string(p.ciHigh) + " " + p.unit + ")");
+            warnings.push_back(p.name + ": the data cannot pin this parameter down (" + why +
+                               "; 95 % interval " + std::to_string(p.ciLow) + " .. " +
+                               std::to_string(p.ciHigh) + " " + p.unit + ")");
         out.push_back(p);
     }
     return out;
@@ -176,35 +189,69 @@ void globalSearch(Objective& f, const IdentifyOptions& opt, std::vector<double>&
 
 } // namespace
 
+namespace {
+
+// The caller's progress with the share of the job done: simulations run against those
+// planned (the global search's budget, then p + 1 per refinement iteration and the
+// covariance's Jacobian), so that a progress bar moves through the refinement too.
+SearchCallback withFraction(const IdentifyOptions& opt, const Objective& f) {
+    if (!opt.progress)
+        return {};
+    const int p = static_cast<int>(f.dimension());
+    const int refine = opt.refineIterations > 0 ? (opt.refineIterations + 1) * (p + 1) : 0;
+    const double planned = std::max(1, std::max(0, opt.maxEvaluations) + refine + 1);
+    const SearchCallback& caller = opt.progress;
+    return [&caller, planned](SearchProgress s) {
+        s.fraction = std::min(0.99, s.evaluations / planned);
+        return caller(s);
+    };
+}
+
+} // namespace
+
 IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
-                        const IdentifyOptions& opt) {
+                        const IdentifyOptions& options) {
     requireSimulatedSetups(data);
     const auto t0 = std::chrono::steady_clock::now();
     IdentifyResult r;
     std::vector<std::string> names =
-        opt.parameters.empty() ? sim::freeParameterNames(start) : opt.parameters;
-    Objective f(start, data, names, fitExperiments(data, opt.experiments), opt.threads);
+        options.parameters.empty() ? sim::freeParameterNames(start) : options.parameters;
+    Objective f(start, data, names, fitExperiments(data, options.experiments), options.threads);
     if (f.experiments().empty())
         throwInputError(data.folder, "experiments", "no experiment to fit (all weights are 0?)");
+    IdentifyOptions opt = options;
+    opt.progress = withFraction(options, f);
     const std::vector<double> u0 = f.normalisedStart();
     r.errorBefore = f.error(u0);
     r.history.push_back(r.errorBefore);
     std::vector<double> best = u0;
     double bestError = r.errorBefore;
+    const std::vector<Bounds> box = f.bounds();
     globalSearch(f, opt, best, bestError, r);
+    // The narrowed box is a device of the global search: the refinement and the intervals
+    // work in the parameters' own bounds (an estimate pinned at a narrowed bound got an
+    // interval that excluded the truth beyond it).
+    for (size_t i = 0; i < f.dimension(); ++i) {
+        const double value = f.physical(i, best[i]);
+        f.setBounds(i, box[i]);
+        best[i] = f.normalised(i, value);
+    }
     RefineResult refined;
     if (!r.cancelled && opt.refineIterations > 0) {
         refined = refineLM(f, best, opt.refineIterations, opt.progress);
-        const double e = f.error(refined.best);
-        if (e <= bestError) {
-            bestError = e;
-            best = refined.best;
+        r.cancelled = refined.cancelled;
+        if (!refined.bestVisited.empty() && refined.bestVisitedError < bestError) {
+            bestError = refined.bestVisitedError;
+            best = refined.bestVisited;
         }
         r.history.push_back(bestError);
     }
     r.errorAfter = bestError;
     r.model = f.modelAt(best);
-    r.parameters = estimates(f, names, start, best, refined, r.warnings);
+    std::vector<IntervalVerdict> verdicts;
+    if (!r.cancelled && opt.refineIterations > 0)
+        verdicts = checkIntervals(f, best, refined);
+    r.parameters = estimates(f, names, start, best, verdicts, r.warnings);
     const auto held = heldOutExperiments(data);
     if (!held.empty()) {
         auto sum = [&](const sim::SimModel& m) {
@@ -225,9 +272,10 @@ IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
 Json identifyToJson(const IdentifyResult& r) {
     Json params = Json::object();
     for (const auto& p : r.parameters)
-        params[p.name] = {{"value", p.value},  {"initial", p.initial},
-                          {"ci_low", p.ciLow}, {"ci_high", p.ciHigh},
-                          {"unit", p.unit},    {"identifiable", p.identifiable}};
+        params[p.name] = {{"value", p.value},    {"initial", p.initial},
+                          {"ci_low", p.ciLow},   {"ci_high", p.ciHigh},
+                          {"unit", p.unit},      {"identifiable", p.identifiable},
+                          {"problem", p.problem}};
     Json table = Json::array();
     for (const auto& t : r.table)
         table.push_back({{"id", t.id},
@@ -238,7 +286,11 @@ Json identifyToJson(const IdentifyResult& r) {
                          {"error_before", t.errorBefore},
                          {"error_after", t.errorAfter},
                          {"error_percent_before", t.errorPercentBefore},
-                         {"error_percent_after", t.errorPercentAfter}});
+                         {"error_percent_after", t.errorPercentAfter},
+                         {"gait", t.gait},
+                         {"speed_measured_mps", t.speedMeasured_mps},
+                         {"speed_before_mps", t.speedBefore_mps},
+                         {"speed_after_mps", t.speedAfter_mps}});
     return {{"error_before", r.errorBefore},
             {"error_after", r.errorAfter},
             {"heldout_before", r.heldOutBefore},

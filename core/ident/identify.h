@@ -24,8 +24,9 @@ struct IdentifyOptions {
 
 struct ParameterEstimate {
     std::string name, unit;
-    double initial = 0, value = 0, ciLow = 0, ciHigh = 0;
-    bool identifiable = false;
+    double initial = 0, value = 0, ciLow = 0, ciHigh = 0; // the interval clipped to the bounds
+    bool identifiable = false; // the interval can be trusted (interval_check.h) and is narrow
+    std::string problem;       // why not, if not
 };
 
 struct TableRow {
@@ -34,6 +35,10 @@ struct TableRow {
     double measured = 0, simulatedBefore = 0, simulatedAfter = 0;
     double errorBefore = 0, errorAfter = 0; // F_j
     double errorPercentBefore = 0, errorPercentAfter = 0;
+    /// Table 1's figures (table1.h), for a gait experiment (floor, end position): forward
+    /// speeds in m/s, NaN for the other experiments.
+    bool gait = false, heldOut = false;
+    double speedMeasured_mps = 0, speedBefore_mps = 0, speedAfter_mps = 0;
 };
 
 struct IdentifyResult {

@@ -6,6 +6,7 @@
 #include <ceres/ceres.h>
 #include <cmath>
 #include <glog/logging.h>
+#include <limits>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
 #include <pagmo/population.hpp>
@@ -149,13 +150,41 @@ SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, i
 
 namespace {
 
+/// What the refinement reports while it runs. An iteration with a finite-difference Jacobian
+/// runs p + 1 replays of the fit set (minutes on a full data set), so progress is reported
+/// after every simulation, not only at the end of an iteration; the best error is the lowest
+/// of the step points simulated so far (what identify() adopts).
+struct RefineMonitor {
+    RefineMonitor(const Objective& objective, const SearchCallback& cb)
+        : f(objective), callback(cb) {}
+    const Objective& f;
+    const SearchCallback& callback;
+    double bestError = std::numeric_limits<double>::infinity();
+    std::vector<double> bestU;
+    bool cancelled = false;
+
+    void visited(const std::vector<double>& u) {
+        const double e = f.error(u); // served from the objective's memory of the last replays
+        if (e < bestError) {
+            bestError = e;
+            bestU = u;
+        }
+    }
+    /// False once the caller cancelled.
+    bool report() {
+        if (!cancelled && callback && !callback({f.evaluations(), bestError, "refine"}))
+            cancelled = true;
+        return !cancelled;
+    }
+};
+
 /// Residuals of the Objective as a Ceres cost with a forward-difference Jacobian (the
 /// simulation has no derivatives; the step is large enough to see through integration noise),
 /// or with Broyden's updates of the first one.
 class SimulationCost : public ceres::CostFunction {
 public:
-    SimulationCost(const Objective& f, int residuals, JacobianUpdate update)
-        : f_(f), update_(update) {
+    SimulationCost(const Objective& f, int residuals, JacobianUpdate update, RefineMonitor* monitor)
+        : f_(f), update_(update), monitor_(monitor) {
         set_num_residuals(residuals);
         mutable_parameter_block_sizes()->push_back(static_cast<int>(f.dimension()));
     }
@@ -163,9 +192,16 @@ public:
                   double** jacobians) const override {
         const size_t p = f_.dimension();
         std::vector<double> u(parameters[0], parameters[0] + p);
+        if (monitor_ && monitor_->cancelled)
+            return false;
         const std::vector<double> r0 = f_.residuals(u);
         if (static_cast<int>(r0.size()) != num_residuals())
             return false;
+        if (monitor_) {
+            monitor_->visited(u);
+            if (!monitor_->report())
+                return false;
+        }
         std::copy(r0.begin(), r0.end(), residuals);
         if (!jacobians || !jacobians[0])
             return true;
@@ -176,18 +212,8 @@ public:
             const double dx2 = dx.squaredNorm();
             if (dx2 > 0)
                 jacobian_ += (r - lastR_ - jacobian_ * dx) * dx.transpose() / dx2;
-        } else {
-            jacobian_.resize(num_residuals(), static_cast<long>(p));
-            for (size_t i = 0; i < p; ++i) {
-                std::vector<double> v = u;
-                double h = 0.01;
-                if (v[i] + h > 1.0)
-                    h = -h;
-                v[i] += h;
-                const std::vector<double> r1 = f_.residuals(v);
-                for (int k = 0; k < num_residuals(); ++k)
-                    jacobian_(k, static_cast<long>(i)) = (r1[k] - r0[k]) / h;
-            }
+        } else if (!differences(u, r0)) {
+            return false;
         }
         lastX_ = x;
         lastR_ = r;
@@ -196,27 +222,49 @@ public:
         return true;
     }
 
+    /// The Jacobian of the last evaluation that asked for one.
+    const Eigen::MatrixXd& lastJacobian() const { return jacobian_; }
+
 private:
+    // Forward differences, one simulation per parameter; false if cancelled meanwhile.
+    bool differences(const std::vector<double>& u, const std::vector<double>& r0) const {
+        const size_t p = f_.dimension();
+        jacobian_.resize(num_residuals(), static_cast<long>(p));
+        for (size_t i = 0; i < p; ++i) {
+            std::vector<double> v = u;
+            double h = 0.01;
+            if (v[i] + h > 1.0)
+                h = -h;
+            v[i] += h;
+            const std::vector<double> r1 = f_.residuals(v);
+            if (static_cast<int>(r1.size()) != num_residuals())
+                return false;
+            for (int k = 0; k < num_residuals(); ++k)
+                jacobian_(k, static_cast<long>(i)) = (r1[k] - r0[k]) / h;
+            if (monitor_ && !monitor_->report())
+                return false;
+        }
+        return true;
+    }
+
     const Objective& f_;
     JacobianUpdate update_;
+    RefineMonitor* monitor_;
     mutable Eigen::MatrixXd jacobian_;
     mutable Eigen::VectorXd lastX_, lastR_;
 };
 
 class ProgressCallback : public ceres::IterationCallback {
 public:
-    ProgressCallback(const Objective& f, const SearchCallback& cb, std::vector<double>* history)
-        : f_(f), cb_(cb), history_(history) {}
-    ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-        history_->push_back(s.cost);
-        if (cb_ && !cb_({f_.evaluations(), s.cost, "refine"}))
-            return ceres::SOLVER_ABORT;
-        return ceres::SOLVER_CONTINUE;
+    ProgressCallback(RefineMonitor& monitor, std::vector<double>* history)
+        : monitor_(monitor), history_(history) {}
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+        history_->push_back(monitor_.bestError);
+        return monitor_.report() ? ceres::SOLVER_CONTINUE : ceres::SOLVER_ABORT;
     }
 
 private:
-    const Objective& f_;
-    const SearchCallback& cb_;
+    RefineMonitor& monitor_;
     std::vector<double>* history_;
 };
 
@@ -248,7 +296,8 @@ void estimateCovariance(ceres::Problem& problem, RefineResult& out) {
     } else {
         ceres::CRSMatrix jac;
         double c = 0;
-        problem.Evaluate(ceres::Problem::EvaluateOptions(), &c, nullptr, nullptr, &jac);
+        if (!problem.Evaluate(ceres::Problem::EvaluateOptions(), &c, nullptr, nullptr, &jac))
+            return; // cancelled: every parameter stays undetermined
         Eigen::MatrixXd J = Eigen::MatrixXd::Zero(jac.num_rows, jac.num_cols);
         for (int r = 0; r < jac.num_rows; ++r)
             for (int k = jac.rows[r]; k < jac.rows[r + 1]; ++k)
@@ -285,8 +334,10 @@ RefineResult refineLM(const Objective& f, const std::vector<double>& start, int 
     out.best = start;
     const int m = static_cast<int>(f.residuals(start).size());
     out.residuals = m;
+    RefineMonitor monitor(f, progress);
+    monitor.visited(start);
     ceres::Problem problem;
-    auto* cost = new SimulationCost(f, m, jacobian);
+    auto* cost = new SimulationCost(f, m, jacobian, &monitor);
     problem.AddResidualBlock(cost, nullptr, out.best.data());
     for (size_t i = 0; i < p; ++i) {
         problem.SetParameterLowerBound(out.best.data(), static_cast<int>(i), 0.0);
@@ -299,15 +350,24 @@ RefineResult refineLM(const Objective& f, const std::vector<double>& start, int 
     options.parameter_tolerance = 1e-4;
     options.num_threads = 1;
     options.logging_type = ceres::SILENT;
-    ProgressCallback callback(f, progress, &out.history);
+    ProgressCallback callback(monitor, &out.history);
     options.callbacks.push_back(&callback);
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
     out.cost = summary.final_cost;
     out.report = summary.BriefReport();
+    out.bestVisited = monitor.bestU;
+    out.bestVisitedError = monitor.bestError;
+    out.cancelled = monitor.cancelled;
 
-    if (computeCovariance)
+    if (computeCovariance && !out.cancelled) {
+        monitor.cancelled = false; // the covariance's Jacobian needs its simulations
         estimateCovariance(problem, out);
+        const Eigen::MatrixXd& J = cost->lastJacobian();
+        if (J.cols() == static_cast<long>(p))
+            for (long i = 0; i < J.cols(); ++i)
+                out.columnNorm2.push_back(J.col(i).squaredNorm());
+    }
     return out;
 }
 

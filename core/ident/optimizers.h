@@ -13,6 +13,9 @@ struct SearchProgress {
     int evaluations = 0;
     double bestError = 0;
     std::string stage;
+    /// Share of the whole job done (0..1) where the caller knows it (identify() fills it in
+    /// from the simulations run against those planned), -1 if unknown.
+    double fraction = -1;
 };
 using SearchCallback = std::function<bool(const SearchProgress&)>;
 
@@ -38,7 +41,15 @@ struct RefineResult {
     int residuals = 0;
     std::vector<double> stddev; // per parameter, normalised units (NaN: not determined)
     bool covarianceOk = false;
-    std::vector<double> history; // eq. 8 error after each iteration
+    /// ‖J_i‖², the squared norm of each column of the Jacobian the covariance came from
+    /// (normalised units): the Gauss-Newton curvature of the sum of squares along parameter i.
+    std::vector<double> columnNorm2;
+    std::vector<double> history; // best error (the objective's measure) after each iteration
+    /// The point with the lowest error of every point the refinement simulated as a step
+    /// (not the finite-difference probes), and that error: what the progress reported.
+    std::vector<double> bestVisited;
+    double bestVisitedError = 0;
+    bool cancelled = false;
     std::string report;
 };
 
@@ -49,7 +60,9 @@ enum class JacobianUpdate {
 };
 
 /// Levenberg-Marquardt (Ceres) from `start`, finite-difference Jacobian, then the covariance
-/// of the estimate (pseudo-inverse of JᵀJ times the residual variance).
+/// of the estimate (pseudo-inverse of JᵀJ times the residual variance). `progress` is called
+/// after every simulation (an iteration runs p + 1 of them), with the best error so far;
+/// its false return cancels.
 RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
                       const SearchCallback& progress, bool computeCovariance = true,
                       JacobianUpdate jacobian = JacobianUpdate::FiniteDifferences);

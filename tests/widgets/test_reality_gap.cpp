@@ -3,6 +3,7 @@
 // and an effect added and re-identified while the error chart grows.
 #include "ident/bench_log.h"
 #include "ident/diagnose.h"
+#include "ident/synthesize.h"
 #include "sim/parameters.h"
 #include "widget_test_util.h"
 #include "widgets/reality_gap/channel_chart.h"
@@ -16,6 +17,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace gs;
 using namespace gs::widgets;
 
@@ -23,6 +27,20 @@ class TestRealityGap : public QObject {
     Q_OBJECT
 
     static QString example(const char* name) { return QString(GS_EXAMPLES_DIR) + "/" + name; }
+
+    /// A small data set made by a model with a faster servo than the default one (k = 12):
+    /// the default model replays it with a large error, the truth with the noise's.
+    static sim::SimModel fastServo() {
+        sim::SimModel m = sim::defaultModel();
+        m.base.servoGain_per_s = 12;
+        return m;
+    }
+    static void synthesize(const QString& folder, std::vector<std::string> only) {
+        ident::SynthesizeOptions o;
+        o.only = std::move(only);
+        o.threads = 2;
+        ident::saveDataset(ident::synthesizeDataset(fastServo(), o), folder.toStdString());
+    }
 
 private slots:
     void compareShowsErrorsPerExperimentAndChannel() {
@@ -97,6 +115,81 @@ private slots:
         QVERIFY(failed.wait(60000));
         const QString why = failed.front().front().toString();
         QVERIFY2(why.contains("bench setup"), qPrintable(why));
+    }
+
+    // Diagnose hands over a candidate model already fitted (its own fit-set error is small);
+    // the headline and the chart must start at the compare total the person saw with the
+    // model in use and end at the compare total of the model kept, not read "4.382 -> 4.382"
+    // of the candidate against itself.
+    void headlineShowsTheErrorSeenBeforeFallingToTheNewOne() {
+        QTemporaryDir dir;
+        synthesize(dir.path(), {"exp1", "exp2"});
+        RealityGapPanel panel;
+        panel.show();
+        QSignalSpy compared(panel.runner(), &RealityGapRunner::compared);
+        QSignalSpy identified(panel.runner(), &RealityGapRunner::identified);
+        QSignalSpy adopted(&panel, &RealityGapPanel::modelIdentified);
+        QVERIFY(panel.openDataset(dir.path()));
+        QVERIFY(compared.wait(120000));
+        const double seen = panel.comparison()->totalError; // default model, k = 8
+        ident::IdentifyOptions options;
+        options.maxEvaluations = 0;
+        options.refineIterations = 1;
+        options.parameters = {"k", "omega_max"};
+        panel.setIdentifyOptions(options);
+        ident::CandidateResult candidate;
+        candidate.effect = "latency";
+        candidate.model = fastServo();
+        sim::setParameter(candidate.model, "latency.delay_ms", 1.0); // as if fitted
+        panel.addEffect(candidate);
+        QVERIFY(identified.wait(300000));
+        const auto r =
+            identified.front().front().value<std::shared_ptr<const ident::IdentifyResult>>();
+        QVERIFY2(r->errorBefore < 0.5 * seen, "the candidate starts far below the error seen");
+        IdentificationView* view = panel.identification();
+        QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(view->headlineAfter()), 120000);
+        QCOMPARE(view->headlineBefore(), seen);
+        QCOMPARE(adopted.size(), 1);
+        QVERIFY(panel.comparison());
+        const double now = panel.comparison()->totalError; // the identified model, compared
+        QCOMPARE(view->headlineAfter(), now);
+        QVERIFY(now < 0.5 * seen);
+        QVERIFY2(view->headline().contains(QString::number(seen, 'g', 4)) &&
+                     view->headline().contains(QString::number(now, 'g', 4)),
+                 qPrintable(view->headline()));
+        // The chart tells the same story: from the error seen to the error kept.
+        QCOMPARE(view->plottedFirst(), seen);
+        QCOMPARE(view->plottedLast(), now);
+        QVERIFY(QString::fromStdString(panel.model().name).contains("identified from"));
+    }
+
+    // The local refinement runs p + 1 replays per iteration: its progress moves with each
+    // simulation instead of sitting at one figure for the whole iteration.
+    void refinementReportsProgress() {
+        QTemporaryDir dir;
+        synthesize(dir.path(), {"exp1"});
+        RealityGapPanel panel;
+        QVERIFY(panel.openDataset(dir.path(), nullptr, false));
+        QSignalSpy identified(panel.runner(), &RealityGapRunner::identified);
+        std::vector<double> refine;
+        connect(panel.runner(), &RealityGapRunner::progress, this,
+                [&refine](const QString& stage, double f) {
+                    if (stage.contains("refine"))
+                        refine.push_back(f);
+                });
+        ident::IdentifyOptions options;
+        options.maxEvaluations = 0;
+        options.refineIterations = 1; // six parameters: 7 replays per iteration
+        QVERIFY(panel.runner()->identify(sim::defaultModel(), panel.dataset(), options));
+        QVERIFY(identified.wait(300000));
+        QCoreApplication::processEvents();
+        std::vector<double> distinct;
+        for (double f : refine)
+            if (distinct.empty() || f != distinct.back())
+                distinct.push_back(f);
+        QVERIFY2(distinct.size() >= 3, qPrintable(QString::number(distinct.size())));
+        QVERIFY(std::is_sorted(distinct.begin(), distinct.end()));
+        QVERIFY2(distinct.front() < 0.5, qPrintable(QString::number(distinct.front())));
     }
 
     void addEffectReidentifiesWithTheErrorFalling() {

@@ -20,6 +20,7 @@
 #include <QDialog>
 #include <QDropEvent>
 #include <QHeaderView>
+#include <QLabel>
 #include <QMimeData>
 #include <QScrollBar>
 #include <QSettings>
@@ -189,6 +190,20 @@ private slots:
         QVERIFY2(window_->fileOpener()->lastError().contains("bad-model.json"),
                  qPrintable(window_->fileOpener()->lastError()));
         QCOMPARE(document_->project().model.robot.name, std::string("Ragno heavy"));
+    }
+
+    // After the workbench adopts an identified model, the status bar names it (it kept saying
+    // "Model: default").
+    void statusBarNamesTheModelInUse() {
+        auto* label = window_->findChild<QLabel*>("modelLabel");
+        QVERIFY(label);
+        sim::SimModel model = sim::defaultModel();
+        model.name = "identified from backlash-example";
+        auto result = std::make_shared<const ident::IdentifyResult>();
+        emit window_->realityGapPanel()->modelIdentified(model, result);
+        QCOMPARE(document_->project().model.name, model.name);
+        QVERIFY2(label->text().contains("identified from backlash-example"),
+                 qPrintable(label->text()));
     }
 
     void droppedProjectReplacesTheOpenOne() {

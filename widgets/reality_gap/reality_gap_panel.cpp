@@ -22,6 +22,9 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <cmath>
+#include <utility>
+
 namespace gs::widgets {
 
 RealityGapPanel::RealityGapPanel(QWidget* parent)
@@ -65,7 +68,13 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
         tabs_->setCurrentWidget(chart_);
     });
     connect(diagnosis_, &DiagnosisView::addEffect, this, &RealityGapPanel::addEffect);
-    connect(runner_, &RealityGapRunner::compared, this, &RealityGapPanel::showComparison);
+    connect(runner_, &RealityGapRunner::compared, this,
+            [this](std::shared_ptr<const ident::ComparisonResult> c) {
+                if (pending_)
+                    keepOrAdopt(std::move(c));
+                else
+                    showComparison(std::move(c));
+            });
     connect(runner_, &RealityGapRunner::diagnosed, this,
             [this](std::shared_ptr<const ident::DiagnoseResult> r) {
                 diagnosis_->setResult(r);
@@ -77,11 +86,16 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
     connect(runner_, &RealityGapRunner::identified, this,
             [this](std::shared_ptr<const ident::IdentifyResult> r) {
                 identification_->setResult(r);
-                if (!r->cancelled && r->errorAfter <= r->errorBefore) {
-                    model_ = r->model;
-                    emit modelIdentified(model_, r);
-                    compare(); // the lists and charts follow the new model
-                }
+                if (r->cancelled)
+                    return;
+                // Compared with the whole data set before it replaces the model in use: the
+                // headline's "after" is the same total as its "before". The runner is free
+                // once this job has ended.
+                pending_ = r;
+                afterJob_ = [this] {
+                    if (!runner_->compare(pending_->model, data_))
+                        pending_.reset();
+                };
             });
     connect(runner_, &RealityGapRunner::progress, this, [this](const QString& s, double f) {
         progress_->setValue(int(f * 1000));
@@ -96,6 +110,8 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
             b->setEnabled(!busy && data_);
         cancel_->setEnabled(busy);
         progress_->setVisible(busy);
+        if (!busy && afterJob_)
+            std::exchange(afterJob_, {})();
     });
 }
 
@@ -195,10 +211,11 @@ void RealityGapPanel::addEffect(const ident::CandidateResult& candidate) {
         return;
     sim::SimModel start = candidate.model;
     sim::setEffectEnabled(start, candidate.effect, true);
-    ident::IdentifyOptions options;
-    options.maxEvaluations = 40;
+    ident::IdentifyOptions options = identifyOptions_;
+    options.maxEvaluations = std::min(options.maxEvaluations, 40);
     identification_->start(tr("Adding <b>%1</b> and identifying again\u2026")
-                               .arg(QString::fromStdString(candidate.effect)));
+                               .arg(QString::fromStdString(candidate.effect)),
+                           errorInUse());
     tabs_->setCurrentWidget(identification_);
     runner_->identify(start, data_, options);
 }
@@ -206,9 +223,33 @@ void RealityGapPanel::addEffect(const ident::CandidateResult& candidate) {
 void RealityGapPanel::identify() {
     if (!data_ || runner_->isBusy())
         return;
-    identification_->start(tr("Identifying the model's free parameters\u2026"));
+    identification_->start(tr("Identifying the model's free parameters\u2026"), errorInUse());
     tabs_->setCurrentWidget(identification_);
-    runner_->identify(model_, data_, ident::IdentifyOptions{});
+    runner_->identify(model_, data_, identifyOptions_);
+}
+
+double RealityGapPanel::errorInUse() const {
+    return comparison_ && !comparison_->cancelled ? comparison_->totalError : std::nan("");
+}
+
+void RealityGapPanel::keepOrAdopt(std::shared_ptr<const ident::ComparisonResult> c) {
+    const std::shared_ptr<const ident::IdentifyResult> r = std::exchange(pending_, {});
+    const double before = errorInUse();
+    const bool better =
+        std::isfinite(before) ? c->totalError <= before : r->errorAfter <= r->errorBefore;
+    if (c->cancelled || !better) {
+        identification_->setKeptError(before, false);
+        status_->setText(tr("The identified model is not better (total error %1); the model in "
+                            "use stays")
+                             .arg(c->totalError, 0, 'g', 4));
+        return;
+    }
+    model_ = r->model;
+    model_.name = "identified from " +
+                  QFileInfo(QString::fromStdString(data_->folder)).fileName().toStdString();
+    identification_->setKeptError(c->totalError, true);
+    emit modelIdentified(model_, r);
+    showComparison(std::move(c)); // the lists and charts follow the new model
 }
 
 void RealityGapPanel::showComparison(std::shared_ptr<const ident::ComparisonResult> result) {

@@ -9,6 +9,8 @@
 
 #include <QWidget>
 
+#include <functional>
+
 class QCheckBox;
 class QLabel;
 class QProgressBar;
@@ -39,6 +41,8 @@ public:
     void diagnose();
     void addEffect(const ident::CandidateResult& candidate);
     void identify();
+    /// What Identify (and adding an effect, with at most 40 evaluations) runs with.
+    void setIdentifyOptions(const ident::IdentifyOptions& options) { identifyOptions_ = options; }
 
     RealityGapRunner* runner() const { return runner_; }
     ExperimentTable* experiments() const { return table_; }
@@ -60,6 +64,11 @@ signals:
 private:
     QWidget* makeToolbar();
     void showComparison(std::shared_ptr<const ident::ComparisonResult> result);
+    /// The compare total of the model in use (NaN if not compared).
+    double errorInUse() const;
+    /// The identified model compared with the data set: adopted if not worse than the one in
+    /// use (named "identified from DATASET"), otherwise the one in use stays.
+    void keepOrAdopt(std::shared_ptr<const ident::ComparisonResult> identified);
     void showReplay(const QString& experimentId);
 
     RealityGapRunner* runner_;
@@ -67,6 +76,9 @@ private:
     DatasetPtr data_;
     QString path_;
     std::shared_ptr<const ident::ComparisonResult> comparison_;
+    std::shared_ptr<const ident::IdentifyResult> pending_; // identified, being compared
+    std::function<void()> afterJob_;                       // runs once the runner is free
+    ident::IdentifyOptions identifyOptions_;
     ExperimentTable* table_;
     ChannelChart* chart_;
     ErrorHeatMap* heat_;

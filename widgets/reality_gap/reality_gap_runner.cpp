@@ -80,8 +80,10 @@ bool RealityGapRunner::identify(const sim::SimModel& model, DatasetPtr data,
             const int n = p.evaluations;
             const double e = p.bestError;
             QMetaObject::invokeMethod(this, [this, n, e] { emit errorPoint(n, e); });
+            const double fraction =
+                p.fraction >= 0 ? p.fraction : std::min(0.99, double(n) / budget);
             return postProgress(tr("Identifying (%1)").arg(QString::fromStdString(p.stage)),
-                                std::min(0.99, double(n) / budget));
+                                fraction);
         };
         auto result =
             std::make_shared<const ident::IdentifyResult>(ident::identify(model, *data, options));

@@ -1,0 +1,84 @@
+// The paper's Table 1 (section 6.2): per gait experiment the measured forward speed, the
+// simulated speed before and after identification, the relative errors, averaged over
+// repetitions (identification runs with their own seeds) with the standard deviation.
+#include "ident/synthesize.h"
+#include "ident/table1.h"
+#include "sim/model.h"
+#include "sim/parameters.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace gs;
+
+class TestTable1 : public QObject {
+    Q_OBJECT
+
+private slots:
+    void forwardSpeedIsTheTrunksProgressAlongY() {
+        const std::vector<double> t = {0.0, 1.0, 2.0, 4.0};
+        std::map<std::string, std::vector<double>> c;
+        c["trunk_y"] = {NAN, 0.1, 0.2, 0.5};
+        c["trunk_x"] = {0, 3, 3, 3}; // sideways drift is not forward speed
+        QCOMPARE(ident::forwardSpeed(t, c), 0.4 / 3.0);
+        QVERIFY(std::isnan(ident::forwardSpeed(t, {})));
+    }
+
+    void tableOverRepetitions() {
+        sim::SimModel truth = sim::defaultModel();
+        truth.base.servoGain_per_s = 12;
+        truth.base.omegaMax_rad_s = 5;
+        ident::SynthesizeOptions so;
+        so.only = {"exp1", "exp5", "ver1"};
+        const ident::Dataset data = ident::synthesizeDataset(truth, so);
+        ident::IdentifyOptions o;
+        o.parameters = {"k", "omega_max"};
+        o.maxEvaluations = 6;
+        o.refineIterations = 1;
+        o.seed = 7;
+        std::vector<uint64_t> seeds;
+        const auto runs = ident::identifyRepeated(sim::defaultModel(), data, o, 2, &seeds);
+        QCOMPARE(runs.size(), size_t(2));
+        QCOMPARE(seeds, (std::vector<uint64_t>{7, 8}));
+        const ident::Table1 t = ident::paperTable1(runs, seeds);
+        QCOMPARE(t.repetitions, 2);
+        QCOMPARE(t.rows.size(), size_t(2)); // the gaits only: exp5 and the verification ver1
+        QCOMPARE(t.rows[0].id, std::string("exp5"));
+        QVERIFY(!t.rows[0].heldOut);
+        QCOMPARE(t.rows[1].id, std::string("ver1"));
+        QVERIFY(t.rows[1].heldOut);
+        const ident::Experiment& e5 = *data.find("exp5");
+        QCOMPARE(t.rows[0].measured_mps, ident::forwardSpeed(e5.table.t_s, e5.table.measured));
+        for (const ident::Table1Row& r : t.rows) {
+            QVERIFY(r.measured_mps > 0.05); // the faster servo walks
+            QVERIFY(r.before_mps > 0.0);
+            QCOMPARE(r.errorBefore_pct,
+                     100 * std::abs(r.before_mps - r.measured_mps) / r.measured_mps);
+            // the two runs' after-speeds: their mean and sample sd
+            double a = NAN, b = NAN;
+            for (const auto& row : runs[0].table)
+                if (row.id == r.id)
+                    a = row.speedAfter_mps;
+            for (const auto& row : runs[1].table)
+                if (row.id == r.id)
+                    b = row.speedAfter_mps;
+            QVERIFY(std::abs(r.afterMean_mps - 0.5 * (a + b)) < 1e-12);
+            QVERIFY(std::abs(r.afterSd_mps - std::abs(a - b) / std::sqrt(2.0)) < 1e-12);
+            // the identification brings the simulated speed closer to the measured one
+            QVERIFY2(r.errorAfterMean_pct < r.errorBefore_pct,
+                     qPrintable(QString("%1: %2 -> %3 %")
+                                    .arg(QString::fromStdString(r.id))
+                                    .arg(r.errorBefore_pct)
+                                    .arg(r.errorAfterMean_pct)));
+        }
+        const Json j = ident::table1ToJson(t);
+        QCOMPARE(j.at("rows").size(), size_t(2));
+        QCOMPARE(j.at("repetitions").get<int>(), 2);
+        const std::string text = ident::table1Text(t);
+        QVERIFY(text.find("ver1*") != std::string::npos);
+    }
+};
+
+QTEST_MAIN(TestTable1)
+#include "test_table1.moc"
