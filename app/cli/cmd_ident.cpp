@@ -116,6 +116,7 @@ struct IdentifyArgs : CommonArgs {
     uint64_t seed = 1;
     bool table = false;
     int repetitions = 1;
+    std::string method = "staged";
 };
 
 /// identify on a data set of bench experiments: the bench model's servo and friction
@@ -189,6 +190,10 @@ int runIdentify(const IdentifyArgs& a) {
         o.optimizer = ident::Optimizer::CMAES;
     else
         throwInputError("", "--optimizer", "must be ea or cmaes", a.optimizer);
+    if (a.method == "paper")
+        o.optimizer = ident::Optimizer::Paper;
+    else if (a.method != "staged")
+        throwInputError("", "--method", "must be staged or paper", a.method);
     o.parameters = splitList(a.parameters);
     for (const auto& p : o.parameters)
         sim::parameterInfo(p); // names an unknown one
@@ -368,6 +373,11 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
     addCommon(identify, *i);
     identify->add_option("--effects", i->effects, "Effects to enable first, e.g. backlash,latency");
     identify->add_option("--optimizer", i->optimizer, "ea (the paper's) or cmaes (default)");
+    identify->add_option("--method", i->method,
+                         "staged (default: --optimizer over the whole box, then over the box "
+                         "narrowed where the best agree) or paper (the paper's procedure: three "
+                         "EA runs with Mp = 100, then the search space narrowed strongly for k "
+                         "and omega_max, slightly for the masses, and a fourth run)");
     identify->add_option("--parameters", i->parameters,
                          "Parameters to fit (default: base + enabled effects')");
     identify->add_option("--max-evaluations", i->maxEvaluations,

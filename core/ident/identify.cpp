@@ -3,6 +3,7 @@
 #include "common/parallel.h"
 #include "ident/compare.h"
 #include "ident/interval_check.h"
+#include "ident/paper_search.h"
 #include "ident/table1.h"
 #include "sim/parameters.h"
 
@@ -170,6 +171,14 @@ void globalSearch(Objective& f, const IdentifyOptions& opt, std::vector<double>&
     };
     if (opt.maxEvaluations <= 0)
         return;
+    if (opt.optimizer == Optimizer::Paper) {
+        const SearchResult s = paperSearch(f, best, opt.maxEvaluations, opt.seed, opt.progress);
+        r.history.insert(r.history.end(), s.history.begin(), s.history.end());
+        r.cancelled = s.cancelled;
+        best = s.best; // in the narrowed box's normalisation, never worse than the start
+        bestError = std::min(bestError, s.bestError);
+        return;
+    }
     if (!opt.staged) {
         track(search(opt.maxEvaluations, opt.seed));
         return;

@@ -8,7 +8,10 @@
 
 namespace gs::ident {
 
-enum class Optimizer { EA, CMAES };
+/// EA: the paper's EA (Mp = 40) and CMAES, each staged (half the budget in the whole box, half
+/// in the box narrowed where the best solutions agree); Paper: the paper's own procedure
+/// (paper_search.h: three EA runs with Mp = 100, then the narrowed search space).
+enum class Optimizer { EA, CMAES, Paper };
 
 struct IdentifyOptions {
     Optimizer optimizer = Optimizer::CMAES;

@@ -48,11 +48,18 @@ SearchResult searchEA(const Objective& f, const std::vector<double>& start, int 
     pop.push_back(evaluate(start));
     const int initial =
         std::max(2, static_cast<int>(rng.below(static_cast<uint64_t>(maxPopulation / 2))) + 2);
+    double initialBest = pop.front().f;
     while (static_cast<int>(pop.size()) < initial && evals < maxEvaluations) {
         std::vector<double> x(p);
         for (double& v : x)
             v = rng.uniform();
         pop.push_back(evaluate(x));
+        initialBest = std::min(initialBest, pop.back().f);
+        // the initial population of a large Mp can be the whole budget: report it too
+        if (progress && !progress({f.evaluations(), initialBest, "ea"})) {
+            out.cancelled = true;
+            break;
+        }
     }
     auto bestOf = [&] {
         return *std::min_element(
@@ -60,7 +67,8 @@ SearchResult searchEA(const Objective& f, const std::vector<double>& start, int 
             [](const Individual& a, const Individual& b) { return a.f < b.f; });
     };
     Individual best = bestOf();
-    while (evals < maxEvaluations && pop.size() >= 2) {
+    out.history.push_back(best.f);
+    while (!out.cancelled && evals < maxEvaluations && pop.size() >= 2) {
         const size_t a = rng.below(pop.size());
         size_t b = rng.below(pop.size() - 1);
         if (b >= a)

@@ -143,25 +143,23 @@ Json table1ToJson(const Table1& t) {
 std::string table1Text(const Table1& t) {
     std::ostringstream o;
     char line[200];
-    std::snprintf(line, sizeof line, "Table 1 (%d repetition%s: identification runs, seeds",
-                  t.repetitions, t.repetitions == 1 ? "" : "s");
-    o << line;
+    o << "Table 1 (" << t.repetitions << " repetition" << (t.repetitions == 1 ? "" : "s")
+      << ": identification runs, seeds";
     for (uint64_t s : t.seeds)
         o << " " << s;
-    o << ")\n";
-    std::snprintf(line, sizeof line, "%-10s %10s %10s %18s %10s %16s\n", "experiment", "measured",
-                  "before", "after", "error% bef", "error% after");
+    o << "); forward speed in m/s, after: mean ± sd\n";
+    std::snprintf(line, sizeof line, "%-6s %9s %9s %18s %10s %18s\n", "gait", "measured", "before",
+                  "after", "error % before", "error % after");
     o << line;
-    o << "           (m/s)      (m/s)      (m/s, mean ± sd)\n";
     for (const Table1Row& r : t.rows) {
-        std::snprintf(
-            line, sizeof line, "%-10s %10.4f %10.4f %10.4f ± %-6.4f %9.1f %9.1f ± %-5.1f\n",
-            (r.id + (r.heldOut ? "*" : "")).c_str(), r.measured_mps, r.before_mps, r.afterMean_mps,
-            r.afterSd_mps, r.errorBefore_pct, r.errorAfterMean_pct, r.errorAfterSd_pct);
+        std::snprintf(line, sizeof line, "%-6s %9.4f %9.4f %9.4f ± %-6.4f %14.1f %10.1f ± %-5.1f\n",
+                      (r.id + (r.heldOut ? "*" : "")).c_str(), r.measured_mps, r.before_mps,
+                      r.afterMean_mps, r.afterSd_mps, r.errorBefore_pct, r.errorAfterMean_pct,
+                      r.errorAfterSd_pct);
         o << line;
     }
     std::snprintf(line, sizeof line,
-                  "mean error %.1f %% -> %.1f ± %.1f %%  (* verification, not fitted)\n",
+                  "mean error %.1f %% -> %.1f ± %.1f %%  (* verification gait, not fitted)\n",
                   t.meanErrorBefore_pct, t.meanErrorAfter_pct, t.meanErrorAfterSd_pct);
     o << line;
     return o.str();

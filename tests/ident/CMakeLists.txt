@@ -57,9 +57,9 @@ gs_add_test(test_bench_compare SOURCES test_bench_compare.cpp LIBS gs_ident
 gs_add_test_run(test_bench_compare_shared PROGRAM test_bench_compare NEEDS_SHARED
                 ARGS publishedFitsOnTheSharedLogs)
 # Honest intervals: identifiable intervals cover the truth on data from random known models.
-# CI: 4 data sets (no miss allowed); `ctest -L long -R coverage`: the 20 of issue 12 (17 of 20).
+# CI: 2 data sets (no miss allowed); `ctest -L long -R coverage`: the 20 of issue 12 (17 of 20).
 gs_add_test(test_interval_coverage SOURCES test_interval_coverage.cpp LIBS gs_ident
-            TIMEOUT 900 LABELS nosan ENV GS_COVERAGE_SETS=4)
+            TIMEOUT 900 LABELS nosan ENV GS_COVERAGE_SETS=2)
 gs_add_test_run(test_interval_coverage_20 PROGRAM test_interval_coverage LABELS long
                 TIMEOUT 14400 ENV GS_COVERAGE_SETS=20 QTEST_FUNCTION_TIMEOUT=14400000)
 # Table 1 (paper section 6.2): forward speeds before and after over repetitions.

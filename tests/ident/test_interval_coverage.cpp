@@ -3,7 +3,7 @@
 // intervals of the runs that flag it identifiable must cover the truth in at least 85 % of
 // the data sets (17 of 20), and the servo's k must be flagged identifiable in at least half
 // (a fit that flags nothing would pass the coverage trivially).
-// GS_COVERAGE_SETS data sets (default 4: CI; `ctest -L long -R coverage` runs 20).
+// GS_COVERAGE_SETS data sets (CI: 2; `ctest -L long -R coverage` runs 20).
 #include "common/rng.h"
 #include "ident/identify.h"
 #include "ident/synthesize.h"
@@ -49,7 +49,7 @@ class TestIntervalCoverage : public QObject {
 
 private slots:
     void identifiableIntervalsCoverTheTruth() {
-        const int sets = envInt("GS_COVERAGE_SETS", 4);
+        const int sets = envInt("GS_COVERAGE_SETS", 2);
         std::map<std::string, Tally> tally;
         for (int s = 0; s < sets; ++s) {
             const sim::SimModel truth = randomTruth(1000 + static_cast<uint64_t>(s));

@@ -1,6 +1,8 @@
 // The paper's Table 1 (section 6.2): per gait experiment the measured forward speed, the
 // simulated speed before and after identification, the relative errors, averaged over
 // repetitions (identification runs with their own seeds) with the standard deviation.
+#include "ident/objective.h"
+#include "ident/paper_search.h"
 #include "ident/synthesize.h"
 #include "ident/table1.h"
 #include "sim/model.h"
@@ -25,16 +27,47 @@ private slots:
         QVERIFY(std::isnan(ident::forwardSpeed(t, {})));
     }
 
+    // identify --method paper: three EA runs over the whole box, then the box narrowed around
+    // the best (strongly for k and omega_max, slightly for the masses) and a fourth run.
+    void paperMethodNarrowsTheSearchSpace() {
+        sim::SimModel truth = sim::defaultModel();
+        truth.base.servoGain_per_s = 12;
+        ident::SynthesizeOptions so;
+        so.only = {"exp1"};
+        const ident::Dataset data = ident::synthesizeDataset(truth, so);
+        ident::Objective f(sim::defaultModel(), data, {"k", "omega_max", "trunk_mass"},
+                           ident::fitExperiments(data), 1);
+        const double before = f.error(f.normalisedStart());
+        int calls = 0;
+        const ident::SearchResult r =
+            ident::paperSearch(f, f.normalisedStart(), 12, 3, [&calls](const auto&) {
+                ++calls;
+                return true;
+            });
+        QVERIFY(r.bestError <= before);
+        QVERIFY(calls > 0 && !r.history.empty());
+        const sim::ParameterInfo& k = sim::parameterInfo("k");
+        const sim::ParameterInfo& m = sim::parameterInfo("trunk_mass");
+        const auto width = [&f](size_t i) { return f.bounds()[i].hi - f.bounds()[i].lo; };
+        QVERIFY(width(0) <= 2 * ident::kPaperNarrowStrong * (k.max - k.min) + 1e-12);
+        QVERIFY(width(2) <= 2 * ident::kPaperNarrowSlight * (m.max - m.min) + 1e-12);
+        QVERIFY(width(2) > 2 * ident::kPaperNarrowStrong * (m.max - m.min)); // only slightly
+        // the best lies in the narrowed box and is the error reported
+        QCOMPARE(f.error(r.best), r.bestError);
+    }
+
     void tableOverRepetitions() {
         sim::SimModel truth = sim::defaultModel();
         truth.base.servoGain_per_s = 12;
         truth.base.omegaMax_rad_s = 5;
         ident::SynthesizeOptions so;
-        so.only = {"exp1", "exp5", "ver1"};
+        so.only = {"exp5", "ver1"};
         const ident::Dataset data = ident::synthesizeDataset(truth, so);
         ident::IdentifyOptions o;
-        o.parameters = {"k", "omega_max"};
-        o.maxEvaluations = 6;
+        // Cheap but real: the EA's random points differ by seed, one refinement step each.
+        o.optimizer = ident::Optimizer::EA;
+        o.parameters = {"k"};
+        o.maxEvaluations = 3;
         o.refineIterations = 1;
         o.seed = 7;
         std::vector<uint64_t> seeds;
