@@ -201,13 +201,14 @@ void globalSearch(Objective& f, const IdentifyOptions& opt, std::vector<double>&
 namespace {
 
 // The caller's progress with the share of the job done: simulations run against those
-// planned (the global search's budget, then p + 1 per refinement iteration and the
+// planned (the global search's budget, then p + 2 per refinement iteration and the
 // covariance's Jacobian), so that a progress bar moves through the refinement too.
 SearchCallback withFraction(const IdentifyOptions& opt, const Objective& f) {
     if (!opt.progress)
         return {};
     const int p = static_cast<int>(f.dimension());
-    const int refine = opt.refineIterations > 0 ? (opt.refineIterations + 1) * (p + 1) : 0;
+    // an iteration: the Jacobian (p + 1) and the trial step; then the covariance's Jacobian
+    const int refine = opt.refineIterations > 0 ? (opt.refineIterations + 1) * (p + 2) : 0;
     const double planned = std::max(1, std::max(0, opt.maxEvaluations) + refine + 1);
     const SearchCallback& caller = opt.progress;
     return [&caller, planned](SearchProgress s) {
