@@ -203,16 +203,17 @@ namespace {
 // The caller's progress with the share of the job done: simulations run against those
 // planned (the global search's budget, then p + 2 per refinement iteration and the
 // covariance's Jacobian), so that a progress bar moves through the refinement too.
-SearchCallback withFraction(const IdentifyOptions& opt, const Objective& f) {
+ProgressCallback withFraction(const IdentifyOptions& opt, const Objective& f) {
     if (!opt.progress)
         return {};
     const int p = static_cast<int>(f.dimension());
     // an iteration: the Jacobian (p + 1) and the trial step; then the covariance's Jacobian
     const int refine = opt.refineIterations > 0 ? (opt.refineIterations + 1) * (p + 2) : 0;
     const double planned = std::max(1, std::max(0, opt.maxEvaluations) + refine + 1);
-    const SearchCallback& caller = opt.progress;
-    return [&caller, planned](SearchProgress s) {
-        s.fraction = std::min(0.99, s.evaluations / planned);
+    const ProgressCallback& caller = opt.progress;
+    return [&caller, planned](Progress s) {
+        s.total = static_cast<int64_t>(planned);
+        s.fraction = std::min(0.99, static_cast<double>(s.done) / planned);
         return caller(s);
     };
 }

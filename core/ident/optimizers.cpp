@@ -32,10 +32,21 @@ struct Individual {
     double f;
 };
 
+// `steps` of `budget` done (evaluations, iterations); done = the objective's evaluations.
+Progress searchProgress(const char* stage, const Objective& f, int64_t steps, int64_t budget,
+                        double best) {
+    Progress p;
+    p.stage = stage;
+    p.fraction = fractionOf(steps, budget);
+    p.done = f.evaluations();
+    p.best = best;
+    return p;
+}
+
 } // namespace
 
 SearchResult searchEA(const Objective& f, const std::vector<double>& start, int maxEvaluations,
-                      int maxPopulation, uint64_t seed, const SearchCallback& progress) {
+                      int maxPopulation, uint64_t seed, const ProgressCallback& progress) {
     Rng rng(seed);
     const size_t p = f.dimension();
     SearchResult out;
@@ -56,7 +67,8 @@ SearchResult searchEA(const Objective& f, const std::vector<double>& start, int 
         pop.push_back(evaluate(x));
         initialBest = std::min(initialBest, pop.back().f);
         // the initial population of a large Mp can be the whole budget: report it too
-        if (progress && !progress({f.evaluations(), initialBest, "ea"})) {
+        if (!reportProgress(progress,
+                            searchProgress("ea", f, evals, maxEvaluations, initialBest))) {
             out.cancelled = true;
             break;
         }
@@ -99,7 +111,7 @@ SearchResult searchEA(const Objective& f, const std::vector<double>& start, int 
         if (now.f < best.f)
             best = now;
         out.history.push_back(best.f);
-        if (progress && !progress({f.evaluations(), best.f, "ea"})) {
+        if (!reportProgress(progress, searchProgress("ea", f, evals, maxEvaluations, best.f))) {
             out.cancelled = true;
             break;
         }
@@ -125,7 +137,7 @@ struct PagmoProblem {
 } // namespace
 
 SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, int maxEvaluations,
-                         uint64_t seed, const SearchCallback& progress) {
+                         uint64_t seed, const ProgressCallback& progress) {
     SearchResult out;
     const size_t p = f.dimension();
     const unsigned lambda = 4 + static_cast<unsigned>(3 * std::log(static_cast<double>(p)));
@@ -146,7 +158,8 @@ SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, i
         pop = algo.evolve(pop);
         used += static_cast<int>(lambda);
         out.history.push_back(pop.champion_f()[0]);
-        if (progress && !progress({f.evaluations(), pop.champion_f()[0], "cmaes"})) {
+        if (!reportProgress(
+                progress, searchProgress("cmaes", f, used, maxEvaluations, pop.champion_f()[0]))) {
             out.cancelled = true;
             break;
         }
@@ -163,10 +176,10 @@ namespace {
 /// after every simulation, not only at the end of an iteration; the best error is the lowest
 /// of the step points simulated so far (what identify() adopts).
 struct RefineMonitor {
-    RefineMonitor(const Objective& objective, const SearchCallback& cb)
+    RefineMonitor(const Objective& objective, const ProgressCallback& cb)
         : f(objective), callback(cb) {}
     const Objective& f;
-    const SearchCallback& callback;
+    const ProgressCallback& callback;
     double bestError = std::numeric_limits<double>::infinity();
     std::vector<double> bestU;
     bool cancelled = false;
@@ -180,7 +193,12 @@ struct RefineMonitor {
     }
     /// False once the caller cancelled.
     bool report() {
-        if (!cancelled && callback && !callback({f.evaluations(), bestError, "refine"}))
+        Progress p;
+        p.stage = "refine";
+        p.done = f.evaluations();
+        p.best = bestError;
+        p.fraction = -1; // identify() knows the plan
+        if (!cancelled && !reportProgress(callback, p))
             cancelled = true;
         return !cancelled;
     }
@@ -262,9 +280,9 @@ private:
     mutable Eigen::VectorXd lastX_, lastR_;
 };
 
-class ProgressCallback : public ceres::IterationCallback {
+class CeresProgress : public ceres::IterationCallback {
 public:
-    ProgressCallback(RefineMonitor& monitor, std::vector<double>* history)
+    CeresProgress(RefineMonitor& monitor, std::vector<double>* history)
         : monitor_(monitor), history_(history) {}
     ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
         history_->push_back(monitor_.bestError);
@@ -335,7 +353,7 @@ void estimateCovariance(ceres::Problem& problem, RefineResult& out) {
 } // namespace
 
 RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
-                      const SearchCallback& progress, bool computeCovariance,
+                      const ProgressCallback& progress, bool computeCovariance,
                       JacobianUpdate jacobian) {
     RefineResult out;
     const size_t p = f.dimension();
@@ -358,7 +376,7 @@ RefineResult refineLM(const Objective& f, const std::vector<double>& start, int 
     options.parameter_tolerance = 1e-4;
     options.num_threads = 1;
     options.logging_type = ceres::SILENT;
-    ProgressCallback callback(monitor, &out.history);
+    CeresProgress callback(monitor, &out.history);
     options.callbacks.push_back(&callback);
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);

@@ -2,22 +2,16 @@
 // Optimisers over an Objective's normalised box [0, 1]^p: the paper's population-level EA,
 // CMA-ES from pagmo2, and a local Levenberg-Marquardt refinement with the parameter
 // covariance from Ceres Solver.
+#include "common/progress.h"
 #include "ident/objective.h"
 
 #include <cstdint>
-#include <functional>
 
 namespace gs::ident {
 
-struct SearchProgress {
-    int evaluations = 0;
-    double bestError = 0;
-    std::string stage;
-    /// Share of the whole job done (0..1) where the caller knows it (identify() fills it in
-    /// from the simulations run against those planned), -1 if unknown.
-    double fraction = -1;
-};
-using SearchCallback = std::function<bool(const SearchProgress&)>;
+// Progress: stage "ea", "cmaes" or "refine"; done = the objective's evaluations so far; best =
+// the best error; fraction = this search's share of its budget (identify() replaces it by the
+// whole call's share).
 
 struct SearchResult {
     std::vector<double> best;
@@ -29,11 +23,11 @@ struct SearchResult {
 /// The paper's population-level EA on real vectors: meet with Pm = Cp/Mp, reproduce
 /// (two-point crossover) with Pr = 1 - Cp/Mp or fight; otherwise clone and mutate one gene.
 SearchResult searchEA(const Objective& f, const std::vector<double>& start, int maxEvaluations,
-                      int maxPopulation, uint64_t seed, const SearchCallback& progress);
+                      int maxPopulation, uint64_t seed, const ProgressCallback& progress);
 
 /// CMA-ES (pagmo2), one generation per call so that progress and cancel work.
 SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, int maxEvaluations,
-                         uint64_t seed, const SearchCallback& progress);
+                         uint64_t seed, const ProgressCallback& progress);
 
 struct RefineResult {
     std::vector<double> best;
@@ -64,7 +58,7 @@ enum class JacobianUpdate {
 /// after every simulation (an iteration runs p + 1 of them), with the best error so far;
 /// its false return cancels.
 RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
-                      const SearchCallback& progress, bool computeCovariance = true,
+                      const ProgressCallback& progress, bool computeCovariance = true,
                       JacobianUpdate jacobian = JacobianUpdate::FiniteDifferences);
 
 } // namespace gs::ident

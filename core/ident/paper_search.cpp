@@ -22,7 +22,7 @@ void append(SearchResult& to, const SearchResult& run) {
 } // namespace
 
 SearchResult paperSearch(Objective& f, const std::vector<double>& start, int maxEvaluations,
-                         uint64_t seed, const SearchCallback& progress) {
+                         uint64_t seed, const ProgressCallback& progress) {
     SearchResult out;
     const int perRun = std::max(1, maxEvaluations / (kPaperRuns + 1));
     for (int k = 0; k < kPaperRuns && !out.cancelled; ++k)

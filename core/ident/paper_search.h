@@ -17,6 +17,6 @@ inline constexpr double kPaperNarrowSlight = 0.25; // the masses, effect paramet
 /// Leaves `f` with the narrowed bounds; the result's best is in their normalisation and is
 /// never worse than `start`.
 SearchResult paperSearch(Objective& f, const std::vector<double>& start, int maxEvaluations,
-                         uint64_t seed, const SearchCallback& progress);
+                         uint64_t seed, const ProgressCallback& progress);
 
 } // namespace gs::ident

@@ -64,3 +64,4 @@ gs_add_test_run(test_interval_coverage_20 PROGRAM test_interval_coverage LABELS 
                 TIMEOUT 14400 ENV GS_COVERAGE_SETS=20 QTEST_FUNCTION_TIMEOUT=14400000)
 # Table 1 (paper section 6.2): forward speeds before and after over repetitions.
 gs_add_test(test_table1 SOURCES test_table1.cpp LIBS gs_ident TIMEOUT 600)
+gs_add_test(test_bench_diagnose SOURCES test_bench_diagnose.cpp LIBS gs_ident)
