@@ -2,6 +2,9 @@
 #include "common/error.h"
 #include "common/parallel.h"
 #include "ident/compare.h"
+#include "ident/interval_check.h"
+#include "ident/paper_search.h"
+#include "ident/table1.h"
 #include "sim/parameters.h"
 
 #include <algorithm>
@@ -79,6 +82,13 @@ std::vector<TableRow> makeTable(const Dataset& data, const sim::SimModel& before
         row.id = e.id;
         row.errorBefore = a.experiments[i].error;
         row.errorAfter = b.experiments[i].error;
+        row.gait = isGaitExperiment(e);
+        row.heldOut = e.weight == 0;
+        row.speedMeasured_mps = row.gait ? forwardSpeed(e.table.t_s, e.table.measured) : NAN;
+        row.speedBefore_mps =
+            row.gait ? forwardSpeed(a.replays[i].t_s, a.replays[i].simulated) : NAN;
+        row.speedAfter_mps =
+            row.gait ? forwardSpeed(b.replays[i].t_s, b.replays[i].simulated) : NAN;
         if (e.score == Score::EndPosition) {
             row.quantity = "distance covered (m)";
             row.measured = endDistance(e.table.measured);
@@ -103,12 +113,13 @@ std::vector<TableRow> makeTable(const Dataset& data, const sim::SimModel& before
 
 namespace {
 
-// The parameters' values with 95 % intervals from the refinement's curvature; a parameter
-// whose interval is wide (or undetermined) is flagged and a warning says so.
+// The parameters' values with 95 % intervals from the refinement's curvature, checked
+// (interval_check.h): a parameter is identifiable only if its interval can be trusted and is
+// narrow; otherwise a warning says why.
 std::vector<ParameterEstimate> estimates(const Objective& f, const std::vector<std::string>& names,
                                          const sim::SimModel& start,
                                          const std::vector<double>& best,
-                                         const RefineResult& refined,
+                                         const std::vector<IntervalVerdict>& verdicts,
                                          std::vector<std::string>& warnings) {
     std::vector<ParameterEstimate> out;
     for (size_t i = 0; i < f.dimension(); ++i) {
@@ -119,21 +130,24 @@ std::vector<ParameterEstimate> estimates(const Objective& f, const std::vector<s
         p.initial = sim::getParameter(start, names[i]);
         p.value = f.physical(i, best[i]);
         const double range = f.bounds()[i].hi - f.bounds()[i].lo;
-        const double sd = i < refined.stddev.size() ? refined.stddev[i] * range : NAN;
+        const double sd = i < verdicts.size() ? verdicts[i].sd * range : NAN;
+        std::string why = i < verdicts.size() ? verdicts[i].problem : "not refined";
         if (std::isfinite(sd)) {
-            p.ciLow = p.value - 1.96 * sd;
-            p.ciHigh = p.value + 1.96 * sd;
+            p.ciLow = std::max(info.min, p.value - 1.96 * sd);
+            p.ciHigh = std::min(info.max, p.value + 1.96 * sd);
             const double scale = std::max(std::abs(p.value), 0.05 * (info.max - info.min));
-            p.identifiable = 1.96 * sd < 0.1 * scale;
+            if (why.empty() && !(1.96 * sd < 0.1 * scale))
+                why = "the interval is wide";
         } else {
             p.ciLow = info.min;
             p.ciHigh = info.max;
-            p.identifiable = false;
         }
+        p.identifiable = why.empty();
+        p.problem = why;
         if (!p.identifiable)
-            warnings.push_back(
-                p.name + ": the data cannot pin this parameter down (95 % interval " +
-                std::to_string(p.ciLow) + " .. " + std::to_string(p.ciHigh) + " " + p.unit + ")");
+            warnings.push_back(p.name + ": the data cannot pin this parameter down (" + why +
+                               "; 95 % interval " + std::to_string(p.ciLow) + " .. " +
+                               std::to_string(p.ciHigh) + " " + p.unit + ")");
         out.push_back(p);
     }
     return out;
@@ -141,8 +155,8 @@ std::vector<ParameterEstimate> estimates(const Objective& f, const std::vector<s
 
 // The global search (CMA-ES or the paper's EA), staged as the paper's: half the budget over
 // the full box, then the other half in the narrowed box. Moves `best` and `bestError`.
-void globalSearch(Objective& f, const IdentifyOptions& opt, const ProgressCallback& progress,
-                  std::vector<double>& best, double& bestError, IdentifyResult& r) {
+void globalSearch(Objective& f, const IdentifyOptions& opt, std::vector<double>& best,
+                  double& bestError, IdentifyResult& r) {
     auto track = [&](const SearchResult& s) {
         r.history.insert(r.history.end(), s.history.begin(), s.history.end());
         if (s.bestError < bestError) {
@@ -152,11 +166,19 @@ void globalSearch(Objective& f, const IdentifyOptions& opt, const ProgressCallba
         r.cancelled = r.cancelled || s.cancelled;
     };
     auto search = [&](int budget, uint64_t seed) {
-        return opt.optimizer == Optimizer::EA ? searchEA(f, best, budget, 40, seed, progress)
-                                              : searchCMAES(f, best, budget, seed, progress);
+        return opt.optimizer == Optimizer::EA ? searchEA(f, best, budget, 40, seed, opt.progress)
+                                              : searchCMAES(f, best, budget, seed, opt.progress);
     };
     if (opt.maxEvaluations <= 0)
         return;
+    if (opt.optimizer == Optimizer::Paper) {
+        const SearchResult s = paperSearch(f, best, opt.maxEvaluations, opt.seed, opt.progress);
+        r.history.insert(r.history.end(), s.history.begin(), s.history.end());
+        r.cancelled = s.cancelled;
+        best = s.best; // in the narrowed box's normalisation, never worse than the start
+        bestError = std::min(bestError, s.bestError);
+        return;
+    }
     if (!opt.staged) {
         track(search(opt.maxEvaluations, opt.seed));
         return;
@@ -174,52 +196,73 @@ void globalSearch(Objective& f, const IdentifyOptions& opt, const ProgressCallba
     track(search(opt.maxEvaluations - opt.maxEvaluations / 2, opt.seed + 1));
 }
 
-// The searches' progress as the whole call's: done/total over the global budget plus about four
-// simulations per refinement iteration (below 1 until the call returns).
-ProgressCallback wholeCallProgress(const IdentifyOptions& opt) {
+} // namespace
+
+namespace {
+
+// The caller's progress with the share of the job done: simulations run against those
+// planned (the global search's budget, then p + 2 per refinement iteration and the
+// covariance's Jacobian), so that a progress bar moves through the refinement too.
+ProgressCallback withFraction(const IdentifyOptions& opt, const Objective& f) {
     if (!opt.progress)
         return {};
-    const int64_t total = std::max(1, opt.maxEvaluations + opt.refineIterations * 4);
-    return [&opt, total](const Progress& p) {
-        Progress whole = p;
-        whole.total = total;
-        whole.fraction = std::min(0.99, fractionOf(p.done, total));
-        return opt.progress(whole);
+    const int p = static_cast<int>(f.dimension());
+    // an iteration: the Jacobian (p + 1) and the trial step; then the covariance's Jacobian
+    const int refine = opt.refineIterations > 0 ? (opt.refineIterations + 1) * (p + 2) : 0;
+    const double planned = std::max(1, std::max(0, opt.maxEvaluations) + refine + 1);
+    const ProgressCallback& caller = opt.progress;
+    return [&caller, planned](Progress s) {
+        s.total = static_cast<int64_t>(planned);
+        s.fraction = std::min(0.99, static_cast<double>(s.done) / planned);
+        return caller(s);
     };
 }
 
 } // namespace
 
 IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
-                        const IdentifyOptions& opt) {
+                        const IdentifyOptions& options) {
     requireSimulatedSetups(data);
     const auto t0 = std::chrono::steady_clock::now();
     IdentifyResult r;
     std::vector<std::string> names =
-        opt.parameters.empty() ? sim::freeParameterNames(start) : opt.parameters;
-    Objective f(start, data, names, fitExperiments(data, opt.experiments), opt.threads);
+        options.parameters.empty() ? sim::freeParameterNames(start) : options.parameters;
+    Objective f(start, data, names, fitExperiments(data, options.experiments), options.threads);
     if (f.experiments().empty())
         throwInputError(data.folder, "experiments", "no experiment to fit (all weights are 0?)");
+    IdentifyOptions opt = options;
+    opt.progress = withFraction(options, f);
     const std::vector<double> u0 = f.normalisedStart();
     r.errorBefore = f.error(u0);
     r.history.push_back(r.errorBefore);
     std::vector<double> best = u0;
     double bestError = r.errorBefore;
-    const ProgressCallback progress = wholeCallProgress(opt);
-    globalSearch(f, opt, progress, best, bestError, r);
+    const std::vector<Bounds> box = f.bounds();
+    globalSearch(f, opt, best, bestError, r);
+    // The narrowed box is a device of the global search: the refinement and the intervals
+    // work in the parameters' own bounds (an estimate pinned at a narrowed bound got an
+    // interval that excluded the truth beyond it).
+    for (size_t i = 0; i < f.dimension(); ++i) {
+        const double value = f.physical(i, best[i]);
+        f.setBounds(i, box[i]);
+        best[i] = f.normalised(i, value);
+    }
     RefineResult refined;
     if (!r.cancelled && opt.refineIterations > 0) {
-        refined = refineLM(f, best, opt.refineIterations, progress);
-        const double e = f.error(refined.best);
-        if (e <= bestError) {
-            bestError = e;
-            best = refined.best;
+        refined = refineLM(f, best, opt.refineIterations, opt.progress);
+        r.cancelled = refined.cancelled;
+        if (!refined.bestVisited.empty() && refined.bestVisitedError < bestError) {
+            bestError = refined.bestVisitedError;
+            best = refined.bestVisited;
         }
         r.history.push_back(bestError);
     }
     r.errorAfter = bestError;
     r.model = f.modelAt(best);
-    r.parameters = estimates(f, names, start, best, refined, r.warnings);
+    std::vector<IntervalVerdict> verdicts;
+    if (!r.cancelled && opt.refineIterations > 0)
+        verdicts = checkIntervals(f, best, refined);
+    r.parameters = estimates(f, names, start, best, verdicts, r.warnings);
     const auto held = heldOutExperiments(data);
     if (!held.empty()) {
         auto sum = [&](const sim::SimModel& m) {
@@ -240,9 +283,10 @@ IdentifyResult identify(const sim::SimModel& start, const Dataset& data,
 Json identifyToJson(const IdentifyResult& r) {
     Json params = Json::object();
     for (const auto& p : r.parameters)
-        params[p.name] = {{"value", p.value},  {"initial", p.initial},
-                          {"ci_low", p.ciLow}, {"ci_high", p.ciHigh},
-                          {"unit", p.unit},    {"identifiable", p.identifiable}};
+        params[p.name] = {{"value", p.value},    {"initial", p.initial},
+                          {"ci_low", p.ciLow},   {"ci_high", p.ciHigh},
+                          {"unit", p.unit},      {"identifiable", p.identifiable},
+                          {"problem", p.problem}};
     Json table = Json::array();
     for (const auto& t : r.table)
         table.push_back({{"id", t.id},
@@ -253,7 +297,11 @@ Json identifyToJson(const IdentifyResult& r) {
                          {"error_before", t.errorBefore},
                          {"error_after", t.errorAfter},
                          {"error_percent_before", t.errorPercentBefore},
-                         {"error_percent_after", t.errorPercentAfter}});
+                         {"error_percent_after", t.errorPercentAfter},
+                         {"gait", t.gait},
+                         {"speed_measured_mps", t.speedMeasured_mps},
+                         {"speed_before_mps", t.speedBefore_mps},
+                         {"speed_after_mps", t.speedAfter_mps}});
     return {{"error_before", r.errorBefore},
             {"error_after", r.errorAfter},
             {"heldout_before", r.heldOutBefore},

@@ -10,7 +10,9 @@
 namespace gs::ident {
 
 // Progress: stage "ea", "cmaes" or "refine"; done = the objective's evaluations so far; best =
-// the best error; fraction = this search's share of its budget (iterations for "refine").
+// the best error; fraction = this search's share of its budget (identify() replaces it by the
+// whole call's share).
+
 struct SearchResult {
     std::vector<double> best;
     double bestError = 0;
@@ -33,7 +35,15 @@ struct RefineResult {
     int residuals = 0;
     std::vector<double> stddev; // per parameter, normalised units (NaN: not determined)
     bool covarianceOk = false;
-    std::vector<double> history; // eq. 8 error after each iteration
+    /// ‖J_i‖², the squared norm of each column of the Jacobian the covariance came from
+    /// (normalised units): the Gauss-Newton curvature of the sum of squares along parameter i.
+    std::vector<double> columnNorm2;
+    std::vector<double> history; // best error (the objective's measure) after each iteration
+    /// The point with the lowest error of every point the refinement simulated as a step
+    /// (not the finite-difference probes), and that error: what the progress reported.
+    std::vector<double> bestVisited;
+    double bestVisitedError = 0;
+    bool cancelled = false;
     std::string report;
 };
 
@@ -44,7 +54,9 @@ enum class JacobianUpdate {
 };
 
 /// Levenberg-Marquardt (Ceres) from `start`, finite-difference Jacobian, then the covariance
-/// of the estimate (pseudo-inverse of JᵀJ times the residual variance).
+/// of the estimate (pseudo-inverse of JᵀJ times the residual variance). `progress` is called
+/// after every simulation (an iteration runs p + 1 of them), with the best error so far;
+/// its false return cancels.
 RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
                       const ProgressCallback& progress, bool computeCovariance = true,
                       JacobianUpdate jacobian = JacobianUpdate::FiniteDifferences);
