@@ -1,8 +1,8 @@
 // Every malformed dataset.json case of shared/spec/measurement-format.md: each message must
 // name the file and the JSON key, and the value.
 #include "common/json_util.h"
-#include "ident/dataset_json.h"
 #include "dataset_test_support.h"
+#include "ident/dataset_json.h"
 
 using namespace gs::ident;
 using namespace gs::dataset_test;
