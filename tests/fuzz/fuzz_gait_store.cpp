@@ -2,6 +2,7 @@
 // UPLOAD_BEGIN / CHUNK / END / ABORT frames, discards and clock ticks decoded from the input.
 // Invariants: a slot changes only on an END answered Ok, and then holds exactly the announced
 // bytes with the announced CRC-32; nothing throws; staging never exceeds the announced size.
+#include "fuzz_input.h"
 #include "gait_store.h"
 #include "link/crc32.h"
 
@@ -13,25 +14,8 @@
 using namespace gs;
 
 namespace {
-void check(bool ok, const char* what) {
-    if (!ok) {
-        std::fprintf(stderr, "fuzz_gait_store: %s\n", what);
-        std::abort();
-    }
-}
-
-struct Reader {
-    const uint8_t* p;
-    size_t left;
-    uint8_t u8() {
-        if (!left)
-            return 0;
-        --left;
-        return *p++;
-    }
-    uint16_t u16() { return uint16_t(u8() | (u8() << 8)); }
-    uint32_t u32() { return uint32_t(u16()) | (uint32_t(u16()) << 16); }
-};
+using fuzz::check;
+using fuzz::Reader;
 
 // A valid gait text to upload now and then, so that commits happen.
 const char* kGait =

@@ -9,6 +9,7 @@
 // closed link; FEEDBACK, MOCAP and HEARTBEAT go only to a link that got a HELLO_REPLY; an
 // ESTOP frame leaves the robot e-stopped, and only CLEAR_ESTOP leaves that state; valid
 // slots lie within the slot count.
+#include "fuzz_input.h"
 #include "link/decoder.h"
 #include "robot/robot.h"
 #include "robot_controller.h"
@@ -24,31 +25,8 @@ using namespace gs;
 using namespace gs::link;
 
 namespace {
-void check(bool ok, const char* what) {
-    if (!ok) {
-        std::fprintf(stderr, "fuzz_robot_controller: %s\n", what);
-        std::abort();
-    }
-}
-
-struct Reader {
-    const uint8_t* p;
-    size_t left;
-    uint8_t u8() {
-        if (!left)
-            return 0;
-        --left;
-        return *p++;
-    }
-    uint16_t u16() { return uint16_t(u8() | (u8() << 8)); }
-    uint32_t u32() { return uint32_t(u16()) | (uint32_t(u16()) << 16); }
-    std::string text(size_t max) {
-        std::string s(u8() % (max + 1), '\0');
-        for (auto& c : s)
-            c = char(u8());
-        return s;
-    }
-};
+using fuzz::check;
+using fuzz::Reader;
 
 class FuzzLink : public robotd::HostLink {
 public:
