@@ -95,7 +95,9 @@ private slots:
         QCOMPARE(reports.back().stage, std::string("refine"));
         for (size_t i = 0; i < reports.size(); ++i) {
             QVERIFY(reports[i].fraction >= 0 && reports[i].fraction <= 0.99);
-            QCOMPARE(reports[i].total, int64_t(24 + o.refineIterations * 4));
+            // planned: the budget, then p + 2 simulations per refinement iteration (its
+            // Jacobian and the trial step) and the covariance's, and the final check
+            QCOMPARE(reports[i].total, int64_t(24 + (o.refineIterations + 1) * (2 + 2) + 1));
             if (reports[i].stage == "cmaes")
                 QVERIFY(reports[i].best <= r.errorBefore * (1 + 1e-12));
             if (i > 0)
