@@ -1,6 +1,7 @@
 #include "widgets/reality_gap/reality_gap_runner.h"
 
 #include <QDateTime>
+#include <functional>
 
 namespace gs::widgets {
 
@@ -23,6 +24,9 @@ bool RealityGapRunner::postProgress(const QString& stage, double fraction) {
     return !cancel_.load();
 }
 
+// A job returns what delivers its result; that runs on the GUI thread once the runner is free,
+// so that a slot receiving the result can start the next job at once (it used to be refused
+// when the result arrived before the "free" notice).
 template <class Job> bool RealityGapRunner::launch(Job job) {
     if (busy_)
         return false;
@@ -31,16 +35,20 @@ template <class Job> bool RealityGapRunner::launch(Job job) {
     emit busyChanged(true);
     pool_.start([this, job]() mutable {
         QString error;
+        std::function<void()> deliver;
         try {
-            job();
+            deliver = job();
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());
         }
-        QMetaObject::invokeMethod(this, [this, error] {
+        QMetaObject::invokeMethod(this, [this, error, deliver] {
             busy_ = false;
             if (!error.isEmpty())
                 emit failed(error);
-            emit busyChanged(false);
+            else if (deliver)
+                deliver();
+            if (!busy_) // a slot may have started the next job
+                emit busyChanged(false);
         });
     });
     return true;
@@ -55,7 +63,7 @@ bool RealityGapRunner::compare(const sim::SimModel& model, DatasetPtr data) {
         };
         auto result = std::make_shared<const ident::ComparisonResult>(
             ident::compareModel(model, *data, options));
-        QMetaObject::invokeMethod(this, [this, result] { emit compared(result); });
+        return std::function<void()>([this, result] { emit compared(result); });
     });
 }
 
@@ -69,7 +77,7 @@ bool RealityGapRunner::diagnose(const sim::SimModel& model, DatasetPtr data, boo
         };
         auto result =
             std::make_shared<const ident::DiagnoseResult>(ident::diagnose(model, *data, options));
-        QMetaObject::invokeMethod(this, [this, result] { emit diagnosed(result); });
+        return std::function<void()>([this, result] { emit diagnosed(result); });
     });
 }
 
@@ -86,7 +94,7 @@ bool RealityGapRunner::identify(const sim::SimModel& model, DatasetPtr data,
         };
         auto result =
             std::make_shared<const ident::IdentifyResult>(ident::identify(model, *data, options));
-        QMetaObject::invokeMethod(this, [this, result] { emit identified(result); });
+        return std::function<void()>([this, result] { emit identified(result); });
     });
 }
 
