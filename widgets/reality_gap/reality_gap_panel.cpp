@@ -93,13 +93,11 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
                 if (r->cancelled)
                     return;
                 // Compared with the whole data set before it replaces the model in use: the
-                // headline's "after" is the same total as its "before". The runner is free
-                // once this job has ended.
+                // headline's "after" is the same total as its "before". The runner delivers
+                // a result once it is free, so the compare starts here.
                 pending_ = r;
-                afterJob_ = [this] {
-                    if (!runner_->compare(pending_->model, data_))
-                        pending_.reset();
-                };
+                if (!runner_->compare(pending_->model, data_))
+                    pending_.reset();
             });
     connect(runner_, &RealityGapRunner::progress, this, [this](const QString& s, double f) {
         progress_->setValue(int(f * 1000));
@@ -114,8 +112,6 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
             b->setEnabled(!busy && data_);
         cancel_->setEnabled(busy);
         progress_->setVisible(busy);
-        if (!busy && afterJob_)
-            std::exchange(afterJob_, {})();
     });
 }
 

@@ -9,8 +9,6 @@
 
 #include <QWidget>
 
-#include <functional>
-
 class QCheckBox;
 class QLabel;
 class QProgressBar;
@@ -77,7 +75,6 @@ private:
     QString path_;
     std::shared_ptr<const ident::ComparisonResult> comparison_;
     std::shared_ptr<const ident::IdentifyResult> pending_; // identified, being compared
-    std::function<void()> afterJob_;                       // runs once the runner is free
     ident::IdentifyOptions identifyOptions_;
     ExperimentTable* table_;
     ChannelChart* chart_;
