@@ -71,7 +71,10 @@ int runDiagnoseBench(const BenchDiagnoseArgs& a, const ident::Dataset& data) {
     o.candidateEvaluations = a.candidateEvaluations;
     o.refitEvaluations = a.refitEvaluations;
     o.maxSteps = a.loop ? 8 : 1;
-    o.progress = [](const std::string& stage) { progressLine("diagnose (bench): " + stage); };
+    o.progress = [](const Progress& p) {
+        progressLine("diagnose (bench): " + p.stage);
+        return true;
+    };
     const ident::BenchDiagnoseResult r = ident::diagnoseBench(start, data, o);
     endProgress();
     if (!a.out.empty()) {

@@ -68,6 +68,8 @@ int runSimulate(const SimulateArgs& a) {
         {"self_collision", r.selfCollision},
         {"feasible", r.feasible},
         {"reasons", r.reasons},
+        {"warnings", r.warnings},
+        {"max_tilt_deg", r.maxTilt_deg},
         {"wall_s", wall},
     };
     std::ostringstream h;
@@ -80,6 +82,8 @@ int runSimulate(const SimulateArgs& a) {
       << "  " << (r.feasible ? "feasible" : "NOT feasible") << "\n";
     for (const auto& why : r.reasons)
         h << "    - " << why << "\n";
+    for (const auto& w : r.warnings)
+        h << "  warning: " << w << "\n";
     emit(a.json, out, h.str());
     return kExitOk;
 }

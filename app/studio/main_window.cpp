@@ -133,6 +133,10 @@ MainWindow::MainWindow(ProjectDocument* document, QSettings* settings, widgets::
                 for (const std::string& reason : e.reasons)
                     log(tr("%1: %2").arg(QString::fromStdString(gait_->gait().name),
                                          QString::fromStdString(reason)));
+                for (const std::string& warning : e.warnings)
+                    log(tr("%1: warning: %2")
+                            .arg(QString::fromStdString(gait_->gait().name),
+                                 QString::fromStdString(warning)));
             });
     connect(gait_->simulator(), &widgets::LiveSimulator::failed, this, &MainWindow::log);
     connectRealityGap();

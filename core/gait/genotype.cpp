@@ -24,22 +24,40 @@ Genotype makeGenotype(Encoding encoding, const GaitRules& rules, int steps,
     return g;
 }
 
+namespace {
+
+// Calls fn(gene, leg, step, joint) for every gene of a genotype: its index in states (discrete)
+// or refs_deg (continuous), the free leg and control step it sets, and the joint of the leg
+// (-1 for a discrete gene, which sets the leg's state).
+template <class Fn> void forEachGene(const Genotype& g, Fn&& fn) {
+    const size_t k = g.legs.size();
+    for (size_t c = 0; c < static_cast<size_t>(g.steps); ++c)
+        for (size_t i = 0; i < k; ++i) {
+            const size_t leg = static_cast<size_t>(g.legs[i]);
+            if (g.encoding == Encoding::Discrete) {
+                fn(c * k + i, leg, c, -1);
+                continue;
+            }
+            for (int j = 0; j < robot::kJointsPerLeg; ++j)
+                fn((c * k + i) * robot::kJointsPerLeg + static_cast<size_t>(j), leg, c, j);
+        }
+}
+
+size_t jointIndex(size_t leg, int j) {
+    return leg * robot::kJointsPerLeg + static_cast<size_t>(j);
+}
+
+} // namespace
+
 Genotype toGenotype(const Gait& gait) {
     Genotype g = makeGenotype(gait.encoding, gait.rules, gait.steps, gait.controlPeriod_s);
     g.cycleLength = gait.rules.periodic ? gait.cycleLength : gait.steps;
-    const size_t k = g.legs.size();
-    for (size_t c = 0; c < static_cast<size_t>(gait.steps); ++c) {
-        for (size_t i = 0; i < k; ++i) {
-            const size_t leg = static_cast<size_t>(g.legs[i]);
-            if (gait.encoding == Encoding::Discrete) {
-                g.states[c * k + i] = gait.states[leg].at(c);
-            } else {
-                for (size_t j = 0; j < robot::kJointsPerLeg; ++j)
-                    g.refs_deg[(c * k + i) * robot::kJointsPerLeg + j] =
-                        gait.refs_deg.at(c)[leg * robot::kJointsPerLeg + j];
-            }
-        }
-    }
+    forEachGene(g, [&](size_t gene, size_t leg, size_t c, int j) {
+        if (j < 0)
+            g.states[gene] = gait.states[leg].at(c);
+        else
+            g.refs_deg[gene] = gait.refs_deg.at(c)[jointIndex(leg, j)];
+    });
     return g;
 }
 
@@ -51,19 +69,12 @@ Gait toGait(const Genotype& genotype, std::string name, std::string notes) {
     gait.notes = std::move(notes);
     gait.rules = genotype.rules;
     gait.cycleLength = genotype.rules.periodic ? genotype.cycleLength : genotype.steps;
-    const size_t k = genotype.legs.size();
-    for (size_t c = 0; c < static_cast<size_t>(genotype.steps); ++c) {
-        for (size_t i = 0; i < k; ++i) {
-            const size_t leg = static_cast<size_t>(genotype.legs[i]);
-            if (genotype.encoding == Encoding::Discrete) {
-                gait.states[leg][c] = genotype.states.at(c * k + i);
-            } else {
-                for (size_t j = 0; j < robot::kJointsPerLeg; ++j)
-                    gait.refs_deg[c][leg * robot::kJointsPerLeg + j] =
-                        genotype.refs_deg.at((c * k + i) * robot::kJointsPerLeg + j);
-            }
-        }
-    }
+    forEachGene(genotype, [&](size_t gene, size_t leg, size_t c, int j) {
+        if (j < 0)
+            gait.states[leg][c] = genotype.states.at(gene);
+        else
+            gait.refs_deg[c][jointIndex(leg, j)] = genotype.refs_deg.at(gene);
+    });
     gait.applyRules();
     return gait;
 }

@@ -64,14 +64,6 @@ BenchCandidateResult tryTerm(const Term& t, const sim::BenchModel& model, const 
     return c;
 }
 
-Dataset subsetOf(const Dataset& data, const std::vector<std::string>& ids) {
-    Dataset d;
-    d.folder = data.folder;
-    for (const auto& id : ids)
-        d.experiments.push_back(*data.find(id));
-    return d;
-}
-
 /// Absolute angle error per row [rad] of one replay.
 std::vector<double> absoluteErrors(const Experiment& e, const BenchReplay& r) {
     const auto& measured = e.table.column(angleColumnName(0));
@@ -180,23 +172,48 @@ std::vector<std::string> benchCandidateNames() {
 
 namespace {
 
+/// Where the loop stands, for the progress callback: fits done, the step, the held-out error.
+struct LoopProgress {
+    const ProgressCallback& callback;
+    int64_t fits = 0;
+    int step = 0; // 0: the start model's fit
+
+    /// Reports the fit about to start (`within`: the share of the current step done);
+    /// false: cancel.
+    bool next(const std::string& stage, double within, double heldOut_rad) {
+        Progress p;
+        p.stage = stage;
+        p.done = fits++;
+        // The number of steps is not known: each step is taken as half of what remains.
+        p.fraction = 1.0 - std::pow(0.5, step + within);
+        p.best = heldOut_rad;
+        return reportProgress(callback, p);
+    }
+};
+
 /// One step: every addable candidate fitted and ranked; the winner added and re-identified.
-BenchDiagnoseStep runStep(sim::BenchModel& model, double& heldOut, double& fitError,
-                          const Dataset& data, const Dataset& held, const BenchDiagnoseOptions& o) {
+/// Returns false when the progress callback cancelled (the model left as it was).
+bool runStep(sim::BenchModel& model, double& heldOut, double& fitError, const Dataset& data,
+             const Dataset& held, const BenchDiagnoseOptions& o, LoopProgress& progress,
+             BenchDiagnoseStep& step) {
     const auto t0 = std::chrono::steady_clock::now();
-    BenchDiagnoseStep step;
     step.heldOutBefore_rad = step.heldOutAfter_rad = heldOut;
     step.fitBefore_rad = step.fitAfter_rad = fitError;
     const std::set<std::string> present = bench::presentTerms(model);
-    std::vector<std::pair<BenchCandidateResult, sim::BenchModel>> tried;
+    std::vector<const Term*> terms;
     for (const Term& t : bench::allTerms()) {
         const bool wanted =
             o.candidates.empty() ||
             std::find(o.candidates.begin(), o.candidates.end(), t.name) != o.candidates.end();
-        if (!wanted || !bench::addable(t, present))
-            continue;
-        if (o.progress)
-            o.progress("candidate " + t.name);
+        if (wanted && bench::addable(t, present))
+            terms.push_back(&t);
+    }
+    std::vector<std::pair<BenchCandidateResult, sim::BenchModel>> tried;
+    for (const Term* term : terms) {
+        const Term& t = *term;
+        const double within = static_cast<double>(tried.size()) / (terms.size() + 1.0);
+        if (!progress.next("candidate " + t.name, within, heldOut))
+            return false;
         sim::BenchModel fitted;
         BenchCandidateResult c = tryTerm(t, model, data, o, fitted);
         c.significant = significant(c.heldOut_rad, heldOut, o);
@@ -210,11 +227,12 @@ BenchDiagnoseStep runStep(sim::BenchModel& model, double& heldOut, double& fitEr
     if (tried.empty() || !tried.front().first.significant) {
         step.added = "none";
         step.wall_s = since(t0);
-        return step;
+        return true;
     }
     const BenchCandidateResult& winner = tried.front().first;
-    if (o.progress)
-        o.progress("re-identifying with " + winner.name);
+    if (!progress.next("re-identifying with " + winner.name, terms.size() / (terms.size() + 1.0),
+                       heldOut))
+        return false;
     const sim::BenchModel& candidate = tried.front().second;
     BenchFitResult refit =
         fit(candidate, data, modelParameters(candidate), o.refitEvaluations, o.threads);
@@ -235,7 +253,7 @@ BenchDiagnoseStep runStep(sim::BenchModel& model, double& heldOut, double& fitEr
     heldOut = step.heldOutAfter_rad;
     fitError = step.fitAfter_rad;
     step.wall_s = since(t0);
-    return step;
+    return true;
 }
 
 } // namespace
@@ -254,15 +272,25 @@ BenchDiagnoseResult diagnoseBench(const sim::BenchModel& start, const Dataset& d
         throwInputError(data.folder, "experiments",
                         "a bench diagnosis needs fit and held-out experiments (held out: weight "
                         "0, or kp 12 or 32)");
-    if (o.progress)
-        o.progress("identifying the start model");
+    LoopProgress progress{o.progress};
+    if (!progress.next("identifying the start model", 0, std::nan(""))) {
+        r.cancelled = true;
+        r.wall_s = since(t0);
+        return r;
+    }
     r.startFit = fit(start, data, modelParameters(start), o.refitEvaluations, o.threads);
     r.start = r.startFit.model;
-    const Dataset held = subsetOf(data, r.heldOutIds);
+    const Dataset held = data.subset(r.heldOutIds);
     sim::BenchModel model = r.start;
     double heldOut = r.startFit.heldOutAfter_rad, fitError = r.startFit.fitAfter_rad;
     for (int k = 0; k < o.maxSteps; ++k) {
-        r.steps.push_back(runStep(model, heldOut, fitError, data, held, o));
+        progress.step = k;
+        BenchDiagnoseStep step;
+        if (!runStep(model, heldOut, fitError, data, held, o, progress, step)) {
+            r.cancelled = true;
+            break;
+        }
+        r.steps.push_back(std::move(step));
         if (r.steps.back().added == "none")
             break;
     }

@@ -7,6 +7,7 @@
 // measure, the held-out mean absolute angle error [rad]. The winner, if it lowers the held-out
 // error significantly, is added, the model re-identified (every parameter), and the loop runs
 // again until no candidate is significant (`none`).
+#include "common/progress.h"
 #include "ident/bench_identify.h"
 
 #include <functional>
@@ -26,7 +27,10 @@ struct BenchDiagnoseOptions {
     int maxSteps = 8;
     double window_s = 1.0;               // the evidence window of an explanation
     std::vector<std::string> candidates; // empty: every candidate the model lacks
-    std::function<void(const std::string&)> progress;
+    /// Called before each fit (the start model's, each candidate's, each re-identification):
+    /// done = fits finished; total = 0 (the number of steps is not known); fraction an
+    /// estimate; best = the current held-out error [rad]. false cancels after the running fit.
+    ProgressCallback progress;
 };
 
 /// A time window of one experiment where an added term lowers the error most.
@@ -64,6 +68,9 @@ struct BenchDiagnoseResult {
     std::vector<BenchDiagnoseStep> steps; // the last one adds "none"
     std::vector<std::string> fitIds, heldOutIds;
     double wall_s = 0;
+    /// The progress callback asked to stop: `model` and `steps` hold the steps completed (a
+    /// step cut short is left out, and no step says "none").
+    bool cancelled = false;
 };
 
 /// Every candidate name the loop knows (for messages and --candidates).

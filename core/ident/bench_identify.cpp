@@ -69,14 +69,6 @@ double* slot(sim::BenchModel& m, const std::string& name, Bound& b) {
     return nullptr;
 }
 
-Dataset subset(const Dataset& data, const std::vector<std::string>& ids) {
-    Dataset d;
-    d.folder = data.folder;
-    for (const auto& id : ids)
-        d.experiments.push_back(*data.find(id));
-    return d;
-}
-
 struct Simplex {
     std::vector<double> best;
     double bestError = 0, startError = 0;
@@ -184,8 +176,8 @@ BenchFitResult identifyBench(const sim::BenchModel& start, const Dataset& data,
     benchSplit(data, r.fitIds, r.heldOutIds);
     if (r.fitIds.empty())
         throwInputError(data.folder, "experiments", "no experiment left to fit on");
-    const Dataset fit = subset(data, r.fitIds);
-    const Dataset held = subset(data, r.heldOutIds);
+    const Dataset fit = data.subset(r.fitIds);
+    const Dataset held = data.subset(r.heldOutIds);
 
     sim::BenchModel model = start;
     const std::vector<std::string> names =

@@ -1,4 +1,5 @@
 #include "ident/compare.h"
+#include "ident/residual_stats.h"
 #include "sim/model.h"
 
 #include <algorithm>
@@ -12,35 +13,6 @@
 namespace gs::ident {
 
 namespace {
-
-double mean(const std::vector<double>& v) {
-    double s = 0;
-    int n = 0;
-    for (double x : v)
-        if (std::isfinite(x)) {
-            s += x;
-            ++n;
-        }
-    return n ? s / n : 0;
-}
-
-/// Normalised cross-correlation r(τ) = Σ a(t+τ) b(t) / (N σa σb), NaN-safe.
-double crossCorrelation(const std::vector<double>& a, const std::vector<double>& b, int lag) {
-    const double ma = mean(a), mb = mean(b);
-    double sab = 0, saa = 0, sbb = 0;
-    const size_t n = std::min(a.size(), b.size());
-    for (size_t t = 0; t < n; ++t) {
-        if (std::isfinite(a[t]))
-            saa += (a[t] - ma) * (a[t] - ma);
-        if (std::isfinite(b[t]))
-            sbb += (b[t] - mb) * (b[t] - mb);
-        if (t + lag < n && std::isfinite(a[t + lag]) && std::isfinite(b[t]))
-            sab += (a[t + lag] - ma) * (b[t] - mb);
-    }
-    if (saa <= 0 || sbb <= 0)
-        return 0;
-    return sab / std::sqrt(saa * sbb);
-}
 
 std::vector<int> movingJoints(const Experiment& e) {
     std::vector<int> out;

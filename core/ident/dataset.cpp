@@ -1,4 +1,5 @@
 #include "ident/dataset.h"
+#include "common/error.h"
 
 #include <stdexcept>
 
@@ -124,6 +125,22 @@ Experiment* Dataset::find(const std::string& id) {
         if (e.id == id)
             return &e;
     return nullptr;
+}
+
+Dataset Dataset::subset(const std::vector<std::string>& ids) const {
+    Dataset d;
+    d.format = format;
+    d.version = version;
+    d.robot = robot;
+    d.description = description;
+    d.folder = folder;
+    for (const auto& id : ids) {
+        const Experiment* e = find(id);
+        if (!e)
+            throwInputError(folder, "experiments", "no experiment with this id", id);
+        d.experiments.push_back(*e);
+    }
+    return d;
 }
 
 } // namespace gs::ident

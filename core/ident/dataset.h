@@ -106,6 +106,9 @@ struct Dataset {
 
     const Experiment* find(const std::string& id) const;
     Experiment* find(const std::string& id);
+    /// The same data set with only the experiments `ids`, in that order (a fit or held-out
+    /// set); throws gs::InputError for an id it does not hold.
+    Dataset subset(const std::vector<std::string>& ids) const;
 };
 
 /// Loads and validates a data set. `path` is the folder or its dataset.json. Throws

@@ -110,13 +110,6 @@ std::vector<std::string> ids(const ExperimentList& list) {
     return out;
 }
 
-double sumSquares(const std::vector<double>& r) {
-    double s = 0;
-    for (double v : r)
-        s += v * v;
-    return s;
-}
-
 std::string percent(double share) {
     std::ostringstream s;
     s << static_cast<int>(std::lround(100 * share)) << " %";

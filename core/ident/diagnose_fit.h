@@ -4,6 +4,7 @@
 // experiment lists and the cross-validation. What each effect needs (its setups, channels,
 // start grid) comes from the effect library (sim/effects/registry.h). Internal to gs_ident.
 #include "ident/objective.h"
+#include "ident/residual_stats.h"
 #include "sim/effects/registry.h"
 
 #include <memory>
@@ -75,7 +76,6 @@ double crossValidate(const sim::SimModel& m, const std::vector<std::string>& nam
 double channelError(const sim::SimModel& m, const Dataset& data, const ExperimentList& list,
                     int threads, const std::string& channel);
 
-double sumSquares(const std::vector<double>& r);
 std::vector<std::string> ids(const ExperimentList& list);
 /// "42 %"
 std::string percent(double share);

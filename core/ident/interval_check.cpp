@@ -1,34 +1,12 @@
 #include "ident/interval_check.h"
+#include "ident/residual_stats.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace gs::ident {
 
-double lagOneAutocorrelation(const std::vector<double>& r) {
-    if (r.size() < 3)
-        return 0;
-    double mean = 0;
-    for (double v : r)
-        mean += v;
-    mean /= static_cast<double>(r.size());
-    double num = 0, den = 0;
-    for (size_t k = 0; k < r.size(); ++k) {
-        den += (r[k] - mean) * (r[k] - mean);
-        if (k + 1 < r.size())
-            num += (r[k] - mean) * (r[k + 1] - mean);
-    }
-    return den > 0 ? num / den : 0;
-}
-
 namespace {
-
-double sumSquares(const std::vector<double>& r) {
-    double s = 0;
-    for (double v : r)
-        s += v * v;
-    return s;
-}
 
 constexpr double kZ = 1.96;      // 95 %
 constexpr double kTolerance = 3; // the rise at the ends against the Jacobian's prediction

@@ -30,7 +30,4 @@ struct IntervalVerdict {
 std::vector<IntervalVerdict> checkIntervals(const Objective& f, const std::vector<double>& best,
                                             const RefineResult& refined);
 
-/// The lag-1 autocorrelation of a residual vector (0 for fewer than 3 residuals).
-double lagOneAutocorrelation(const std::vector<double>& r);
-
 } // namespace gs::ident

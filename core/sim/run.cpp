@@ -45,6 +45,7 @@ public:
             contactSteps_[leg] += s.foot_world_m[leg].z() < limits_.groundClearance_m;
         if (floor_ && hasFallen(s, limits_))
             r.fell = true;
+        minUpright_ = std::min(minUpright_, s.trunkRot(2, 2));
         for (int j = 0; j < robot::kJoints; ++j) {
             const double tau = std::abs(s.torque_nm[j]);
             r.maxTorque_nm = std::max(r.maxTorque_nm, tau);
@@ -73,6 +74,10 @@ public:
         stepsInControl_ = 0;
     }
 
+    double maxTilt_deg() const {
+        return std::acos(std::clamp(minUpright_, -1.0, 1.0)) * 180.0 / M_PI;
+    }
+
 private:
     const FeasibilityLimits& limits_;
     double h_;
@@ -81,7 +86,59 @@ private:
     robot::JointArray saturatedFor_{};
     std::array<int, robot::kLegs> contactSteps_{};
     long stepsInControl_ = 0;
+    double minUpright_ = 1.0; // smallest z component of the trunk's z axis
 };
+
+// Warnings past these shares of a limit: close enough that a slightly different robot may
+// cross it.
+constexpr double kNearLimitShare = 0.8;
+constexpr double kTurnWarning_deg = 15.0;
+
+std::string formatted(double v, int precision = 3) {
+    std::ostringstream s;
+    s.precision(precision);
+    s << v;
+    return s.str();
+}
+
+/// The run's timing as asked against as simulated (whole steps and control periods).
+void timingWarnings(const RunOptions& opt, double h, double controlPeriod_s, RunResult& r) {
+    const long steps = std::max(1L, std::lround(opt.duration_s / h));
+    if (std::abs(static_cast<double>(steps) * h - opt.duration_s) > 1e-9)
+        r.warnings.push_back("the simulated time " + formatted(opt.duration_s) +
+                             " s is not a whole number of " + formatted(h) + " s steps: " +
+                             formatted(static_cast<double>(steps) * h) + " s were simulated");
+    if (opt.samplePeriod_s > 0) {
+        const long per = std::max(1L, std::lround(opt.samplePeriod_s / h));
+        if (std::abs(static_cast<double>(per) * h - opt.samplePeriod_s) > 1e-9)
+            r.warnings.push_back("the trace's sample period " + formatted(opt.samplePeriod_s) +
+                                 " s was rounded to " + formatted(static_cast<double>(per) * h) +
+                                 " s (a whole number of steps)");
+    }
+    const double periods = opt.duration_s / controlPeriod_s;
+    if (std::abs(periods - std::round(periods)) > 1e-6)
+        r.warnings.push_back("the run ends inside control step " +
+                             std::to_string(static_cast<long>(periods) + 1) +
+                             "; that step's support is judged on the share it had");
+}
+
+/// Limits nearly reached, and a robot that turned (its distance is measured along +y).
+void marginWarnings(const RunOptions& opt, bool floor, RunResult& r) {
+    const FeasibilityLimits& l = opt.limits;
+    if (floor && !r.fell && r.maxTilt_deg > kNearLimitShare * l.maxTilt_deg)
+        r.warnings.push_back("the trunk tilted by up to " + formatted(r.maxTilt_deg) +
+                             " deg, near the fall limit of " + formatted(l.maxTilt_deg) + " deg");
+    if (!r.torqueSaturatedLong && r.saturatedJoint >= 0 &&
+        r.longestSaturation_s > kNearLimitShare * l.maxSaturation_s)
+        r.warnings.push_back("joint " + std::to_string(r.saturatedJoint / 3 + 1) + "." +
+                             std::to_string(r.saturatedJoint % 3 + 1) +
+                             " stayed at its torque limit for " + formatted(r.longestSaturation_s) +
+                             " s, near the " + formatted(l.maxSaturation_s) +
+                             " s that make a run infeasible");
+    if (floor && std::abs(r.yaw_deg) > kTurnWarning_deg)
+        r.warnings.push_back("the robot turned by " + formatted(r.yaw_deg) +
+                             " deg; distance and speed are measured along the start heading");
+}
 
 void judge(Simulator& sim, const RunOptions& opt, bool floor, RunResult& r) {
     if (!floor)
@@ -120,6 +177,7 @@ void judge(Simulator& sim, const RunOptions& opt, bool floor, RunResult& r) {
     if (!grid.empty())
         reason(grid);
     r.feasible = r.reasons.empty() && !r.cancelled;
+    marginWarnings(opt, floor, r);
 }
 
 Progress runProgress(long steps, long totalSteps) {
@@ -183,6 +241,8 @@ RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const R
     }
     if (!r.cancelled && !r.blewUp)
         monitor.closeControlStep(r); // the last control step is judged too
+    r.maxTilt_deg = monitor.maxTilt_deg();
+    timingWarnings(opt, h, sim.model().robot.controlPeriod_s, r);
     judge(sim, opt, floor, r);
     return r;
 }

@@ -70,6 +70,10 @@ struct RunResult {
     bool feasible = true;
     bool cancelled = false;
     std::vector<std::string> reasons; // why it is not feasible, one line each
+    /// What a user should know that does not make the run infeasible: the run's timing was
+    /// rounded, or a limit was nearly reached (tilt, torque saturation), or the robot turned.
+    std::vector<std::string> warnings;
+    double maxTilt_deg = 0; // largest trunk roll/pitch magnitude (tilt of its z axis)
     /// What selection sees (evaluation::fitnessOf); set by the gait evaluator, 0 otherwise.
     double fitness = 0;
     std::vector<TraceSample> trace; // when samplePeriod_s > 0

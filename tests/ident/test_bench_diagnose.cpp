@@ -8,6 +8,7 @@
 #include "ident/bench_log.h"
 
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 
 using namespace gs;
@@ -16,6 +17,8 @@ using namespace gs::ident;
 namespace {
 
 constexpr double kHiddenMu = 0.15;
+// Each step fits at least this many candidates (the loop's progress reports one call a fit).
+constexpr size_t first_ranking_floor = 6;
 
 /// Short logs on the heavy arm: a chirp and steps at kp 8, 16 and 32 (kp 32 held out).
 Dataset synthesized(const sim::BenchModel& truth) {
@@ -59,8 +62,22 @@ private slots:
         o.candidateEvaluations = 60;
         o.refitEvaluations = 150;
         o.maxSteps = 3;
+        std::vector<Progress> seen;
+        o.progress = [&](const Progress& p) {
+            seen.push_back(p);
+            return true;
+        };
         const BenchDiagnoseResult r = diagnoseBench(sim::loadDefaultBenchModel(), data, o);
+        QVERIFY(!r.cancelled);
         QCOMPARE(r.heldOutIds.size(), size_t(2));
+        QVERIFY(seen.size() >= 2 * first_ranking_floor);
+        for (size_t i = 1; i < seen.size(); ++i) {
+            QCOMPARE(seen[i].done, seen[i - 1].done + 1);
+            QVERIFY(seen[i].fraction >= seen[i - 1].fraction && seen[i].fraction < 1);
+        }
+        QVERIFY(std::count_if(seen.begin(), seen.end(), [](const Progress& p) {
+                    return p.stage == "candidate load_friction";
+                }) >= 1);
         QVERIFY(r.steps.size() >= 2);
         const BenchDiagnoseStep& first = r.steps.front();
         QCOMPARE(first.added, std::string("load_friction"));
@@ -81,6 +98,22 @@ private slots:
         for (size_t i = 1; i < first.ranking.size(); ++i)
             QVERIFY(first.ranking[i - 1].heldOut_rad <= first.ranking[i].heldOut_rad);
         QVERIFY(first.ranking.size() >= 6);
+    }
+
+    void progressCancelsBetweenFits() {
+        sim::BenchModel truth = sim::loadDefaultBenchModel();
+        const Dataset data = synthesized(truth);
+        BenchDiagnoseOptions o;
+        o.threads = 2;
+        o.candidateEvaluations = 20;
+        o.refitEvaluations = 20;
+        int calls = 0;
+        o.progress = [&](const Progress&) { return ++calls < 2; }; // stop at the first candidate
+        const BenchDiagnoseResult r = diagnoseBench(sim::loadDefaultBenchModel(), data, o);
+        QVERIFY(r.cancelled);
+        QCOMPARE(calls, 2);
+        QVERIFY(r.steps.empty());
+        QVERIFY(r.startFit.heldOutAfter_rad > 0);
     }
 
     void unknownCandidateIsNamed() {

@@ -15,6 +15,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -100,6 +101,54 @@ sim::SimModel truthWith(const std::string& effect, uint64_t seed) {
     return m;
 }
 
+double median(std::vector<double> v) {
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Whether `value` sits on one of the effect's start-grid values (to 1e-6 relative): the fit
+/// never moved it.
+bool onStartGrid(const sim::Effect& e, double value) {
+    for (bool all : {false, true})
+        for (const auto& point : e.startGrid(all))
+            for (double start : point)
+                if (std::abs(value - start) <= 1e-6 * std::max(1.0, std::abs(start)))
+                    return true;
+    return false;
+}
+
+/// When the verdict names the hidden effect: each of its parameters' estimate against the
+/// truth (relative error appended to `errors`; those left on a start-grid point to `onGrid`).
+/// Returns the line the log shows.
+std::string parameterErrors(const sim::SimModel& truth, const ident::DiagnoseResult& r,
+                            const std::string& effect, std::vector<double>& errors,
+                            std::vector<std::string>& onGrid) {
+    if (r.verdict != effect || effect == "none" || r.ranking.empty())
+        return " -";
+    const ident::CandidateResult& winner = r.ranking.front();
+    const sim::Effect& e = *sim::effectNamed(effect);
+    std::ostringstream out;
+    out.precision(4);
+    for (const sim::ParameterSpec& p : e.description().parameters) {
+        const std::string name = effect + "." + p.key;
+        const auto it = winner.values.find(name);
+        if (it == winner.values.end())
+            continue;
+        const double t = sim::getParameter(truth, name), v = it->second;
+        const double err = std::abs(t) > 1e-12 ? std::abs(v / t - 1) : std::abs(v);
+        errors.push_back(err);
+        out << " " << name << "=" << v << " (truth " << t << ", " << 100 * err << " %)";
+        if (onStartGrid(e, v)) {
+            onGrid.push_back(name + " = " + std::to_string(v) + " (seed of " + effect + ")");
+            out << " ON A START POINT";
+        }
+    }
+    return out.str();
+}
+
 } // namespace
 
 class TestDiagnoseConfusion : public QObject {
@@ -122,6 +171,8 @@ private slots:
         std::map<std::string, std::map<std::string, int>> table;
         int correct = 0, total = 0;
         double slowest = 0;
+        std::vector<double> paramErrors; // |estimate/truth - 1| of each named effect's parameter
+        std::vector<std::string> onGrid; // estimates left on a start-grid point
         for (const auto& effect : effects) {
             for (int seed = 1; seed <= seeds; ++seed) {
                 const sim::SimModel truth = truthWith(effect, static_cast<uint64_t>(seed));
@@ -136,6 +187,8 @@ private slots:
                 correct += r.verdict == effect;
                 ++total;
                 slowest = std::max(slowest, r.wall_s);
+                const std::string estimates =
+                    parameterErrors(truth, r, effect, paramErrors, onGrid);
                 std::ostringstream hidden;
                 for (const auto& name : sim::freeParameterNames(truth))
                     hidden << " " << name << "=" << sim::getParameter(truth, name);
@@ -147,10 +200,10 @@ private slots:
                 for (const auto& c : r.ranking)
                     ranking << " " << c.effect << (c.joint.empty() ? "" : "@" + c.joint) << "="
                             << c.score << (c.significant ? "*" : "");
-                qInfo(
-                    "%s seed %d (truth:%s) -> %s (%.0f s): %s\n  ranking (score, * significant):%s",
-                    effect.c_str(), seed, hidden.str().c_str(), r.verdict.c_str(), r.wall_s,
-                    r.explanation.c_str(), ranking.str().c_str());
+                qInfo("%s seed %d (truth:%s) -> %s (%.0f s): %s\n  ranking (score, * "
+                      "significant):%s\n  estimates:%s",
+                      effect.c_str(), seed, hidden.str().c_str(), r.verdict.c_str(), r.wall_s,
+                      r.explanation.c_str(), ranking.str().c_str(), estimates.c_str());
             }
         }
         std::ostringstream s;
@@ -174,7 +227,13 @@ private slots:
         }
         s << "\n"
           << correct << " of " << total << " named correctly; slowest diagnosis " << slowest
-          << " s";
+          << " s\nparameter errors of the named effects: " << paramErrors.size()
+          << " estimates, median " << 100 * median(paramErrors) << " %, largest "
+          << 100 * (paramErrors.empty() ? 0
+                                        : *std::max_element(paramErrors.begin(), paramErrors.end()))
+          << " %; on a start-grid point: " << onGrid.size();
+        for (const auto& g : onGrid)
+            s << "\n  " << g;
         qInfo("%s", s.str().c_str());
         const double need = envDouble("GS_CONFUSION_MIN_CORRECT", 1.0);
         QVERIFY2(correct >= need * total - 1e-9, s.str().c_str());

@@ -154,6 +154,37 @@ private slots:
         }
     }
 
+    void warningsTellWhatWasRoundedOrNearlyReached() {
+        const sim::SimModel model = sim::defaultModel();
+        const auto table = robot::makeLegStateTable(model.robot);
+        auto has = [](const sim::RunResult& r, const char* text) {
+            for (const std::string& w : r.warnings)
+                if (w.find(text) != std::string::npos)
+                    return true;
+            return false;
+        };
+        sim::Simulator s(model, sim::Setup::Floor);
+        sim::RunOptions o; // Ts = 1.6 s, 16 whole control steps
+        const auto plain = sim::runSchedule(s, tripod(table, {0, 1, 2, 3, 4, 5}), o);
+        QVERIFY2(plain.warnings.empty(), plain.warnings.empty() ? "" : plain.warnings[0].c_str());
+        QVERIFY(plain.maxTilt_deg > 0 && plain.maxTilt_deg < 10);
+
+        o.duration_s = 1.6505; // not whole steps, and ends inside control step 17
+        o.samplePeriod_s = 0.0015;
+        const auto cut = sim::runSchedule(s, tripod(table, {0, 1, 2, 3, 4, 5}), o);
+        QVERIFY(has(cut, "not a whole number of 0.001 s steps"));
+        QVERIFY(has(cut, "ends inside control step 17"));
+        QVERIFY(has(cut, "rounded to 0.002 s"));
+        QVERIFY(cut.feasible); // warnings do not make a run infeasible
+
+        // A tilt close to the fall limit: the limit lowered just above what the tripod reaches.
+        sim::RunOptions tight;
+        tight.limits.maxTilt_deg = plain.maxTilt_deg * 1.1;
+        const auto tilted = sim::runSchedule(s, tripod(table, {0, 1, 2, 3, 4, 5}), tight);
+        QVERIFY(!tilted.fell);
+        QVERIFY(has(tilted, "near the fall limit"));
+    }
+
     void zeroOrNegativeDurationIsRefused() {
         sim::Simulator s(sim::defaultModel(), sim::Setup::Floor);
         for (double d : {0.0, -1.0, std::nan("")}) {

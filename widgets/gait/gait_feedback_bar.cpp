@@ -47,6 +47,8 @@ void GaitFeedbackBar::showResult(const LiveEvaluation& r) {
     QStringList lines;
     for (const std::string& reason : e.reasons)
         lines << QString::fromStdString(reason);
+    for (const std::string& warning : e.warnings)
+        lines << tr("warning: %1").arg(QString::fromStdString(warning));
     warnings_->setText(
         lines.isEmpty() ? tr("no warnings \u2014 min. %1 legs in support, max. torque %2 N\u00b7m"
                              " (%3 ms)")

@@ -33,35 +33,29 @@ std::optional<size_t> CommandTracker::find(uint16_t seq, MessageType type, int64
     return std::nullopt;
 }
 
-std::optional<CommandTracker::Outcome> CommandTracker::onAck(const Ack& ack, int64_t now_ms) {
+std::optional<CommandTracker::Outcome>
+CommandTracker::settle(uint16_t seq, MessageType type, bool ok, ErrorCode code, int64_t now_ms) {
     int64_t sentAt = 0;
-    const auto i = find(ack.ackedSeq, ack.ackedType, &sentAt);
+    const auto i = find(seq, type, &sentAt);
     if (!i)
         return std::nullopt;
     Outcome out{pending_[*i].id,
-                ack.ackedType,
-                true,
-                ErrorCode::None,
-                std::string(messageTypeName(ack.ackedType)) + " accepted",
+                type,
+                ok,
+                code,
+                std::string(messageTypeName(type)) +
+                    (ok ? " accepted" : " refused by the robot: " + errorCodeText(code)),
                 static_cast<double>(now_ms - sentAt)};
     pending_.erase(pending_.begin() + static_cast<long>(*i));
     return out;
 }
 
+std::optional<CommandTracker::Outcome> CommandTracker::onAck(const Ack& ack, int64_t now_ms) {
+    return settle(ack.ackedSeq, ack.ackedType, true, ErrorCode::None, now_ms);
+}
+
 std::optional<CommandTracker::Outcome> CommandTracker::onNack(const Nack& nack, int64_t now_ms) {
-    int64_t sentAt = 0;
-    const auto i = find(nack.ackedSeq, nack.ackedType, &sentAt);
-    if (!i)
-        return std::nullopt;
-    Outcome out{pending_[*i].id,
-                nack.ackedType,
-                false,
-                nack.code,
-                std::string(messageTypeName(nack.ackedType)) +
-                    " refused by the robot: " + errorCodeText(nack.code),
-                static_cast<double>(now_ms - sentAt)};
-    pending_.erase(pending_.begin() + static_cast<long>(*i));
-    return out;
+    return settle(nack.ackedSeq, nack.ackedType, false, nack.code, now_ms);
 }
 
 CommandTracker::Due CommandTracker::onTick(int64_t now_ms, int timeout_ms, int maxResends) {

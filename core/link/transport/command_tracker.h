@@ -53,6 +53,9 @@ private:
         int resends = 0;
     };
     std::optional<size_t> find(uint16_t seq, MessageType type, int64_t* sentAt) const;
+    /// The answer to send `seq` of a `type` command: accepted (ok) or refused with `code`.
+    std::optional<Outcome> settle(uint16_t seq, MessageType type, bool ok, ErrorCode code,
+                                  int64_t now_ms);
     std::vector<Pending> pending_;
 };
 
