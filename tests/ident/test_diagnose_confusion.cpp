@@ -164,6 +164,7 @@ private slots:
             effects.push_back("none");
         }
         const int seeds = envInt("GS_CONFUSION_SEEDS", 3);
+        const int firstSeed = envInt("GS_CONFUSION_FIRST_SEED", 1); // to add seeds to a table
         const std::vector<std::string> candidates =
             splitList(std::getenv("GS_CONFUSION_CANDIDATES"));
         const char* channels = std::getenv("GS_CONFUSION_CHANNELS");
@@ -174,7 +175,7 @@ private slots:
         std::vector<double> paramErrors; // |estimate/truth - 1| of each named effect's parameter
         std::vector<std::string> onGrid; // estimates left on a start-grid point
         for (const auto& effect : effects) {
-            for (int seed = 1; seed <= seeds; ++seed) {
+            for (int seed = firstSeed; seed < firstSeed + seeds; ++seed) {
                 const sim::SimModel truth = truthWith(effect, static_cast<uint64_t>(seed));
                 ident::SynthesizeOptions so;
                 so.seed = static_cast<uint64_t>(seed) + 100;
