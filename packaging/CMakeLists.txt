@@ -17,7 +17,7 @@ set(GS_PACKAGE_MAINTAINER
 
 # --- bundled data -----------------------------------------------------------------------------
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/robots ${PROJECT_SOURCE_DIR}/resources/gaits
-                  ${PROJECT_SOURCE_DIR}/resources/examples
+                  ${PROJECT_SOURCE_DIR}/resources/examples ${PROJECT_SOURCE_DIR}/resources/models
         DESTINATION ${CMAKE_INSTALL_DATADIR}/gaitstudio)
 
 # --- desktop integration ----------------------------------------------------------------------

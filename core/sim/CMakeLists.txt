@@ -3,6 +3,7 @@
 file(GLOB effect_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/effects/*.cpp)
 add_library(gs_sim STATIC
     model.cpp
+    model_servo.cpp
     parameters.cpp
     ode_thread.cpp
     simulator.cpp
@@ -14,6 +15,7 @@ add_library(gs_sim STATIC
     run.cpp
     servo/dc_motor.cpp
     servo/friction.cpp
+    servo/joint_servo.cpp
     bench_effects.cpp
     bench_model.cpp
     bench_simulator.cpp

@@ -4,6 +4,7 @@
 #include "common/json_util.h"
 #include "common/resources.h"
 #include "sim/effects/registry.h"
+#include "sim/model_servo.h"
 #include "sim/parameters.h"
 
 #include <cstdio>
@@ -91,6 +92,17 @@ void readBase(const Json& doc, const JsonReader& root, SimModel& m) {
     }
 }
 
+// A servo friction effect (bench-identified) acts on the robot's DC servos only.
+void requireServoFriction(const JsonReader& effects, const std::string& name, const SimModel& m) {
+    if (!m.servos.dcMotor)
+        effects.fail(name, "a friction effect of a DC-motor servo: give the model a "
+                           "\"servo\": {\"model\": \"dc_motor\"} (or use joint_friction)");
+    if (!robotServoFrictionEffect(name))
+        effects.fail(name, "depends on the joint's load torque, which the robot's simulator does "
+                           "not know before a step; on the robot's DC servos only "
+                           "coulomb_viscous and stribeck");
+}
+
 void readEffects(const Json& doc, const JsonReader& root, SimModel& m) {
     if (!root.has("effects"))
         return;
@@ -105,8 +117,7 @@ void readEffects(const Json& doc, const JsonReader& root, SimModel& m) {
         effect.readJson(effects.at(it.key()), m.effects[static_cast<size_t>(index)]);
         if (effect.description().diagnosis.setups == Setups::Bench &&
             m.effects[static_cast<size_t>(index)].enabled)
-            effects.fail(it.key(), "an effect of the servo bench's model (a bench robot file), "
-                                   "not of the robot's");
+            requireServoFriction(effects, it.key(), m);
     }
 }
 
@@ -154,6 +165,7 @@ SimModel parseModel(const std::string& jsonText, const std::string& sourceName) 
     m.sourceFile = sourceName;
     m.name = root.string("name", "model");
     readBase(doc, root, m);
+    readJointServos(root, m);
     readEffects(doc, root, m);
     readSolver(root, m.solver);
     return m;
@@ -186,6 +198,8 @@ std::string modelToJson(const SimModel& m) {
           {"erp", m.solver.erp},
           {"cfm", m.solver.cfm}}},
     };
+    if (Json servo = jointServosToJson(m); !servo.is_null())
+        doc["servo"] = servo;
     return doc.dump(2) + "\n";
 }
 

@@ -4,6 +4,7 @@
 // simulator never changes it. Model files: docs/model-format.md.
 #include "robot/robot.h"
 #include "sim/effects/effect_settings.h"
+#include "sim/servo/joint_servo.h"
 
 #include <optional>
 #include <string>
@@ -33,9 +34,21 @@ struct SolverSettings {
     double cfm = 1e-9;
 };
 
+/// Which servo law drives each joint: the paper's velocity servo (eq. 1, an ODE angular motor
+/// with fmax = the torque limit; the default) or, on the listed joints, a DC-motor servo
+/// (sim/servo/joint_servo.h; model file key `servo`, docs/model-format.md).
+struct JointServos {
+    bool dcMotor = false; // false: the paper's servo on every joint
+    servo::DcJointServo dc;
+    std::vector<int> joints; // the DC servo's joints, empty = all 18
+
+    bool isDc(int joint) const;
+};
+
 struct SimModel {
     robot::RobotDescription robot;
     BaseParameters base;
+    JointServos servos;
     EffectSet effects; // one entry per effect of core/sim/effects/registry.h
     SolverSettings solver;
     std::string name = "default";

@@ -116,6 +116,7 @@ void Simulator::Impl::build() {
     const robot::RobotDescription& r = model.robot;
     const BaseParameters& p = model.base;
     requireBuildableModel(model, h);
+    dcServo = servo::scaledServo(model.servos.dc);
     world = dWorldCreate();
     threading = dThreadingAllocateSelfThreadedImplementation();
     dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
@@ -213,6 +214,12 @@ void Simulator::Impl::connect(int joint, dBodyID parent, dBodyID child,
     for (EffectRuntime* e : effects.onDrive)
         if (!d.owner && e->drives(joint)) // one at most (build() refused a joint driven twice)
             d.owner = e;
+    d.dc = model.servos.isDc(joint);
+    if (d.dc && d.owner)
+        throwInputError(model.sourceFile, "servo.joints",
+                        "an effect drives this joint (backlash, gear_compliance), which the DC "
+                        "servo does not support; leave the joint out of one of them",
+                        jointName(joint));
     auto hinge = [&](dBodyID a, dBodyID b) {
         dJointID j = dJointCreateHinge(world, nullptr);
         dJointAttach(j, a, b);
@@ -223,9 +230,24 @@ void Simulator::Impl::connect(int joint, dBodyID parent, dBodyID child,
     d.motorHinge = hinge(child, parent);
     effects.hinges[joint] = d.motorHinge;
     hasDrives = hasDrives || d.owner;
-    dJointSetHingeParam(d.motorHinge, dParamFMax, d.torqueLimit_nm);
+    dJointSetHingeParam(d.motorHinge, dParamFMax, d.dc ? 0.0 : d.torqueLimit_nm);
     dJointSetHingeParam(d.motorHinge, dParamVel, 0.0);
     dJointSetFeedback(d.motorHinge, &d.feedback);
+    if (d.dc)
+        addArmature(child, axis);
+}
+
+// The motor's reflected inertia turns about the joint axis: a zero-mass axial inertia
+// J a a^T added to the link's tensor (about its centre of mass; no parallel-axis term).
+void Simulator::Impl::addArmature(dBodyID link, const Eigen::Vector3d& axis) {
+    const double inertia = dcServo.motor.armature_kgm2;
+    const Eigen::Vector3d a = rotationOf(link).transpose() * axis.normalized();
+    dMass m;
+    dBodyGetMass(link, &m);
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            m.I[r * 4 + c] += inertia * a(r) * a(c);
+    dBodySetMass(link, &m);
 }
 
 void Simulator::Impl::makeEffectHooks() {
@@ -244,7 +266,8 @@ void Simulator::Impl::makeEffectHooks() {
             {EffectRuntime::OnDrive, &effects.onDrive},
             {EffectRuntime::OnTorque, &effects.onTorque},
             {EffectRuntime::OnContact, &effects.onContact},
-            {EffectRuntime::OnSensors, &effects.onSensors}};
+            {EffectRuntime::OnSensors, &effects.onSensors},
+            {EffectRuntime::OnFriction, &effects.onFriction}};
         for (const auto& [hook, list] : lists)
             if (hooks & hook)
                 list->push_back(r.get());

@@ -5,6 +5,7 @@
 // simulator_state.cpp (sensors, stepping, settling, snapshots) and simulator.cpp (the API).
 #include "common/units.h"
 #include "sim/effects/effect.h"
+#include "sim/servo/joint_servo.h"
 #include "sim/simulator.h"
 
 #include <Eigen/Geometry>
@@ -54,13 +55,15 @@ struct JointDrive {
     dBodyID parent = nullptr;
     double torqueLimit_nm = 0.9;
     EffectRuntime* owner = nullptr; // an effect that drives this hinge (e.g. backlash)
+    bool dc = false;                // a DC-motor servo (SimModel::servos), not eq. 1
+    double dcTorque_nm = 0;         // its torque applied in the coming / last step
 };
 
 /// The effects' hooks of one simulator, resolved when the world is built.
 struct EffectHooks {
     std::vector<std::unique_ptr<EffectRuntime>> runtimes; // the enabled effects', in order
     std::vector<EffectRuntime*> onBuild, onCommand, onServo, onDrive, onTorque, onContact,
-        onSensors;
+        onSensors, onFriction;
     std::array<dJointID, robot::kJoints> hinges{}; // for OnTorque
 };
 
@@ -92,6 +95,7 @@ struct Simulator::Impl {
     bool hasDrives = false; // an effect drives a hinge: sensors are read inside rawStep
 
     robot::JointArray refs_deg{};
+    servo::DcJointServo dcServo; // the model's DC servo as it acts (scaled)
 
     SensorFrame sensors;
     double time = 0;
@@ -132,6 +136,8 @@ struct Simulator::Impl {
 
     // simulator_servos.cpp
     void applyServos();
+    void applyDcServo(int joint, double err_rad);
+    void addArmature(dBodyID link, const Eigen::Vector3d& axis);
     double motorAngle(int joint) const;
     double linkAngle(int joint) const;
     double linkRate(int joint) const;

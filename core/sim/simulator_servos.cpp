@@ -1,4 +1,5 @@
 #include "common/units.h"
+#include "sim/servo/friction.h"
 #include "sim/simulator_impl.h"
 
 #include <algorithm>
@@ -21,6 +22,10 @@ void Simulator::Impl::applyServos() {
         // The servo loop of eq. 1 acts on the motor-side angle (the link angle unless an
         // effect drives the joint).
         const double err = (*applied)[j] * kRadPerDeg - motorAngle(j);
+        if (d.dc) {
+            applyDcServo(j, err);
+            continue;
+        }
         double omega = std::clamp(k * err, -wmax, wmax);
         for (const EffectRuntime* e : effects.onServo)
             omega = e->servoSpeed(err, omega);
@@ -31,6 +36,26 @@ void Simulator::Impl::applyServos() {
     }
     for (const EffectRuntime* e : effects.onTorque)
         e->addTorques(effects.hinges);
+}
+
+// The DC servo's torque is applied to the hinge; its angular motor, at speed 0 with the
+// friction budget as its force limit, is the friction: ODE finds the sticking torque.
+void Simulator::Impl::applyDcServo(int j, double err) {
+    JointDrive& d = drives[j];
+    const double w = linkRate(j);
+    double drive = 1.0; // the OnServo effects (a dead band) gate the drive as eq. 1's speed
+    for (const EffectRuntime* e : effects.onServo)
+        drive = e->servoSpeed(err, drive);
+    d.dcTorque_nm = servo::jointServoTorque(dcServo, err, w, d.torqueLimit_nm, drive);
+    FrictionContext fc;
+    fc.motorTorque_nm = d.dcTorque_nm;
+    fc.omega_rad_s = w;
+    for (const EffectRuntime* e : effects.onFriction)
+        e->friction(fc);
+    const servo::FrictionBudget budget{fc.coulomb_nm, fc.viscous_nms_per_rad};
+    dJointSetHingeParam(d.motorHinge, dParamVel, 0.0);
+    dJointSetHingeParam(d.motorHinge, dParamFMax, servo::frictionLimit_nm(budget, w));
+    dJointAddHingeTorque(d.motorHinge, d.dcTorque_nm);
 }
 
 double Simulator::Impl::motorAngle(int joint) const {

@@ -53,6 +53,8 @@ void Simulator::Impl::readSensors() {
         const Eigen::Vector3d tauAnchor =
             toEigen(d.feedback.t1) - lever.cross(toEigen(d.feedback.f1));
         sensors.torque_nm[j] = tauAnchor.dot(axis);
+        if (d.dc) // the motor's torque is applied, not a constraint: feedback holds friction
+            sensors.torque_nm[j] += d.dcTorque_nm;
         if (d.owner && stepped)
             d.owner->afterStep(j, sensors.q_rad[j], sensors.torque_nm[j]);
     }

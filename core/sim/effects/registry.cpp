@@ -104,6 +104,10 @@ bool canActTogether(const SimModel& model, const std::string& effect) {
 
 double servoTorqueLimit_nm(const SimModel& model, int joint) {
     double limit = model.robot.servo.torque_limit_nm;
+    if (model.servos.isDc(joint)) {
+        const servo::DcJointServo s = servo::scaledServo(model.servos.dc);
+        limit = servo::stallTorque_nm(s.motor, s.supply_v);
+    }
     const auto& all = effectRegistry();
     for (size_t i = 0; i < all.size(); ++i)
         if (model.effects[i].enabled)

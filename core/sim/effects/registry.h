@@ -25,7 +25,8 @@ const EffectSettings& effectSettings(const SimModel& model, const std::string& e
 int effectJoint(const SimModel& model, const std::string& effect);
 void setEffectJoint(SimModel& model, const std::string& effect, int joint);
 
-/// A joint's servo torque limit with the model's effects.
+/// A joint's servo torque limit with the model's effects: the robot's limit (the paper's
+/// servo) or the DC servo's stall torque (SimModel::servos), then the effects'.
 double servoTorqueLimit_nm(const SimModel& model, int joint);
 
 /// The first joint that more than one of the model's enabled effects drives (effects that take

@@ -13,6 +13,11 @@ struct FrictionBudget {
     double viscous_nms_per_rad = 0; // b
 };
 
+/// The largest torque friction opposes the motion with at this speed: tau_fm + b |w|. An
+/// engine whose joint motor finds the sticking torque itself (ODE's hinge motor at speed 0
+/// with this as its force limit, the robot's DC servos) needs only this.
+double frictionLimit_nm(const FrictionBudget& budget, double omega_rad_s);
+
 double frictionTorque(const FrictionBudget& budget, double omega_rad_s, double stopTorque_nm);
 
 } // namespace gs::sim::servo
