@@ -38,6 +38,8 @@ add_library(gs_widgets STATIC
     reality_gap/diagnosis_view.cpp
     reality_gap/identification_view.cpp
     reality_gap/reality_gap_panel.cpp
+    reality_gap/bench_replay_view.cpp
+    reality_gap/bench_loop_view.cpp
     reality_gap/experiment_replay_view.cpp
     robot_link/safety_gate.cpp
     robot_link/robot_address_bar.cpp

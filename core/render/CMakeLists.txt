@@ -16,6 +16,7 @@ add_library(gs_render STATIC
     headless_osmesa.cpp
     headless_egl.cpp
     png.cpp
+    pendulum_scene.cpp
 )
 target_include_directories(gs_render PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(gs_render

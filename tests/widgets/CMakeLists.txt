@@ -12,6 +12,7 @@ gs_add_test(test_widget_golden SOURCES test_widget_golden.cpp LIBS gs_widgets TI
 gs_add_test(test_event_loop SOURCES test_event_loop.cpp LIBS gs_widgets TIMEOUT 300)
 gs_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS gs_widgets TIMEOUT 900)
 gs_add_test(test_experiment_replay SOURCES test_experiment_replay.cpp LIBS gs_widgets TIMEOUT 120)
+gs_add_test(test_bench_workbench SOURCES test_bench_workbench.cpp LIBS gs_widgets TIMEOUT 120)
 # Every chart's PNG/SVG/PDF/CSV export and the heat map as a colour map; the studio's drops,
 # recent lists and Help windows.
 gs_add_test(test_plot_export SOURCES test_plot_export.cpp LIBS gs_widgets TIMEOUT 180)
@@ -27,7 +28,7 @@ if(TARGET gaitstudio-robotd)
     add_dependencies(test_robot_panel gaitstudio-robotd)
 endif()
 foreach(t test_gait_editor test_wizard test_project test_widget_golden test_event_loop
-        test_reality_gap test_plot_export test_studio_files)
+        test_bench_workbench test_reality_gap test_plot_export test_studio_files)
     target_compile_definitions(${t} PRIVATE GS_WIDGETS_OUTPUT_DIR="${GS_WIDGETS_OUTPUT_DIR}")
 endforeach()
 

@@ -110,11 +110,14 @@ private slots:
         QVERIFY2(channels.contains("q1_1") && channels.contains("servo_torque_enable") &&
                      channels.contains("servo_current"),
                  qPrintable(channels.join(",")));
-        QSignalSpy failed(panel.runner(), &RealityGapRunner::failed);
+        // compared in the bench model: the angle error per experiment, the pendulum in 3D
+        QVERIFY(panel.isBench());
+        QSignalSpy compared(panel.runner(), &RealityGapRunner::benchCompared);
         panel.compare();
-        QVERIFY(failed.wait(60000));
-        const QString why = failed.front().front().toString();
-        QVERIFY2(why.contains("bench setup"), qPrintable(why));
+        QVERIFY(compared.wait(60000));
+        QVERIFY(panel.benchComparison());
+        QCOMPARE(panel.benchComparison()->experiments.size(), size_t(2));
+        QVERIFY(panel.comparison() && panel.comparison()->replays.size() == 2);
     }
 
     // Diagnose hands over a candidate model already fitted (its own fit-set error is small);

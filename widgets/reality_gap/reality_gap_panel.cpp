@@ -1,6 +1,9 @@
 #include "widgets/reality_gap/reality_gap_panel.h"
 
+#include "common/units.h"
 #include "sim/parameters.h"
+#include "widgets/reality_gap/bench_loop_view.h"
+#include "widgets/reality_gap/bench_replay_view.h"
 #include "widgets/reality_gap/channel_chart.h"
 #include "widgets/reality_gap/diagnosis_view.h"
 #include "widgets/reality_gap/error_heat_map.h"
@@ -17,6 +20,7 @@
 #include <QProgressBar>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QTabWidget>
 #include <QThread>
 #include <QToolButton>
@@ -27,8 +31,52 @@
 
 namespace gs::widgets {
 
+namespace {
+
+/// A bench comparison in the workbench's comparison value: per experiment the mean absolute
+/// angle error [rad] as its error, the angle q1_1 as its one channel and the simulated angle
+/// as its replay, so that the table, the heat map and the measured-vs-simulated chart show it.
+ident::ComparisonResult benchAsComparison(const ident::Dataset& data,
+                                          const ident::BenchComparison& b) {
+    ident::ComparisonResult c;
+    c.totalError = b.angleMae_rad;
+    double heldOut = 0;
+    int held = 0;
+    for (const ident::BenchExperimentError& x : b.experiments) {
+        const ident::Experiment* e = data.find(x.id);
+        ident::ExperimentScore s;
+        s.id = x.id;
+        s.weight = e ? e->weight : 1.0;
+        s.error = x.angleMae_rad;
+        s.weighted = s.weight * x.angleMae_rad;
+        s.rmsDistance = x.angleMae_rad / 1000.0; // the table's third figure: mrad
+        s.blewUp = x.blewUp;
+        s.channels.push_back({"q1_1", x.angleMae_rad / kRadPerDeg, x.angleMax_rad / kRadPerDeg, 0.0,
+                              static_cast<int>(x.samples), true});
+        c.experiments.push_back(s);
+        if (s.weight == 0) {
+            heldOut += x.angleMae_rad;
+            ++held;
+        }
+    }
+    c.heldOutError = held > 0 ? heldOut / held : 0.0;
+    for (const ident::BenchReplay& r : b.replays) {
+        ident::ExperimentReplay replay;
+        replay.id = r.id;
+        replay.t_s = r.t_s;
+        replay.simulated["q1_1"] = r.simulated_deg;
+        replay.blewUp = r.blewUp;
+        c.replays.push_back(std::move(replay));
+    }
+    c.wall_s = b.wall_s;
+    return c;
+}
+
+} // namespace
+
 RealityGapPanel::RealityGapPanel(QWidget* parent)
-    : QWidget(parent), runner_(new RealityGapRunner(this)), model_(sim::defaultModel()) {
+    : QWidget(parent), runner_(new RealityGapRunner(this)), model_(sim::defaultModel()),
+      benchModel_(sim::loadDefaultBenchModel()) {
     runner_->setThreads(std::max(1, QThread::idealThreadCount()));
     table_ = new ExperimentTable(this);
     chart_ = new ChannelChart(this);
@@ -36,14 +84,22 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
     diagnosis_ = new DiagnosisView(this);
     identification_ = new IdentificationView(this);
     replay3d_ = new ExperimentReplayView(defaultViewBackend(), this);
+    benchReplay_ = new BenchReplayView(defaultViewBackend(), this);
+    benchLoop_ = new BenchLoopView(this);
+    replayStack_ = new QStackedWidget(this);
+    replayStack_->addWidget(replay3d_);
+    replayStack_->addWidget(benchReplay_);
+    diagnosisStack_ = new QStackedWidget(this);
+    diagnosisStack_->addWidget(diagnosis_);
+    diagnosisStack_->addWidget(benchLoop_);
     auto* left = new QSplitter(Qt::Vertical, this);
     left->addWidget(table_);
     left->addWidget(heat_); // a QCustomPlot colour map: zooms and pans itself
     tabs_ = new QTabWidget(this);
     tabs_->addTab(chart_, tr("Measured vs simulated"));
-    tabs_->addTab(diagnosis_, tr("Diagnosis"));
+    tabs_->addTab(diagnosisStack_, tr("Diagnosis"));
     tabs_->addTab(identification_, tr("Identification"));
-    tabs_->addTab(replay3d_, tr("3D replay"));
+    tabs_->addTab(replayStack_, tr("3D replay"));
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(left);
     split->addWidget(tabs_);
@@ -78,11 +134,13 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
     connect(runner_, &RealityGapRunner::diagnosed, this,
             [this](std::shared_ptr<const ident::DiagnoseResult> r) {
                 diagnosis_->setResult(r);
-                tabs_->setCurrentWidget(diagnosis_);
+                tabs_->setCurrentWidget(diagnosisStack_);
                 status_->setText(tr("Diagnosis: %1").arg(QString::fromStdString(r->verdict)));
                 for (const std::string& w : r->warnings)
                     emit message(QString::fromStdString(w));
             });
+    connect(runner_, &RealityGapRunner::benchCompared, this, &RealityGapPanel::showBenchComparison);
+    connect(runner_, &RealityGapRunner::benchDiagnosed, this, &RealityGapPanel::showBenchLoop);
     connect(runner_, &RealityGapRunner::errorPoint, identification_,
             &IdentificationView::addErrorPoint);
     connect(runner_, &RealityGapRunner::identified, this,
@@ -110,6 +168,7 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
     connect(runner_, &RealityGapRunner::busyChanged, this, [this](bool busy) {
         for (QToolButton* b : {compare_, diagnose_, identify_})
             b->setEnabled(!busy && data_);
+        identify_->setEnabled(!busy && data_ && !bench_);
         cancel_->setEnabled(busy);
         progress_->setVisible(busy);
     });
@@ -179,6 +238,11 @@ bool RealityGapPanel::openDataset(const QString& path, QString* error, bool comp
     }
     path_ = QFileInfo(path).absoluteFilePath();
     comparison_.reset();
+    benchComparison_.reset();
+    bench_ = ident::isBenchDataset(*data_);
+    showKind();
+    if (bench_) // the pendulum in front: a bench data set is not Ragno
+        tabs_->setCurrentWidget(replayStack_);
     title_->setText(tr("<b>%1</b> \u2014 %2 experiments")
                         .arg(QFileInfo(QString::fromStdString(data_->folder)).fileName())
                         .arg(data_->experiments.size()));
@@ -186,10 +250,13 @@ bool RealityGapPanel::openDataset(const QString& path, QString* error, bool comp
     table_->setData(*data_, nullptr);
     heat_->setResult(nullptr);
     replay3d_->clear();
+    benchReplay_->clear();
+    benchLoop_->setResult(nullptr);
     for (const std::string& w : data_->warnings)
         emit message(QString::fromStdString(w));
     for (QToolButton* b : {compare_, diagnose_, identify_})
         b->setEnabled(!runner_->isBusy());
+    identify_->setEnabled(!runner_->isBusy() && !bench_);
     emit datasetOpened(path_);
     if (compareNow)
         compare();
@@ -197,12 +264,25 @@ bool RealityGapPanel::openDataset(const QString& path, QString* error, bool comp
 }
 
 void RealityGapPanel::compare() {
-    if (data_ && runner_->compare(model_, data_))
+    if (!data_)
+        return;
+    if (bench_ ? runner_->compareBench(benchModel_, data_) : runner_->compare(model_, data_))
         status_->setText(tr("Comparing\u2026"));
 }
 
 void RealityGapPanel::diagnose() {
-    if (data_ && runner_->diagnose(model_, data_, allChannels_->isChecked()))
+    if (!data_)
+        return;
+    if (bench_) {
+        if (runner_->diagnoseBench(benchModel_, data_)) {
+            status_->setText(tr("Diagnosing the bench (the loop takes minutes)\u2026"));
+            benchLoop_->setStatus(tr("Running the diagnosis loop on %1 experiments\u2026")
+                                      .arg(data_->experiments.size()));
+            tabs_->setCurrentWidget(diagnosisStack_);
+        }
+        return;
+    }
+    if (runner_->diagnose(model_, data_, allChannels_->isChecked()))
         status_->setText(tr("Diagnosing\u2026"));
 }
 
@@ -285,7 +365,48 @@ void RealityGapPanel::showReplay(const QString& experimentId) {
                 replay = &r;
         }
     }
+    if (bench_) {
+        const ident::BenchReplay* benchReplay = nullptr;
+        if (benchComparison_)
+            for (const ident::BenchReplay& r : benchComparison_->replays)
+                if (r.id == e->id)
+                    benchReplay = &r;
+        benchReplay_->setExperiment(*e, benchReplay);
+        return;
+    }
     replay3d_->setExperiment(model_.robot, *e, replay);
+}
+
+void RealityGapPanel::showKind() {
+    replayStack_->setCurrentWidget(bench_ ? static_cast<QWidget*>(benchReplay_) : replay3d_);
+    diagnosisStack_->setCurrentWidget(bench_ ? static_cast<QWidget*>(benchLoop_) : diagnosis_);
+    allChannels_->setVisible(!bench_);
+    identify_->setToolTip(bench_ ? tr("Bench data: gaitstudio-cli identify DATASET fits the bench "
+                                      "model; here Diagnose runs the whole loop")
+                                 : tr("Fit the model's free parameters to the data set"));
+}
+
+void RealityGapPanel::showBenchComparison(std::shared_ptr<const ident::BenchComparison> result) {
+    benchComparison_ = std::move(result);
+    auto c =
+        std::make_shared<ident::ComparisonResult>(benchAsComparison(*data_, *benchComparison_));
+    showComparison(c);
+    status_->setText(tr("Mean absolute angle error %1 rad (%2, %3)")
+                         .arg(benchComparison_->angleMae_rad, 0, 'f', 4)
+                         .arg(QString::fromStdString(benchModel_.name),
+                              QString::fromStdString(benchComparison_->effects)));
+}
+
+void RealityGapPanel::showBenchLoop(std::shared_ptr<const ident::BenchDiagnoseResult> result) {
+    benchLoop_->setResult(result);
+    tabs_->setCurrentWidget(diagnosisStack_);
+    // the loop's final model is the one in use: the charts and the pendulum follow it
+    benchModel_ = result->model;
+    benchModel_.name = "diagnosed from " +
+                       QFileInfo(QString::fromStdString(data_->folder)).fileName().toStdString();
+    status_->setText(tr("Diagnosis loop: %1 steps, final model in use").arg(result->steps.size()));
+    if (runner_->compareBench(benchModel_, data_))
+        tabs_->setCurrentWidget(diagnosisStack_);
 }
 
 } // namespace gs::widgets

@@ -12,11 +12,14 @@
 class QCheckBox;
 class QLabel;
 class QProgressBar;
+class QStackedWidget;
 class QTabWidget;
 class QToolButton;
 
 namespace gs::widgets {
 
+class BenchLoopView;
+class BenchReplayView;
 class ChannelChart;
 class DiagnosisView;
 class ErrorHeatMap;
@@ -31,6 +34,12 @@ public:
 
     void setModel(const sim::SimModel& model);
     const sim::SimModel& model() const { return model_; }
+    /// The model of a bench data set's servo bench (default: the bundled one,
+    /// resources/robots/sts3215-bench.json); the diagnosis loop's final model replaces it.
+    void setBenchModel(const sim::BenchModel& model) { benchModel_ = model; }
+    const sim::BenchModel& benchModel() const { return benchModel_; }
+    /// The data set shown is a bench one (setup bench): pendulum, angle error, the loop.
+    bool isBench() const { return bench_; }
     /// Loads a data set (folder or dataset.json) and compares; false (message in *error) if
     /// the data set is broken: the one shown stays.
     bool openDataset(const QString& path, QString* error = nullptr, bool compareNow = true);
@@ -51,6 +60,11 @@ public:
     /// The selected experiment in 3D: simulated robot, measured ghost.
     ExperimentReplayView* replayView() const { return replay3d_; }
     const ident::ComparisonResult* comparison() const { return comparison_.get(); }
+    /// A bench data set's 3D replay (the pendulum) and its diagnosis loop per step.
+    BenchReplayView* benchReplayView() const { return benchReplay_; }
+    BenchLoopView* benchLoop() const { return benchLoop_; }
+    const ident::BenchComparison* benchComparison() const { return benchComparison_.get(); }
+    QTabWidget* tabs() const { return tabs_; }
 
 signals:
     void datasetOpened(const QString& path);
@@ -68,6 +82,9 @@ private:
     /// use (named "identified from DATASET"), otherwise the one in use stays.
     void keepOrAdopt(std::shared_ptr<const ident::ComparisonResult> identified);
     void showReplay(const QString& experimentId);
+    void showBenchComparison(std::shared_ptr<const ident::BenchComparison> result);
+    void showBenchLoop(std::shared_ptr<const ident::BenchDiagnoseResult> result);
+    void showKind(); // Ragno's views or the bench's
 
     RealityGapRunner* runner_;
     sim::SimModel model_;
@@ -82,6 +99,12 @@ private:
     DiagnosisView* diagnosis_;
     IdentificationView* identification_;
     ExperimentReplayView* replay3d_;
+    sim::BenchModel benchModel_;
+    bool bench_ = false;
+    std::shared_ptr<const ident::BenchComparison> benchComparison_;
+    BenchReplayView* benchReplay_;
+    BenchLoopView* benchLoop_;
+    QStackedWidget *replayStack_, *diagnosisStack_;
     QTabWidget* tabs_;
     QLabel* title_;
     QLabel* status_;

@@ -98,4 +98,27 @@ bool RealityGapRunner::identify(const sim::SimModel& model, DatasetPtr data,
     });
 }
 
+bool RealityGapRunner::compareBench(const sim::BenchModel& model, DatasetPtr data) {
+    return launch([this, model, data] {
+        postProgress(tr("Comparing (bench)"), 0.0);
+        auto result = std::make_shared<const ident::BenchComparison>(
+            ident::compareBench(model, *data, threads_));
+        return std::function<void()>([this, result] { emit benchCompared(result); });
+    });
+}
+
+bool RealityGapRunner::diagnoseBench(const sim::BenchModel& model, DatasetPtr data) {
+    return launch([this, model, data] {
+        ident::BenchDiagnoseOptions options;
+        options.threads = threads_;
+        options.progress = [this](const std::string& stage) {
+            QMetaObject::invokeMethod(
+                this, [this, stage] { emit progress(QString::fromStdString(stage), 0.5); });
+        };
+        auto result = std::make_shared<const ident::BenchDiagnoseResult>(
+            ident::diagnoseBench(model, *data, options));
+        return std::function<void()>([this, result] { emit benchDiagnosed(result); });
+    });
+}
+
 } // namespace gs::widgets

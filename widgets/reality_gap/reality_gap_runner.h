@@ -2,6 +2,8 @@
 // Runs the reality-gap engine calls off the GUI thread, one at a time: compare a model with a
 // data set, diagnose the missing effect, identify parameters. Progress comes back through the
 // engine's callbacks (throttled, posted to the GUI thread); Cancel makes them return false.
+#include "ident/bench_compare.h"
+#include "ident/bench_diagnose.h"
 #include "ident/compare.h"
 #include "ident/dataset.h"
 #include "ident/diagnose.h"
@@ -32,6 +34,11 @@ public:
     bool diagnose(const sim::SimModel& model, DatasetPtr data, bool allChannels = true);
     /// Identification with `options` (its progress callback is replaced).
     bool identify(const sim::SimModel& model, DatasetPtr data, ident::IdentifyOptions options);
+    /// A bench data set (setup bench) in a bench model: the angle replay and its error.
+    bool compareBench(const sim::BenchModel& model, DatasetPtr data);
+    /// The diagnosis loop on a bench data set (ident::diagnoseBench; it cannot be cancelled
+    /// between its fits: Cancel takes effect when the loop ends).
+    bool diagnoseBench(const sim::BenchModel& model, DatasetPtr data);
     void cancel() { cancel_ = true; }
 
 signals:
@@ -41,6 +48,8 @@ signals:
     void compared(std::shared_ptr<const gs::ident::ComparisonResult> result);
     void diagnosed(std::shared_ptr<const gs::ident::DiagnoseResult> result);
     void identified(std::shared_ptr<const gs::ident::IdentifyResult> result);
+    void benchCompared(std::shared_ptr<const gs::ident::BenchComparison> result);
+    void benchDiagnosed(std::shared_ptr<const gs::ident::BenchDiagnoseResult> result);
     void failed(const QString& message);
     void busyChanged(bool busy);
 

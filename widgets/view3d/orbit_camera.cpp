@@ -14,16 +14,29 @@ namespace gs::widgets {
 
 namespace {}
 
-OrbitCamera::OrbitCamera() {
+OrbitCamera::OrbitCamera()
+    : homeTarget_(0.0, 0.0, render::kViewTargetHeight_m),
+      homeYaw_(render::kDefaultYaw_deg * kRadPerDeg),
+      homePitch_(render::kDefaultPitch_deg * kRadPerDeg),
+      homeDistance_(render::kDefaultDistance_m) {
     reset();
 }
 
 void OrbitCamera::reset() {
-    target_ = {0.0, 0.0, render::kViewTargetHeight_m};
+    target_ = homeTarget_;
     panOffset_.setZero();
-    yaw_ = render::kDefaultYaw_deg * kRadPerDeg;
-    pitch_ = render::kDefaultPitch_deg * kRadPerDeg;
-    distance_ = render::kDefaultDistance_m;
+    yaw_ = homeYaw_;
+    pitch_ = homePitch_;
+    distance_ = homeDistance_;
+}
+
+void OrbitCamera::setHome(const Eigen::Vector3d& target_m, double yaw_rad, double pitch_rad,
+                          double distance_m) {
+    homeTarget_ = target_m;
+    homeYaw_ = yaw_rad;
+    homePitch_ = pitch_rad;
+    homeDistance_ = distance_m;
+    reset();
 }
 
 render::Camera OrbitCamera::camera() const {

@@ -21,6 +21,9 @@ public:
     void setFollow(bool follow) { follow_ = follow; }
     bool follow() const { return follow_; }
     void reset();
+    /// Where reset() goes (default: the robot's view of camera_presets.h); resets to it.
+    void setHome(const Eigen::Vector3d& target_m, double yaw_rad, double pitch_rad,
+                 double distance_m);
 
     double yaw_rad() const { return yaw_; }
     double pitch_rad() const { return pitch_; }
@@ -36,6 +39,8 @@ public:
 
 private:
     Eigen::Vector3d target_;
+    Eigen::Vector3d homeTarget_;
+    double homeYaw_ = 0, homePitch_ = 0, homeDistance_ = 0;
     Eigen::Vector3d panOffset_ = Eigen::Vector3d::Zero();
     double yaw_ = 0, pitch_ = 0, distance_ = 0;
     bool follow_ = true;
