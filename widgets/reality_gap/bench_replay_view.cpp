@@ -51,6 +51,7 @@ BenchReplayView::BenchReplayView(ViewBackend backend, QWidget* parent)
     layout->addWidget(bar_);
     connect(playback_, &PlaybackController::frameChanged, this, &BenchReplayView::showFrame);
     connect(ghostToggle_, &QCheckBox::toggled, this, [this] { showFrame(playback_->frame()); });
+    clear();
 }
 
 void BenchReplayView::setExperiment(const ident::Experiment& e,
@@ -84,8 +85,9 @@ void BenchReplayView::clear() {
     shown_deg_.clear();
     measured_deg_.clear();
     torque_.clear();
-    caption_->clear();
+    caption_->setText(tr("Select an experiment to replay it"));
     playback_->setRecording(nullptr);
+    view_->setScene(render::pendulumScene({}), render::pendulumViewTarget()); // the bench at rest
 }
 
 int BenchReplayView::rowOfFrame(int frame) const {

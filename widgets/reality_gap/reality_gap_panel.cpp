@@ -26,6 +26,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -51,8 +52,15 @@ ident::ComparisonResult benchAsComparison(const ident::Dataset& data,
         s.weighted = s.weight * x.angleMae_rad;
         s.rmsDistance = x.angleMae_rad / 1000.0; // the table's third figure: mrad
         s.blewUp = x.blewUp;
-        s.channels.push_back({"q1_1", x.angleMae_rad / kRadPerDeg, x.angleMax_rad / kRadPerDeg, 0.0,
-                              static_cast<int>(x.samples), true});
+        double span = 0; // of the measured angle: the heat map shows the error relative to it
+        if (e && e->table.has("q1_1")) {
+            const std::vector<double>& q = e->table.column("q1_1");
+            const auto [lo, hi] = std::minmax_element(q.begin(), q.end());
+            span = *hi - *lo;
+        }
+        // the channel's figure is the mean absolute error (deg), the bench's measure
+        s.channels.push_back({"q1_1", x.angleMae_rad / kRadPerDeg, x.angleMax_rad / kRadPerDeg,
+                              span, static_cast<int>(x.samples), true});
         c.experiments.push_back(s);
         if (s.weight == 0) {
             heldOut += x.angleMae_rad;
