@@ -99,8 +99,8 @@ void requireServoFriction(const JsonReader& effects, const std::string& name, co
                            "\"servo\": {\"model\": \"dc_motor\"} (or use joint_friction)");
     if (!robotServoFrictionEffect(name))
         effects.fail(name, "depends on the joint's load torque, which the robot's simulator does "
-                           "not know before a step; on the robot's DC servos only "
-                           "coulomb_viscous and stribeck");
+                           "not know before a step; the robot's DC servos carry the speed-only "
+                           "terms (docs/model-format.md)");
 }
 
 void readEffects(const Json& doc, const JsonReader& root, SimModel& m) {

@@ -1,4 +1,6 @@
 #include "sim/model_servo.h"
+#include "sim/effects/registry.h"
+#include "sim/effects/servo_friction.h"
 
 #include <algorithm>
 #include <set>
@@ -11,7 +13,8 @@ bool JointServos::isDc(int joint) const {
 }
 
 bool robotServoFrictionEffect(const std::string& effect) {
-    return effect == "coulomb_viscous" || effect == "stribeck";
+    const Effect* e = effectNamed(effect);
+    return e && e->description().diagnosis.setups == Setups::Bench && !servoFrictionUsesLoad(*e);
 }
 
 namespace {

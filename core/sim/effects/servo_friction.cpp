@@ -190,6 +190,11 @@ const Effect& quadraticLoadEffect() {
     return e;
 }
 
+bool servoFrictionUsesLoad(const Effect& e) {
+    return &e == &loadFrictionEffect() || &e == &loadStribeckEffect() ||
+           &e == &driveAsymmetryEffect() || &e == &quadraticLoadEffect();
+}
+
 std::vector<const Effect*> bamFrictionModel(int model) {
     std::vector<const Effect*> out = {&coulombViscousEffect()};
     if (model == 2 || model >= 4)

@@ -17,6 +17,10 @@ const Effect& loadStribeckEffect();   // M4's term: the same, at rest
 const Effect& driveAsymmetryEffect(); // M5's terms: motor and external torque apart
 const Effect& quadraticLoadEffect();  // M6's term: quadratic while torques oppose
 
+/// Whether a servo friction effect's term depends on the joint's motor or load torque
+/// (load_friction, load_stribeck, drive_asymmetry, quadratic_load) rather than on its speed.
+bool servoFrictionUsesLoad(const Effect& effect);
+
 /// bam's model Mn (1..6) as the effects it is made of, in registry order:
 /// M1 = Coulomb + viscous, M2 = M1 + Stribeck, M3 = M1 + load, M4 = M3 + Stribeck + load
 /// Stribeck, M5 = M2 + drive asymmetry, M6 = M5 + quadratic load.
