@@ -116,7 +116,6 @@ void Simulator::Impl::build() {
     const robot::RobotDescription& r = model.robot;
     const BaseParameters& p = model.base;
     requireBuildableModel(model, h);
-    dcServo = servo::scaledServo(model.servos.dc);
     world = dWorldCreate();
     threading = dThreadingAllocateSelfThreadedImplementation();
     dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),

@@ -114,7 +114,7 @@ struct Simulator::Impl {
     LegMask legMask = kAllLegs;
 
     Impl(const SimModel& m, Setup s, double settle, const LegMask& legs)
-        : model(m), setup(s), settle_s(settle) {
+        : model(m), setup(s), settle_s(settle), dcServo(servo::scaledServo(m.servos.dc)) {
         h = model.step_s();
         if (setup == Setup::Stand)
             legMask = legs;
