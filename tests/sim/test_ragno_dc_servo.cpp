@@ -133,6 +133,30 @@ private slots:
                  qPrintable(QString::number(tibia.final_deg)));
     }
 
+    void resetReplaysBitIdentically() {
+        // the evolution reuses one simulator per thread: a run after another must equal a run
+        // on a fresh one
+        const sim::SimModel m = dcModel(R"(, "scale_to_torque_nm": 0.9)",
+                                        R"("coulomb_viscous": {"friction_base": 0.08})");
+        const sim::ReferenceSchedule sway = [](int i) {
+            robot::JointArray a{};
+            for (int j = 0; j < robot::kJoints; ++j)
+                a[static_cast<size_t>(j)] = (i % 4 < 2 ? 12.0 : -12.0) * ((j % 3) == 1 ? 1 : 0.5);
+            return a;
+        };
+        sim::RunOptions o;
+        o.duration_s = 0.6;
+        sim::Simulator fresh(m, sim::Setup::Floor);
+        const sim::RunResult a = sim::runSchedule(fresh, sway, o);
+        const sim::RunResult b = sim::runSchedule(fresh, sway, o);
+        sim::Simulator other(m, sim::Setup::Floor);
+        const sim::RunResult c = sim::runSchedule(other, sway, o);
+        QCOMPARE(a.distance_m, c.distance_m);
+        QCOMPARE(b.distance_m, c.distance_m);
+        QCOMPARE(b.maxTorque_nm, c.maxTorque_nm);
+        QCOMPARE(b.fell, c.fell);
+    }
+
     void respectsTheScaledTorqueLimit() {
         // a large step saturates the duty: the torque reaches the scaled stall torque, no more
         // (the readout adds the hinge constraint's axial residue, ~1e-4 N m)
