@@ -1,6 +1,7 @@
 add_executable(gaitstudio-cli
     main.cpp
     cli_output.cpp
+    engine_option.cpp
     cmd_simulate.cpp
     cmd_bench.cpp
     bench_reference.cpp
@@ -26,6 +27,11 @@ target_link_libraries(gaitstudio-cli PRIVATE gs_evaluation gs_evo gs_ident gs_sa
 install(TARGETS gaitstudio-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # gaitstudio-cli evolve|diagnose --mpi: MPI ranks (core/mpi), when MPI was found.
+# bench: the plain MuJoCo loop, when the MuJoCo engine is built.
+if(TARGET gs_sim_mujoco)
+    target_sources(gaitstudio-cli PRIVATE bench_reference_mujoco.cpp)
+endif()
+
 if(TARGET gs_mpi)
     target_link_libraries(gaitstudio-cli PRIVATE gs_mpi)
     target_compile_definitions(gaitstudio-cli PRIVATE GS_CLI_HAS_MPI)

@@ -1,7 +1,12 @@
-// gaitstudio-cli bench [--json]: the simulator's speed against a plain ODE loop, one thread
-// and all threads, measured in the same run so the ratios hold on any machine.
+// gaitstudio-cli bench [--engine E] [--json]: each engine's evaluation speed against a plain
+// loop of that engine (ODE; MuJoCo when built), one thread and all threads, measured in the
+// same run so the ratios hold on any machine.
 #include "bench_reference.h"
 #include "cli_output.h"
+#include "engine_option.h"
+#ifdef GS_HAVE_MUJOCO
+#include "bench_reference_mujoco.h"
+#endif
 #include "common/resources.h"
 #include "evaluation/gait_evaluator.h"
 #include "gait/gait_file.h"
@@ -19,6 +24,7 @@ struct BenchArgs {
     int evaluations = 12;
     int threads = 0;
     std::string gaitPath;
+    std::string engine;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -54,15 +60,22 @@ double evaluationsPerSecond(const sim::SimModel& model, const gait::Gait& gait, 
     return threads * perThread / wall;
 }
 
-int runBench(const BenchArgs& a) {
-    const sim::SimModel model = sim::defaultModel();
-    const gait::Gait gait =
-        gait::loadGait(a.gaitPath.empty() ? resourcePath("gaits/hand-tripod.json") : a.gaitPath);
-    const int threads = a.threads > 0
-                            ? a.threads
-                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    const int n = std::max(2, a.evaluations);
+struct Figures {
+    Json json;
+    std::string human;
+};
 
+std::vector<std::array<double, 18>> referenceSchedule(const gait::Gait& gait,
+                                                      const robot::LegStateTable& table) {
+    std::vector<std::array<double, 18>> refs;
+    for (int s = 0; s < 16; ++s)
+        refs.push_back(gait.referencesAt(s, table));
+    return refs;
+}
+
+/// The ODE engine against the plain ODE loop (the figures and keys of the bench before the
+/// MuJoCo engine).
+Figures odeFigures(const sim::SimModel& model, const gait::Gait& gait, int n, int threads) {
     // Raw stepping rate of the studio simulator, one thread.
     evaluation::GaitEvaluator evaluator(model);
     const auto table = robot::makeLegStateTable(model.robot);
@@ -79,8 +92,7 @@ int runBench(const BenchArgs& a) {
 
     // The plain ODE loop with the same robot and gait.
     ReferenceRobot ref;
-    for (int s = 0; s < 16; ++s)
-        ref.refs_deg.push_back(gait.referencesAt(s, table));
+    ref.refs_deg = referenceSchedule(gait, table);
     runReferenceLoop(ref, 1); // warm-up
     t0 = Clock::now();
     const double refDistance = runReferenceLoop(ref, n);
@@ -100,13 +112,11 @@ int runBench(const BenchArgs& a) {
     double speedHalf = 0;
     evaluationsPerSecond(halfStep, gait, 1, 2, &speedHalf);
 
-    Json out = {
-        {"gait", gait.name},
-        {"evaluation_s", 1.6},
+    Figures f;
+    f.json = {
         {"steps_per_s", stepsPerS},
         {"evaluations_per_s_1t", rate1},
         {"evaluations_per_s_all", rateAll},
-        {"threads", threads},
         {"speedup_all_vs_1t", rateAll / rate1},
         {"reference_evaluations_per_s", refRate},
         {"reference_distance_m", refDistance},
@@ -119,17 +129,97 @@ int runBench(const BenchArgs& a) {
     };
     std::ostringstream h;
     h.precision(3);
-    h << "bench: " << gait.name << ", 1.6 s evaluations, floor, full robot\n"
-      << "  simulator steps/s (1 thread)     " << stepsPerS << "\n"
-      << "  evaluations/s, 1 thread          " << rate1 << "\n"
-      << "  evaluations/s, " << threads << " threads        " << rateAll << "  (" << rateAll / rate1
+    h << "  ODE simulator steps/s (1 thread) " << stepsPerS << "\n"
+      << "  ODE evaluations/s, 1 thread      " << rate1 << "\n"
+      << "  ODE evaluations/s, " << threads << " threads    " << rateAll << "  (" << rateAll / rate1
       << "x)\n"
       << "  plain ODE loop evaluations/s     " << refRate << "  (studio costs " << refRate / rate1
       << "x the plain loop)\n"
       << "  quickstep (20 it) evaluations/s  " << rateQuick << "\n"
       << "  tripod speed: exact " << speedExact << " m/s, quickstep " << speedQuick
       << " m/s, half step " << speedHalf << " m/s\n";
-    emit(a.json, out, h.str());
+    f.human = h.str();
+    return f;
+}
+
+#ifdef GS_HAVE_MUJOCO
+/// The MuJoCo engine against the plain MuJoCo loop over the same MJCF model.
+Figures mujocoFigures(const sim::SimModel& odeModel, const gait::Gait& gait, int n, int threads) {
+    sim::SimModel model = odeModel;
+    model.engine = sim::Engine::Mujoco;
+    ReferenceRobot ref;
+    ref.refs_deg = referenceSchedule(gait, robot::makeLegStateTable(model.robot));
+    runMujocoReferenceLoop(model, ref, 1); // warm-up
+    auto t0 = Clock::now();
+    const double refDistance = runMujocoReferenceLoop(model, ref, n);
+    const double refRate = n / seconds(t0);
+    double speed = 0;
+    evaluationsPerSecond(model, gait, 1, 1, nullptr); // warm-up
+    const double rate1 = evaluationsPerSecond(model, gait, 1, n, &speed);
+    const double rateAll = evaluationsPerSecond(model, gait, threads, n, nullptr);
+    Figures f;
+    f.json = {
+        {"mujoco_evaluations_per_s_1t", rate1},
+        {"mujoco_evaluations_per_s_all", rateAll},
+        {"mujoco_speedup_all_vs_1t", rateAll / rate1},
+        {"mujoco_reference_evaluations_per_s", refRate},
+        {"mujoco_reference_distance_m", refDistance},
+        {"mujoco_cost_vs_reference", refRate / rate1},
+        {"speed_mps_mujoco", speed},
+    };
+    std::ostringstream h;
+    h.precision(3);
+    h << "  MuJoCo evaluations/s, 1 thread   " << rate1 << "\n"
+      << "  MuJoCo evaluations/s, " << threads << " threads " << rateAll << "  (" << rateAll / rate1
+      << "x)\n"
+      << "  plain MuJoCo loop evaluations/s  " << refRate << "  (studio costs " << refRate / rate1
+      << "x the plain loop)\n"
+      << "  tripod speed on MuJoCo " << speed << " m/s\n";
+    f.human = h.str();
+    return f;
+}
+#endif
+
+int runBench(const BenchArgs& a) {
+    const sim::SimModel model = sim::defaultModel();
+    const gait::Gait gait =
+        gait::loadGait(a.gaitPath.empty() ? resourcePath("gaits/hand-tripod.json") : a.gaitPath);
+    const int threads = a.threads > 0
+                            ? a.threads
+                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const int n = std::max(2, a.evaluations);
+    sim::SimModel only = model;
+    applyEngine(only, a.engine); // --engine: that engine alone; default both (when built)
+    const bool ode = a.engine.empty() || only.engine == sim::Engine::Ode;
+    const bool mujoco = sim::engineAvailable(sim::Engine::Mujoco) &&
+                        (a.engine.empty() || only.engine == sim::Engine::Mujoco);
+    Json out = {{"gait", gait.name}, {"evaluation_s", 1.6}, {"threads", threads}};
+    std::string human = "bench: " + gait.name + ", 1.6 s evaluations, floor, full robot\n";
+    std::vector<Figures> parts;
+    if (ode)
+        parts.push_back(odeFigures(model, gait, n, threads));
+#ifdef GS_HAVE_MUJOCO
+    if (mujoco)
+        parts.push_back(mujocoFigures(model, gait, n, threads));
+#endif
+    for (const Figures& f : parts) {
+        out.update(f.json);
+        human += f.human;
+    }
+    if (ode && mujoco) {
+        const double cost = out["evaluations_per_s_1t"].get<double>() /
+                            out["mujoco_evaluations_per_s_1t"].get<double>();
+        const double ratio =
+            out["speed_mps_mujoco"].get<double>() / out["speed_mps_exact"].get<double>();
+        out["ode_cost_vs_mujoco"] = 1.0 / cost;
+        out["speed_ratio_mujoco_vs_ode"] = ratio;
+        std::ostringstream h;
+        h.precision(3);
+        h << "  an ODE evaluation costs " << 1.0 / cost
+          << "x a MuJoCo one; tripod speed MuJoCo/ODE " << ratio << "\n";
+        human += h.str();
+    }
+    emit(a.json, out, human);
     return kExitOk;
 }
 
@@ -138,10 +228,12 @@ int runBench(const BenchArgs& a) {
 void addBenchCommand(CLI::App& app, std::function<int()>& selected) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* sub =
-        app.add_subcommand("bench", "Measure simulation speed against a plain ODE loop");
+        app.add_subcommand("bench", "Measure simulation speed against plain ODE and MuJoCo loops");
     sub->add_option("--evaluations", args->evaluations, "Evaluations per measurement (default 12)");
     sub->add_option("--threads", args->threads, "Threads for the all-cores figure (default: all)");
     sub->add_option("--gait", args->gaitPath, "Gait to walk (default: the bundled hand tripod)");
+    sub->add_option("--engine", args->engine,
+                    "Time one engine only: ode or mujoco (default: both, when built)");
     sub->add_flag("--json", args->json, "One JSON object on stdout");
     sub->callback([args, &selected] { selected = [args] { return runBench(*args); }; });
 }

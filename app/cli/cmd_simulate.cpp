@@ -1,6 +1,7 @@
 // gaitstudio-cli simulate GAIT.json [--time S] [--model MODEL.json] [--json]
 #include "cli_output.h"
 #include "common/error.h"
+#include "engine_option.h"
 #include "evaluation/gait_evaluator.h"
 #include "gait/gait_file.h"
 #include "sim/model.h"
@@ -18,6 +19,7 @@ struct SimulateArgs {
     std::string modelPath;
     double time_s = 1.6;
     std::string solver;
+    std::string engine;
     bool json = false;
 };
 
@@ -46,6 +48,7 @@ int runSimulate(const SimulateArgs& a) {
         throwInputError("", "--time", "at most 600 s", std::to_string(a.time_s));
     sim::SimModel model = a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
     applySolver(model, a.solver);
+    applyEngine(model, a.engine);
     const gait::Gait gait = gait::loadGait(a.gaitPath, model.robot.range_deg);
     const auto t0 = std::chrono::steady_clock::now();
     evaluation::GaitEvaluator evaluator(model);
@@ -70,9 +73,13 @@ int runSimulate(const SimulateArgs& a) {
         {"reasons", r.reasons},
         {"wall_s", wall},
     };
+    if (model.engine != sim::Engine::Ode) // the ODE engine's output is as before engines
+        out["engine"] = sim::engineName(model.engine);
     std::ostringstream h;
     h.precision(4);
-    h << gait.name << " on " << model.name << " for " << a.time_s << " s:\n"
+    h << gait.name << " on " << model.name
+      << (model.engine == sim::Engine::Ode ? "" : " (" + sim::engineName(model.engine) + ")")
+      << " for " << a.time_s << " s:\n"
       << "  distance " << r.distance_m << " m, speed " << r.speed_mps << " m/s, lateral "
       << r.lateral_m << " m, yaw " << r.yaw_deg << " deg\n"
       << "  fewest legs on the ground " << r.minSupportLegs << ", peak torque " << r.maxTorque_nm
@@ -95,6 +102,7 @@ void addSimulateCommand(CLI::App& app, std::function<int()>& selected) {
     sub->add_option("--solver", args->solver,
                     "Integrator: model (default), exact, half-step (exact at half the step) or "
                     "quick (quickstep)");
+    addEngineOption(sub, args->engine);
     sub->add_flag("--json", args->json, "One JSON object on stdout");
     sub->callback([args, &selected] { selected = [args] { return runSimulate(*args); }; });
 }

@@ -5,6 +5,7 @@ add_library(gs_sim STATIC
     model.cpp
     parameters.cpp
     ode_thread.cpp
+    engine.cpp
     simulator.cpp
     simulator_build.cpp
     simulator_contacts.cpp
@@ -21,3 +22,20 @@ add_library(gs_sim STATIC
 )
 target_link_libraries(gs_sim PUBLIC gs_robot PkgConfig::ODE Threads::Threads)
 set_target_properties(gs_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The MuJoCo engine (sim/mujoco/), when MuJoCo is found: Debian's libmujoco-dev. Its CMake
+# package names a missing include folder (libqhull_r), so the library and header are found
+# directly. Without it the studio builds with ODE alone and `--engine mujoco` says so.
+option(GS_WITH_MUJOCO "Build the MuJoCo engine when MuJoCo is found" ON)
+if(GS_WITH_MUJOCO)
+    find_library(GS_MUJOCO_LIBRARY NAMES mujoco)
+    find_path(GS_MUJOCO_INCLUDE_DIR NAMES mujoco/mujoco.h)
+endif()
+if(GS_WITH_MUJOCO AND GS_MUJOCO_LIBRARY AND GS_MUJOCO_INCLUDE_DIR)
+    message(STATUS "MuJoCo engine: ${GS_MUJOCO_LIBRARY}")
+    add_subdirectory(mujoco)
+    target_link_libraries(gs_sim PUBLIC gs_sim_mujoco)
+    target_compile_definitions(gs_sim PUBLIC GS_HAVE_MUJOCO)
+else()
+    message(STATUS "MuJoCo engine: not built (MuJoCo not found or GS_WITH_MUJOCO=OFF)")
+endif()

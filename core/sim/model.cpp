@@ -36,6 +36,18 @@ std::optional<int> parseJointName(const std::string& name) {
     return std::nullopt;
 }
 
+std::string engineName(Engine engine) {
+    return engine == Engine::Mujoco ? "mujoco" : "ode";
+}
+
+Engine parseEngine(const std::string& name, const std::string& where) {
+    if (name == "ode")
+        return Engine::Ode;
+    if (name == "mujoco")
+        return Engine::Mujoco;
+    throwInputError("", where, "must be \"ode\" or \"mujoco\"", "\"" + name + "\"");
+}
+
 SimModel modelForRobot(const robot::RobotDescription& robot) {
     SimModel m;
     m.robot = robot;
@@ -156,6 +168,12 @@ SimModel parseModel(const std::string& jsonText, const std::string& sourceName) 
     readBase(doc, root, m);
     readEffects(doc, root, m);
     readSolver(root, m.solver);
+    if (root.has("engine")) {
+        const std::string engine = root.string("engine");
+        if (engine != "ode" && engine != "mujoco")
+            root.fail("engine", "must be \"ode\" or \"mujoco\"", "\"" + engine + "\"");
+        m.engine = parseEngine(engine, "engine");
+    }
     return m;
 }
 
@@ -186,6 +204,8 @@ std::string modelToJson(const SimModel& m) {
           {"erp", m.solver.erp},
           {"cfm", m.solver.cfm}}},
     };
+    if (m.engine != Engine::Ode) // models of the ODE engine keep their text and modelKey()
+        doc["engine"] = engineName(m.engine);
     return doc.dump(2) + "\n";
 }
 

@@ -33,11 +33,20 @@ struct SolverSettings {
     double cfm = 1e-9;
 };
 
+/// The physics engine that simulates the model (sim/engine.h). ODE is the paper's and the
+/// default; MuJoCo is optional (built when CMake finds it).
+enum class Engine { Ode, Mujoco };
+/// "ode", "mujoco".
+std::string engineName(Engine engine);
+/// "ode" or "mujoco" → the engine; throws InputError naming `where` otherwise.
+Engine parseEngine(const std::string& name, const std::string& where);
+
 struct SimModel {
     robot::RobotDescription robot;
     BaseParameters base;
     EffectSet effects; // one entry per effect of core/sim/effects/registry.h
     SolverSettings solver;
+    Engine engine = Engine::Ode; // in the model file and modelKey() only when not ODE
     std::string name = "default";
     std::string sourceFile;
 

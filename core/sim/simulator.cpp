@@ -1,3 +1,4 @@
+// The ODE engine (sim/engine.h): the world of simulator_impl.h behind the engine interface.
 #include "sim/ode_thread.h"
 #include "sim/simulator_impl.h"
 
@@ -5,33 +6,45 @@ namespace gs::sim {
 
 using namespace detail;
 
-Simulator::Simulator(const SimModel& model, Setup setup, double settle_s, const LegMask& legs)
-    : impl_(std::make_unique<Impl>(model, setup, settle_s, legs)) {
-    validateRobot(model.robot);
-    try {
-        impl_->build();
-        impl_->settle();
-    } catch (const OdeError& e) {
-        impl_->odeError = e.what(); // the interrupted world is not torn down
-        resetOdeThreadData();
-        throw;
+class OdeEngine final : public PhysicsEngine {
+public:
+    OdeEngine(const SimModel& model, Setup setup, double settle_s, const LegMask& legs)
+        : impl_(std::make_unique<Simulator::Impl>(model, setup, settle_s, legs)) {
+        try {
+            impl_->build();
+            impl_->settle();
+        } catch (const OdeError& e) {
+            impl_->odeError = e.what(); // the interrupted world is not torn down
+            resetOdeThreadData();
+            throw;
+        }
+        impl_->startClock();
     }
-    impl_->startClock();
-}
 
-Simulator::~Simulator() = default;
+    void reset() override {
+        impl_->restore();
+        impl_->startClock();
+    }
+    void setReferences(const robot::JointArray& refs_deg) override { impl_->refs_deg = refs_deg; }
+    void step() override;
 
-void Simulator::reset() {
-    impl_->restore();
-    impl_->startClock();
-}
+    double time_s() const override { return impl_->time; }
+    double step_s() const override { return impl_->h; }
+    const SensorFrame& sensors() const override { return impl_->sensors; }
+    const SimModel& model() const override { return impl_->model; }
+    Setup setup() const override { return impl_->setup; }
+    bool blewUp() const override { return impl_->blewUp; }
+    const std::string& fatalError() const override { return impl_->odeError; }
+    bool selfCollision() const override { return impl_->selfCollision; }
+    const LegMask& legs() const override { return impl_->legMask; }
+    std::vector<BodyBox> boxes() const override;
 
-void Simulator::setReferences(const robot::JointArray& refs_deg) {
-    impl_->refs_deg = refs_deg;
-}
+private:
+    std::unique_ptr<Simulator::Impl> impl_;
+};
 
-void Simulator::step() {
-    Impl& s = *impl_;
+void OdeEngine::step() {
+    Simulator::Impl& s = *impl_;
     if (s.blewUp)
         return;
     // The clock advances first so that the sensors read inside rawStep (when an effect drives
@@ -51,35 +64,7 @@ void Simulator::step() {
         s.readSensors();
 }
 
-double Simulator::time_s() const {
-    return impl_->time;
-}
-double Simulator::step_s() const {
-    return impl_->h;
-}
-const SensorFrame& Simulator::sensors() const {
-    return impl_->sensors;
-}
-const SimModel& Simulator::model() const {
-    return impl_->model;
-}
-Setup Simulator::setup() const {
-    return impl_->setup;
-}
-bool Simulator::blewUp() const {
-    return impl_->blewUp;
-}
-const std::string& Simulator::odeError() const {
-    return impl_->odeError;
-}
-bool Simulator::selfCollision() const {
-    return impl_->selfCollision;
-}
-const LegMask& Simulator::legs() const {
-    return impl_->legMask;
-}
-
-std::vector<BodyBox> Simulator::boxes() const {
+std::vector<BodyBox> OdeEngine::boxes() const {
     std::vector<BodyBox> out;
     for (const Link& l : impl_->links) {
         const dReal* p = dBodyGetPosition(l.body);
@@ -99,6 +84,11 @@ std::vector<BodyBox> Simulator::boxes() const {
                        Eigen::Quaterniond(q[0], q[1], q[2], q[3]), -1, 3, e.mass_kg});
     }
     return out;
+}
+
+std::unique_ptr<PhysicsEngine> makeOdeEngine(const SimModel& model, Setup setup, double settle_s,
+                                             const LegMask& legs) {
+    return std::make_unique<OdeEngine>(model, setup, settle_s, legs);
 }
 
 } // namespace gs::sim

@@ -1,7 +1,9 @@
 #pragma once
-// The ODE model of the robot: trunk and 18 links as boxes, hinge joints driven by the servo of
+// The simulated robot: trunk and 18 links as boxes, hinge joints driven by the servo of
 // paper eq. 1, point feet on a rigid floor (or the trunk clamped on a stand), plus the model's
-// effects. One Simulator per thread; many can run against one SimModel.
+// effects, in the physics engine the model names (SimModel::engine; sim/engine.h). One
+// Simulator per thread; many can run against one SimModel.
+#include "sim/engine.h"
 #include "sim/model.h"
 #include "sim/sensors.h"
 
@@ -10,21 +12,6 @@
 #include <vector>
 
 namespace gs::sim {
-
-/// A box of the robot for drawing: size and pose in the world.
-struct BodyBox {
-    Eigen::Vector3d size_m;
-    Eigen::Vector3d position_m;
-    Eigen::Quaterniond orientation;
-    int leg = -1;       // -1 trunk, 0..5 legs
-    int part = 0;       // 0 trunk / coxa, 1 femur, 2 tibia, 3 a body an effect adds (payload)
-    double mass_kg = 0; // part 3 only: its mass
-};
-
-/// Which legs to build. On the stand the legs do not interact (the trunk is clamped), so an
-/// experiment that moves one leg need only simulate that leg; on the floor all legs are built.
-using LegMask = std::array<bool, robot::kLegs>;
-constexpr LegMask kAllLegs{true, true, true, true, true, true};
 
 class Simulator {
 public:
@@ -50,8 +37,9 @@ public:
     Setup setup() const;
     /// True once the state became non-finite or absurd; the run should stop and be judged unfit.
     bool blewUp() const;
-    /// ODE's message when a fatal ODE error ended the simulation ("" otherwise); blewUp() is
-    /// then true and step() does nothing (sim/ode_thread.h).
+    /// The engine's message when a fatal error ended the simulation ("" otherwise): ODE's
+    /// fatal errors (sim/ode_thread.h), MuJoCo's; blewUp() is then true and step() does
+    /// nothing.
     const std::string& odeError() const;
     /// Self-collision between links of neighbouring legs (checked every 10 steps).
     bool selfCollision() const;
@@ -61,9 +49,13 @@ public:
 
     std::vector<BodyBox> boxes() const;
 
+    /// The engine that runs (the model's).
+    Engine engine() const;
+
 private:
-    struct Impl;
-    std::unique_ptr<Impl> impl_;
+    struct Impl; // the ODE engine's world (simulator_impl.h), kept under its first name
+    friend class OdeEngine;
+    std::unique_ptr<PhysicsEngine> engine_;
 };
 
 } // namespace gs::sim
