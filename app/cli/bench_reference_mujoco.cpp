@@ -38,10 +38,11 @@ double runMujocoReferenceLoop(const sim::SimModel& model, const ReferenceRobot& 
                                                    sim::mujoco::modelTerms(plain, 0.001));
     mjModel* m = load(xml);
     mjData* d = mj_makeData(m);
-    int qpos[18], actuator[18];
+    int qpos[18], dof[18], actuator[18];
     for (int j = 0; j < 18; ++j) {
         const int joint = mj_name2id(m, mjOBJ_JOINT, ("j" + std::to_string(j)).c_str());
         qpos[j] = m->jnt_qposadr[joint];
+        dof[j] = m->jnt_dofadr[joint];
         actuator[j] = mj_name2id(m, mjOBJ_ACTUATOR, ("a" + std::to_string(j)).c_str());
     }
     const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
@@ -52,9 +53,11 @@ double runMujocoReferenceLoop(const sim::SimModel& model, const ReferenceRobot& 
         mj_resetData(m, d);
         for (int s = 0; s < steps; ++s) {
             const auto& refs = robot.refs_deg[static_cast<size_t>(s / 100) % robot.refs_deg.size()];
-            for (int j = 0; j < 18; ++j)
-                d->ctrl[actuator[j]] =
+            for (int j = 0; j < 18; ++j) {
+                const double omega =
                     std::clamp(k * (refs[j] * kRadPerDeg - d->qpos[qpos[j]]), -wmax, wmax);
+                d->ctrl[actuator[j]] = sim::mujoco::servoCommand(omega, d->qvel[dof[j]], 0.9);
+            }
             mj_step(m, d);
         }
         distance = d->xpos[3 * trunk + 1];

@@ -4,6 +4,7 @@
 #include "common/error.h"
 #include "common/units.h"
 #include "robot/kinematics.h"
+#include "sim/effects/registry.h"
 #include "sim/mujoco/mujoco_model.h"
 #include "sim/mujoco/mujoco_xml.h"
 
@@ -77,6 +78,7 @@ private:
     mjData* settled_ = nullptr;
     mujoco::Runtimes fx_;
     robot::JointArray refs_{};
+    robot::JointArray torqueLimit_{}, servoTorque_{};
     SensorFrame sensors_;
     double time_ = 0;
     long stepCount_ = 0;
@@ -104,6 +106,8 @@ MujocoEngine::MujocoEngine(const SimModel& model, Setup setup, double settle_s, 
     d_ = mj_makeData(m_);
     settled_ = mj_makeData(m_);
     fx_ = mujoco::makeRuntimes(model_, h_);
+    for (int j = 0; j < robot::kJoints; ++j)
+        torqueLimit_[j] = servoTorqueLimit_nm(model_, j);
     refs_.fill(0.0);
     try {
         const long steps = std::lround(settle_s / h_);
@@ -132,7 +136,9 @@ void MujocoEngine::applyServos() {
         double omega = std::clamp(k * err, -wmax, wmax);
         for (const EffectRuntime* e : fx_.onServo)
             omega = e->servoSpeed(err, omega);
-        d_->ctrl[c_->actuator[j]] = omega;
+        const double qdot = d_->qvel[c_->dof[j]];
+        d_->ctrl[c_->actuator[j]] = mujoco::servoCommand(omega, qdot, torqueLimit_[j]);
+        servoTorque_[j] = d_->ctrl[c_->actuator[j]] - mujoco::kServoKv_nms * qdot;
     }
 }
 
@@ -211,7 +217,7 @@ void MujocoEngine::readSensors() {
         sensors_.q_rad[j] = built ? d_->qpos[c_->qpos[j]] : 0.0;
         sensors_.qdot_rad_s[j] = built ? d_->qvel[c_->dof[j]] : 0.0;
         sensors_.qMeasured_deg[j] = sensors_.q_rad[j] / kRadPerDeg;
-        sensors_.torque_nm[j] = built ? d_->actuator_force[c_->actuator[j]] : 0.0;
+        sensors_.torque_nm[j] = built ? servoTorque_[j] : 0.0; // the step's clamped servo torque
     }
     for (const EffectRuntime* e : fx_.onSensors)
         e->sense(sensors_);

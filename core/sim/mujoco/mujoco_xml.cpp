@@ -1,6 +1,5 @@
 #include "sim/mujoco/mujoco_xml.h"
 #include "robot/kinematics.h"
-#include "sim/effects/registry.h"
 
 #include <Eigen/Geometry>
 #include <limits>
@@ -108,8 +107,8 @@ void Writer::leg(int leg, const Eigen::Vector3d& origin) {
             << "<joint name=\"" << jointXmlName(robot::jointIndex(leg, part))
             << "\" type=\"hinge\" pos=\"" << vec(rot.transpose() * (a - centre)) << "\" axis=\""
             << vec(rot.transpose() * axes[part]) << "\" frictionloss=\""
-            << num(terms.jointFrictionloss_nm) << "\" damping=\"" << num(terms.jointDamping_nms)
-            << "\"/>\n";
+            << num(terms.jointFrictionloss_nm) << "\" damping=\""
+            << num(kServoKv_nms + terms.jointDamping_nms) << "\"/>\n";
         const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
         if (part == 0 && floor)
             box(floorGeomName(leg, part), size, zero, 0, 1, &terms.link);
@@ -169,7 +168,7 @@ std::string mujocoXml(const SimModel& model, Setup setup, const LegMask& legs,
     o << "<mujoco model=\"gaitstudio\">\n"
       << "<compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
       << "<option timestep=\"" << num(model.step_s())
-      << "\" gravity=\"0 0 -9.81\" integrator=\"implicit\" "
+      << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\" "
       << "cone=\"pyramidal\" impratio=\"1\"/>\n"
       << "<default><geom solref=\"" << kSolref << "\" solimp=\"" << kSolimp
       << "\" priority=\"1\" condim=\"3\"/></default>\n"
@@ -195,10 +194,7 @@ std::string mujocoXml(const SimModel& model, Setup setup, const LegMask& legs,
     for (int j = 0; j < robot::kJoints; ++j) {
         if (!legs[j / robot::kJointsPerLeg])
             continue;
-        const double limit = servoTorqueLimit_nm(model, j);
-        o << "<velocity name=\"a" << j << "\" joint=\"" << jointXmlName(j) << "\" kv=\""
-          << num(kServoKv_nms) << "\" forcelimited=\"true\" forcerange=\"" << num(-limit) << " "
-          << num(limit) << "\"/>\n";
+        o << "<motor name=\"a" << j << "\" joint=\"" << jointXmlName(j) << "\"/>\n";
     }
     o << "</actuator>\n</mujoco>\n";
     return o.str();

@@ -14,11 +14,14 @@ namespace gs::sim::mujoco {
 
 // The contact and servo settings of the MuJoCo engine (docs/simulator.md, "MuJoCo").
 constexpr double kFootRadius_m = 0.001;
-/// The velocity actuator's gain: torque = kv (omega - qdot), up to the force limit. ODE's
-/// motor is a velocity constraint. MuJoCo's implicit integrator keeps a stiff gain stable, but
-/// it linearises the actuator without its force limit, so a saturated stiff servo is damped
-/// as if it were not saturated (kv 200: the hand tripod falls). kv 3..10 walk the hand tripod
-/// within 0.087..0.090 m/s; 5 is the middle (docs/simulator.md, "MuJoCo").
+/// The servo of eq. 1 as a velocity servo of gain kv with the servo's force limit:
+/// torque = clamp(kv (omega - qdot), -limit, limit). MuJoCo's implicit integrator would keep a
+/// stiff velocity actuator stable but costs 2.5x the step (2.2.2 differentiates all of the
+/// dynamics) and linearises the actuator without its force limit. So the Euler integrator,
+/// which integrates joint damping implicitly, carries the servo: joint damping kv and a motor
+/// that adds kv qdot (the step's start) plus the clamped servo torque
+/// (mujoco_engine.cpp, servoCommand); the torque the joint gets is the clamped servo torque
+/// up to kv times the step's change of qdot. docs/simulator.md, "MuJoCo".
 constexpr double kServoKv_nms = 5.0;
 /// Contact time constant and damping ratio (solref), impedance (solimp).
 constexpr const char* kSolref = "0.004 1";
@@ -32,6 +35,16 @@ std::string floorGeomName(int leg, int part); // the link's box against the floo
 std::string addedBodyName(int index);         // "x0"
 
 /// The MJCF document of the model in a setup, with the legs of `legs`.
+/// The motor command that realises the servo (kServoKv_nms): the joint's damping cancelled at
+/// the step's start and the servo torque, clamped to the limit.
+inline double servoCommand(double omega, double qdot, double limit_nm) {
+    const double torque = kServoKv_nms * (omega - qdot);
+    return (torque > limit_nm    ? limit_nm
+            : torque < -limit_nm ? -limit_nm
+                                 : torque) +
+           kServoKv_nms * qdot;
+}
+
 std::string mujocoXml(const SimModel& model, Setup setup, const LegMask& legs,
                       const ModelTerms& terms);
 
