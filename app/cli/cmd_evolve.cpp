@@ -2,6 +2,7 @@
 #include "cli_output.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "engine_option.h"
 #include "evo/evo_json.h"
 #include "evo/evolution.h"
 #include "evo/sim_fitness.h"
@@ -34,7 +35,7 @@ struct EvolveArgs {
     int threads = 0;
     double time_s = 1.6;
     std::string fitness = "paper";
-    std::string modelPath, seedFrom, out, history, checkpoint;
+    std::string modelPath, seedFrom, out, history, checkpoint, engine;
     int checkpointEvery = 200;
     bool json = false;
     // several runs in one call, the coach, and MPI
@@ -323,8 +324,8 @@ int runAll(const EvolveArgs& a, const RunContext& ctx) {
 
 int runEvolve(const EvolveArgs& a) {
     installInterruptHandler();
-    const sim::SimModel model =
-        a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
+    sim::SimModel model = a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
+    applyEngine(model, a.engine);
     const evo::FitnessMode mode = evaluation::fitnessModeFromName(a.fitness, "--fitness");
     const std::string key = evo::fitnessKey(model, a.time_s, mode);
     const auto factory = evo::simFitnessFactory(model, a.time_s, mode);
@@ -387,6 +388,7 @@ void addEvolveCommand(CLI::App& app, std::function<int()>& selected) {
     sub->add_option("--model", a->modelPath,
                     "Model file (default: bundled Ragno), e.g. one written by identify --out "
                     "(section 7: evolving on the identified model)");
+    addEngineOption(sub, a->engine);
     sub->add_option("--seed-from", a->seedFrom, "Gait to put into the initial population");
     sub->add_option("--out", a->out, "Write the best gait here");
     sub->add_option("--history", a->history, "Write iteration,best,mean,population CSV here");

@@ -3,6 +3,7 @@
 #include "cmd_bench_diagnose.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "engine_option.h"
 #include "ident/bench_compare.h"
 #include "ident/bench_identify.h"
 #include "ident/diagnose.h"
@@ -23,8 +24,10 @@ namespace gs::cli {
 
 namespace {
 
-sim::SimModel modelOrDefault(const std::string& path) {
-    return path.empty() ? sim::defaultModel() : sim::loadModel(path);
+sim::SimModel modelOrDefault(const std::string& path, const std::string& engine) {
+    sim::SimModel model = path.empty() ? sim::defaultModel() : sim::loadModel(path);
+    applyEngine(model, engine);
+    return model;
 }
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -37,8 +40,16 @@ std::vector<std::string> splitList(const std::string& s) {
     return out;
 }
 
+/// The servo bench's model (sim/bench_simulator.h) is a one-joint ODE world of its own.
+void requireOdeForBench(const std::string& engine) {
+    if (!engine.empty() && engine != "ode")
+        throwInputError("", "--engine",
+                        "a servo bench data set is simulated by the bench's own ODE model only",
+                        engine);
+}
+
 struct CommonArgs {
-    std::string dataset, modelPath;
+    std::string dataset, modelPath, engine;
     int threads = 0;
     bool json = false;
 };
@@ -85,9 +96,11 @@ int runCompareBench(const CommonArgs& a, const ident::Dataset& data) {
 
 int runCompare(const CommonArgs& a) {
     const ident::Dataset data = ident::loadDataset(a.dataset);
-    if (ident::isBenchDataset(data))
+    if (ident::isBenchDataset(data)) {
+        requireOdeForBench(a.engine);
         return runCompareBench(a, data);
-    const sim::SimModel model = modelOrDefault(a.modelPath);
+    }
+    const sim::SimModel model = modelOrDefault(a.modelPath, a.engine);
     ident::CompareOptions o;
     o.threads = a.threads;
     const ident::ComparisonResult r = ident::compareModel(model, data, o);
@@ -177,9 +190,11 @@ int runIdentifyBench(const IdentifyArgs& a, const ident::Dataset& data) {
 
 int runIdentify(const IdentifyArgs& a) {
     const ident::Dataset data = ident::loadDataset(a.dataset);
-    if (ident::isBenchDataset(data))
+    if (ident::isBenchDataset(data)) {
+        requireOdeForBench(a.engine);
         return runIdentifyBench(a, data);
-    sim::SimModel model = modelOrDefault(a.modelPath);
+    }
+    sim::SimModel model = modelOrDefault(a.modelPath, a.engine);
     for (const auto& e : splitList(a.effects)) {
         if (!sim::findEffect(e))
             throwInputError("", "--effects", "unknown effect", e);
@@ -279,14 +294,16 @@ struct DiagnoseArgs : CommonArgs {
 
 int runDiagnose(const DiagnoseArgs& a) {
     const ident::Dataset data = ident::loadDataset(a.dataset);
-    if (ident::isBenchDataset(data))
+    if (ident::isBenchDataset(data)) {
+        requireOdeForBench(a.engine);
         return runDiagnoseBench({a.modelPath, a.out, a.candidates, a.threads, a.json, a.loop,
                                  a.candidateEvaluations, a.refitEvaluations},
                                 data);
+    }
     if (a.loop || !a.out.empty())
         throwInputError("", a.loop ? "--loop" : "--out",
                         "the diagnosis loop runs on bench data sets (setup bench) so far");
-    const sim::SimModel model = modelOrDefault(a.modelPath);
+    const sim::SimModel model = modelOrDefault(a.modelPath, a.engine);
     ident::DiagnoseOptions o;
     o.threads = a.threads;
     o.candidates = splitList(a.candidates);
@@ -366,6 +383,7 @@ void addCommon(CLI::App* sub, CommonArgs& a) {
                     "Model file (default: bundled Ragno, no effects; for a bench data set a "
                     "bench robot file, default the bundled sts3215-bench)");
     sub->add_option("--threads", a.threads, "Worker threads (0: all cores)");
+    addEngineOption(sub, a.engine);
     sub->add_flag("--json", a.json, "One JSON object on stdout");
 }
 
