@@ -7,6 +7,7 @@
 
 #include <QTest>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <thread>
 
@@ -20,6 +21,15 @@ sim::ReferenceSchedule tripod(const robot::LegStateTable& table, std::vector<int
         const int b = robot::phaseShift(a);
         return robot::referencesForStates(table, {a, b, a, b, a, b});
     };
+}
+
+/// The model of the engine-independent tests: ODE, or the engine GS_TEST_ENGINE names (the
+/// test_sim_mujoco run, tests/sim/CMakeLists.txt).
+sim::SimModel testModel() {
+    sim::SimModel m = sim::defaultModel();
+    if (const char* e = std::getenv("GS_TEST_ENGINE"))
+        m.engine = sim::parseEngine(e, "GS_TEST_ENGINE");
+    return m;
 }
 
 robot::JointArray zero() {
@@ -50,7 +60,7 @@ class TestSim : public QObject {
     Q_OBJECT
 private slots:
     void settlesOnPointFeet() {
-        sim::Simulator s(sim::defaultModel(), sim::Setup::Floor);
+        sim::Simulator s(testModel(), sim::Setup::Floor);
         // spec: foot 0.0456 m below the hip; the data sets' trunk rests at 0.0456 m.
         QVERIFY2(std::abs(s.sensors().trunkPos_m.z() - 0.0456) < 0.0005,
                  qPrintable(QString::number(s.sensors().trunkPos_m.z())));
@@ -61,7 +71,7 @@ private slots:
 
     void coxaStepFollowsEq1() {
         // Stand, leg 1 coxa 0 → -45 deg: speed clamped at ω_max = 4 rad/s, then k = 8 1/s.
-        sim::Simulator s(sim::defaultModel(), sim::Setup::Stand);
+        sim::Simulator s(testModel(), sim::Setup::Stand);
         sim::RunOptions o;
         o.duration_s = 1.0;
         o.samplePeriod_s = 0.01;
@@ -84,7 +94,7 @@ private slots:
     }
 
     void deterministicAndResettable() {
-        const sim::SimModel model = sim::defaultModel();
+        const sim::SimModel model = testModel();
         const auto table = robot::makeLegStateTable(model.robot);
         sim::RunOptions o;
         o.samplePeriod_s = 0.01;
@@ -119,7 +129,7 @@ private slots:
     }
 
     void standingStillIsFeasible() {
-        sim::Simulator s(sim::defaultModel(), sim::Setup::Floor);
+        sim::Simulator s(testModel(), sim::Setup::Floor);
         sim::RunOptions o;
         auto r = sim::runSchedule(
             s, [](int) { return zero(); }, o);
@@ -129,7 +139,7 @@ private slots:
     }
 
     void theLastControlStepIsJudgedToo() {
-        const sim::SimModel model = sim::defaultModel();
+        const sim::SimModel model = testModel();
         const auto table = robot::makeLegStateTable(model.robot);
         for (int lifted : {7, 15}) { // a middle control step, and the last of 16
             sim::Simulator s(model, sim::Setup::Floor);
@@ -155,7 +165,7 @@ private slots:
     }
 
     void zeroOrNegativeDurationIsRefused() {
-        sim::Simulator s(sim::defaultModel(), sim::Setup::Floor);
+        sim::Simulator s(testModel(), sim::Setup::Floor);
         for (double d : {0.0, -1.0, std::nan("")}) {
             sim::RunOptions o;
             o.duration_s = d;
@@ -191,7 +201,7 @@ private slots:
     }
 
     void lyingDownIsAFall() {
-        sim::Simulator s(sim::defaultModel(), sim::Setup::Floor);
+        sim::Simulator s(testModel(), sim::Setup::Floor);
         sim::RunOptions o;
         // all femurs up and tibias unfolded: the trunk drops onto the floor
         auto r = sim::runSchedule(
@@ -234,7 +244,7 @@ private slots:
     }
 
     void latencyShiftsTheResponse() {
-        sim::SimModel model = sim::defaultModel();
+        sim::SimModel model = testModel();
         sim::setEffectEnabled(model, "latency", true);
         sim::setParameter(model, "latency.delay_ms", 50);
         sim::Simulator s(model, sim::Setup::Stand);

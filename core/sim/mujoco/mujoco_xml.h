@@ -17,11 +17,14 @@ constexpr double kFootRadius_m = 0.001;
 /// The servo of eq. 1 as a velocity servo of gain kv with the servo's force limit:
 /// torque = clamp(kv (omega - qdot), -limit, limit). MuJoCo's implicit integrator would keep a
 /// stiff velocity actuator stable but costs 2.5x the step (2.2.2 differentiates all of the
-/// dynamics) and linearises the actuator without its force limit. So the Euler integrator,
-/// which integrates joint damping implicitly, carries the servo: joint damping kv and a motor
-/// that adds kv qdot (the step's start) plus the clamped servo torque
-/// (mujoco_engine.cpp, servoCommand); the torque the joint gets is the clamped servo torque
-/// up to kv times the step's change of qdot. docs/simulator.md, "MuJoCo".
+/// dynamics). So the Euler integrator, which integrates joint damping implicitly, carries the
+/// servo: joint damping kv and a motor that adds kv qdot (the step's start) plus the clamped
+/// servo torque (servoCommand). The torque the joint gets is the clamped servo torque less kv
+/// times the step's change of qdot: a saturated joint carries h kv of extra inertia (5e-3
+/// kg m2 at kv 5: a coxa on the stand reaches omega_max 6x later than on ODE). Stiffer servos
+/// walk faster and less ODE-like (the hand tripod: kv 5 0.088 m/s, 20 0.098, 100 falls); a
+/// saturation switch judged per step chattered or let contact impulses through unlimited.
+/// docs/simulator.md, "MuJoCo".
 constexpr double kServoKv_nms = 5.0;
 /// Contact time constant and damping ratio (solref), impedance (solimp).
 constexpr const char* kSolref = "0.004 1";
