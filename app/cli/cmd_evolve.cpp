@@ -3,6 +3,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "engine_option.h"
+#include "evaluation/cross_engine.h"
 #include "evo/evo_json.h"
 #include "evo/evolution.h"
 #include "evo/sim_fitness.h"
@@ -166,6 +167,18 @@ Json bestFeasibleSpeed(const evo::EvolutionResult& r) {
     return any ? Json(best) : Json(nullptr);
 }
 
+/// The best gait walked on the other engine (evaluation/cross_engine.h).
+Json crossEngineJson(const sim::SimModel& model, const evo::EvolutionResult& r, double time_s) {
+    const evaluation::CrossEngineCheck c =
+        evaluation::crossEngineCheck(model, r.best, time_s, r.bestFitness.speed_mps);
+    return {{"engine", sim::engineName(c.engine)},
+            {"done", c.done},
+            {"speed_mps", c.done ? Json(c.speed_mps) : Json(nullptr)},
+            {"difference", c.done ? Json(c.difference) : Json(nullptr)},
+            {"flagged", c.flagged},
+            {"note", c.note}};
+}
+
 Json runJson(const evo::Evolution& run, const evo::EvolutionResult& r, const EvolveArgs& a,
              const RunContext& ctx, const CoachGaits& coach, double wall) {
     const evo::EvolutionConfig& c = run.config();
@@ -197,6 +210,8 @@ Json runJson(const evo::Evolution& run, const evo::EvolutionResult& r, const Evo
         {"interrupted", interrupted()},
         {"gait", gait::gaitToJson(r.best)},
         {"warnings", r.warnings},
+        {"engine", sim::engineName(ctx.model.engine)},
+        {"cross_engine", crossEngineJson(ctx.model, r, a.time_s)},
     };
 }
 
@@ -252,7 +267,8 @@ RunOutput runOne(const EvolveArgs& args, const RunContext& ctx, const std::strin
         writeFileAtomically(a.history, historyCsv(r));
     RunOutput o;
     o.json = runJson(*run, r, a, ctx, coach, wall);
-    o.human = runText(*run, r, wall);
+    o.human = runText(*run, r, wall) +
+              "  cross-engine check: " + o.json["cross_engine"]["note"].get<std::string>() + "\n";
     o.stage = run->config().stage;
     o.seed = run->config().seed;
     o.result = std::move(r);
