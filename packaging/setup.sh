@@ -23,6 +23,7 @@ PACKAGES=(
     clang xvfb xauth
     help2man appstream desktop-file-utils shared-mime-info python3
     qt6-svg-dev
+    libmujoco-dev
 )
 
 install_packages() {
