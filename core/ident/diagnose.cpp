@@ -4,6 +4,7 @@
 #include "ident/diagnose_explain.h"
 #include "ident/diagnose_fit.h"
 #include "ident/objective.h"
+#include "sim/engine.h"
 #include "sim/parameters.h"
 #include "sim/simulator.h"
 
@@ -85,7 +86,10 @@ std::vector<std::string> candidatesOf(const sim::SimModel& current, const Diagno
         for (const auto& e : sim::allEffects()) {
             if (hintsOf(e.name).setups == sim::Setups::Bench || sim::effectEnabled(current, e.name))
                 continue;
-            if (sim::canActTogether(current, e.name))
+            if (const std::string why = sim::engineCannotExpress(current, e.name); !why.empty())
+                warnings.push_back(e.name + ": not a candidate on the " +
+                                   sim::engineName(current.engine) + " engine (" + why + ")");
+            else if (sim::canActTogether(current, e.name))
                 candidates.push_back(e.name);
             else
                 warnings.push_back(e.name + ": not a candidate, it would drive a joint that an "

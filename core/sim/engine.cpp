@@ -1,7 +1,11 @@
 // The Simulator's API over the model's engine, and the engine factory.
 #include "sim/engine.h"
 #include "common/error.h"
+#include "sim/effects/registry.h"
 #include "sim/simulator.h"
+#ifdef GS_HAVE_MUJOCO
+#include "sim/mujoco/mujoco_effects.h"
+#endif
 
 namespace gs::sim {
 
@@ -11,6 +15,21 @@ bool engineAvailable(Engine engine) {
 #else
     return engine == Engine::Ode;
 #endif
+}
+
+std::string engineCannotExpress(const SimModel& model, const std::string& effect) {
+#ifdef GS_HAVE_MUJOCO
+    if (model.engine == Engine::Mujoco) {
+        const int i = effectIndex(effect);
+        if (i >= 0)
+            return mujoco::cannotExpress(*effectRegistry()[static_cast<size_t>(i)],
+                                         model.effects[static_cast<size_t>(i)], model.step_s());
+    }
+#else
+    (void)model;
+    (void)effect;
+#endif
+    return {};
 }
 
 std::unique_ptr<PhysicsEngine> makeEngine(const SimModel& model, Setup setup, double settle_s,

@@ -60,6 +60,10 @@ std::unique_ptr<PhysicsEngine> makeMujocoEngine(const SimModel& model, Setup set
                                                 const LegMask& legs);
 #endif
 
+/// Why the model's engine cannot express `effect` enabled with its settings in `model` ("" if
+/// it can): the MuJoCo engine has no counterpart of an effect that takes over a hinge's drive.
+std::string engineCannotExpress(const SimModel& model, const std::string& effect);
+
 /// Whether this build has the engine (ODE always; MuJoCo when CMake found it).
 bool engineAvailable(Engine engine);
 

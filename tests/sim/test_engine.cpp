@@ -100,7 +100,11 @@ private slots:
     void effectsWithoutCounterpartAreRefused() {
         if (!sim::engineAvailable(sim::Engine::Mujoco))
             QSKIP("built without MuJoCo");
+        QVERIFY(sim::engineCannotExpress(sim::defaultModel(), "backlash").empty());
+        QVERIFY(sim::engineCannotExpress(mujocoModel(), "latency").empty());
+        QVERIFY(sim::engineCannotExpress(mujocoModel(), "joint_friction").empty());
         for (const char* name : {"backlash", "gear_compliance"}) {
+            QVERIFY(!sim::engineCannotExpress(mujocoModel(), name).empty());
             sim::SimModel m = mujocoModel();
             sim::effectSettings(m, name).enabled = true;
             try {

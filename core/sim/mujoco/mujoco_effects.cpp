@@ -7,6 +7,14 @@ namespace gs::sim::mujoco {
 
 namespace {
 
+std::string reasonFor(const std::string& name, unsigned hooks) {
+    if (hooks & EffectRuntime::OnDrive)
+        return "it takes over the hinge's drive, a joint model of the ODE engine";
+    if ((hooks & EffectRuntime::OnTorque) && name != "joint_friction")
+        return "it adds joint torques through ODE's hinges";
+    return {};
+}
+
 [[noreturn]] void refuse(const SimModel& model, const std::string& effect, const std::string& why) {
     throwInputError(model.sourceFile, "effects." + effect,
                     "the MuJoCo engine cannot express this effect (" + why +
@@ -62,11 +70,9 @@ ModelTerms modelTerms(const SimModel& model, double h) {
         if (!r)
             continue;
         const unsigned hooks = r->hooks();
-        if (hooks & EffectRuntime::OnDrive)
-            refuse(model, name, "it takes over the hinge's drive, a joint model of the ODE engine");
+        if (const std::string why = reasonFor(name, hooks); !why.empty())
+            refuse(model, name, why);
         if (hooks & EffectRuntime::OnTorque) {
-            if (name != "joint_friction")
-                refuse(model, name, "it adds joint torques through ODE's hinges");
             // Coulomb friction as MuJoCo's frictionloss (a dry-friction constraint, not the
             // ODE engine's tanh-smoothed torque), viscous friction as joint damping.
             t.jointFrictionloss_nm = model.effects[i].values[0];
@@ -81,6 +87,13 @@ ModelTerms modelTerms(const SimModel& model, double h) {
                 t.bodies.push_back(b);
     }
     return t;
+}
+
+std::string cannotExpress(const Effect& effect, const EffectSettings& settings, double h) {
+    EffectSettings on = settings;
+    on.enabled = true;
+    const std::unique_ptr<EffectRuntime> r = effect.instantiate(on, h);
+    return r ? reasonFor(effect.name(), r->hooks()) : std::string();
 }
 
 Runtimes makeRuntimes(const SimModel& model, double h) {

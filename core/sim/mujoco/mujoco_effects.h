@@ -40,6 +40,9 @@ struct ModelTerms {
 /// effect the MuJoCo engine cannot express.
 ModelTerms modelTerms(const SimModel& model, double h);
 
+/// Why the MuJoCo engine cannot express the effect with these settings ("" if it can).
+std::string cannotExpress(const Effect& effect, const EffectSettings& settings, double h);
+
 /// The effects' hooks that run beside MuJoCo, per simulator.
 struct Runtimes {
     std::vector<std::unique_ptr<EffectRuntime>> all;
