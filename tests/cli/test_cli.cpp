@@ -132,6 +132,20 @@ private slots:
                        {"leg", "reach"});
     }
 
+    void engineOption() {
+        const QString g = write(dir, "good.json", kGoodGait);
+        expectBadInput({"simulate", g, "--engine", "bullet"}, {"--engine", "bullet"});
+        const Run r = cli({"simulate", g, "--engine", "mujoco", "--json"});
+        if (r.code == 0) { // built with MuJoCo: the output names the engine
+            const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+            QCOMPARE(o["engine"].toString(), QString("mujoco"));
+            QVERIFY(o["speed_mps"].isDouble());
+        } else { // without it: a clear message
+            QCOMPARE(r.code, 2);
+            QVERIFY2(r.err.contains("libmujoco-dev"), qPrintable(r.err));
+        }
+    }
+
     void missingDataSet() { expectBadInput({"compare", dir.filePath("nope")}, {"nope"}); }
 
     void malformedMeasurement() {
