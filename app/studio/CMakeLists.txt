@@ -15,6 +15,7 @@ add_library(gaitstudio_app STATIC
     recent_list.cpp
     file_opener.cpp
     help_windows.cpp
+    engine_menu.cpp
     ${PROJECT_SOURCE_DIR}/resources/icons/icons.qrc
     ${PROJECT_SOURCE_DIR}/resources/help/help.qrc
 )

@@ -1,4 +1,5 @@
 #include "main_window.h"
+#include "engine_menu.h"
 
 #include "evolution_dock.h"
 #include "file_opener.h"
@@ -199,6 +200,8 @@ void MainWindow::buildMenus() {
 
     QMenu* evo = menuBar()->addMenu(tr("E&volution"));
     evo->addActions({evolution_->newExperimentAction(), evolution_->cancelAction()});
+    evo->addSeparator();
+    evo->addMenu(makeEngineMenu(document_, this));
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : findChildren<QDockWidget*>())

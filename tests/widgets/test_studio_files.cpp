@@ -11,6 +11,7 @@
 #include "project.h"
 #include "project_actions.h"
 #include "project_document.h"
+#include "sim/engine.h"
 #include "sim/model.h"
 #include "widget_test_util.h"
 #include "widgets/common/last_folder.h"
@@ -21,6 +22,7 @@
 #include <QDropEvent>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMenu>
 #include <QMimeData>
 #include <QScrollBar>
 #include <QSettings>
@@ -82,6 +84,25 @@ private slots:
         window_->show();
         QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
         QVERIFY(window_->acceptDrops());
+    }
+
+    void engineMenuSetsTheModelsEngine() {
+        QMenu* menu = nullptr;
+        for (QMenu* m : window_->findChildren<QMenu*>())
+            if (m->title().contains("engine"))
+                menu = m;
+        QVERIFY(menu);
+        const QList<QAction*> actions = menu->actions();
+        QCOMPARE(actions.size(), 2);
+        QVERIFY(actions[0]->isChecked()); // ODE, the default
+        QCOMPARE(actions[1]->isEnabled(), sim::engineAvailable(sim::Engine::Mujoco));
+        if (!actions[1]->isEnabled())
+            return;
+        actions[1]->trigger();
+        QCOMPARE(document_->project().model.engine, sim::Engine::Mujoco);
+        QVERIFY(actions[1]->isChecked());
+        actions[0]->trigger();
+        QCOMPARE(document_->project().model.engine, sim::Engine::Ode);
     }
 
     void kindsAreTellApartByNameAndFormat() {
