@@ -32,12 +32,6 @@ Eigen::Matrix3d mat3(const mjtNum* r) { // row-major 3x3
 class MujocoEngine final : public PhysicsEngine {
 public:
     MujocoEngine(const SimModel& model, Setup setup, double settle_s, const LegMask& legs);
-    ~MujocoEngine() override {
-        if (settled_)
-            mj_deleteData(settled_);
-        if (d_)
-            mj_deleteData(d_);
-    }
 
     void reset() override {
         mj_copyData(d_, m_, settled_);
@@ -74,6 +68,11 @@ private:
     LegMask legMask_ = kAllLegs;
     std::shared_ptr<const CompiledModel> c_;
     const mjModel* m_ = nullptr;
+    struct DataDeleter {
+        void operator()(mjData* d) const { mj_deleteData(d); }
+    };
+    // Owned so that a constructor that throws (a model MuJoCo fails on while settling) frees them.
+    std::unique_ptr<mjData, DataDeleter> data_, settledData_;
     mjData* d_ = nullptr;
     mjData* settled_ = nullptr;
     mujoco::Runtimes fx_;
@@ -103,8 +102,10 @@ MujocoEngine::MujocoEngine(const SimModel& model, Setup setup, double settle_s, 
                             std::to_string(v));
     c_ = mujoco::compiledModel(model_, setup_, legMask_);
     m_ = c_->m;
-    d_ = mj_makeData(m_);
-    settled_ = mj_makeData(m_);
+    data_.reset(mj_makeData(m_));
+    settledData_.reset(mj_makeData(m_));
+    d_ = data_.get();
+    settled_ = settledData_.get();
     fx_ = mujoco::makeRuntimes(model_, h_);
     for (int j = 0; j < robot::kJoints; ++j)
         torqueLimit_[j] = servoTorqueLimit_nm(model_, j);
