@@ -158,6 +158,11 @@ public:
 
     /// OnTorque: `hinges` holds each joint's hinge, null for joints not built.
     virtual void addTorques(const std::array<dJointID, robot::kJoints>& /*hinges*/) const {}
+    /// OnTorque effects that are joint friction: their Coulomb torque and viscous coefficient,
+    /// for an engine that models joint friction itself (the MuJoCo engine); false otherwise.
+    virtual bool jointFriction(double& /*coulomb_nm*/, double& /*viscous_nms*/) const {
+        return false;
+    }
     virtual void contact(dContact& /*c*/, bool /*foot*/) const {}
     virtual void sense(SensorFrame& /*s*/) const {}
     virtual void friction(FrictionContext& /*c*/) const {}

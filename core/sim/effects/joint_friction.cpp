@@ -23,6 +23,12 @@ public:
         }
     }
 
+    bool jointFriction(double& coulomb_nm, double& viscous_nms) const override {
+        coulomb_nm = coulomb_;
+        viscous_nms = viscous_;
+        return true;
+    }
+
 private:
     double coulomb_, viscous_;
 };

@@ -7,10 +7,11 @@ namespace gs::sim::mujoco {
 
 namespace {
 
-std::string reasonFor(const std::string& name, unsigned hooks) {
-    if (hooks & EffectRuntime::OnDrive)
+std::string reasonFor(const EffectRuntime& r) {
+    double coulomb = 0, viscous = 0;
+    if (r.hooks() & EffectRuntime::OnDrive)
         return "it takes over the hinge's drive, a joint model of the ODE engine";
-    if ((hooks & EffectRuntime::OnTorque) && name != "joint_friction")
+    if ((r.hooks() & EffectRuntime::OnTorque) && !r.jointFriction(coulomb, viscous))
         return "it adds joint torques through ODE's hinges";
     return {};
 }
@@ -70,13 +71,12 @@ ModelTerms modelTerms(const SimModel& model, double h) {
         if (!r)
             continue;
         const unsigned hooks = r->hooks();
-        if (const std::string why = reasonFor(name, hooks); !why.empty())
+        if (const std::string why = reasonFor(*r); !why.empty())
             refuse(model, name, why);
         if (hooks & EffectRuntime::OnTorque) {
             // Coulomb friction as MuJoCo's frictionloss (a dry-friction constraint, not the
             // ODE engine's tanh-smoothed torque), viscous friction as joint damping.
-            t.jointFrictionloss_nm = model.effects[i].values[0];
-            t.jointDamping_nms = model.effects[i].values[1];
+            r->jointFriction(t.jointFrictionloss_nm, t.jointDamping_nms);
         }
         if (hooks & EffectRuntime::OnContact) {
             probeContact(*r, true, h, t.foot);
@@ -93,7 +93,7 @@ std::string cannotExpress(const Effect& effect, const EffectSettings& settings, 
     EffectSettings on = settings;
     on.enabled = true;
     const std::unique_ptr<EffectRuntime> r = effect.instantiate(on, h);
-    return r ? reasonFor(effect.name(), r->hooks()) : std::string();
+    return r ? reasonFor(*r) : std::string();
 }
 
 Runtimes makeRuntimes(const SimModel& model, double h) {
