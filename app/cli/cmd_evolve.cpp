@@ -2,6 +2,8 @@
 #include "cli_output.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "engine_option.h"
+#include "evaluation/cross_engine.h"
 #include "evo/evo_json.h"
 #include "evo/evolution.h"
 #include "evo/sim_fitness.h"
@@ -34,7 +36,7 @@ struct EvolveArgs {
     int threads = 0;
     double time_s = 1.6;
     std::string fitness = "paper";
-    std::string modelPath, seedFrom, out, history, checkpoint;
+    std::string modelPath, seedFrom, out, history, checkpoint, engine;
     int checkpointEvery = 200;
     bool json = false;
     // several runs in one call, the coach, and MPI
@@ -165,6 +167,18 @@ Json bestFeasibleSpeed(const evo::EvolutionResult& r) {
     return any ? Json(best) : Json(nullptr);
 }
 
+/// The best gait walked on the other engine (evaluation/cross_engine.h).
+Json crossEngineJson(const sim::SimModel& model, const evo::EvolutionResult& r, double time_s) {
+    const evaluation::CrossEngineCheck c =
+        evaluation::crossEngineCheck(model, r.best, time_s, r.bestFitness.speed_mps);
+    return {{"engine", sim::engineName(c.engine)},
+            {"done", c.done},
+            {"speed_mps", c.done ? Json(c.speed_mps) : Json(nullptr)},
+            {"difference", c.done ? Json(c.difference) : Json(nullptr)},
+            {"flagged", c.flagged},
+            {"note", c.note}};
+}
+
 Json runJson(const evo::Evolution& run, const evo::EvolutionResult& r, const EvolveArgs& a,
              const RunContext& ctx, const CoachGaits& coach, double wall) {
     const evo::EvolutionConfig& c = run.config();
@@ -196,6 +210,8 @@ Json runJson(const evo::Evolution& run, const evo::EvolutionResult& r, const Evo
         {"interrupted", interrupted()},
         {"gait", gait::gaitToJson(r.best)},
         {"warnings", r.warnings},
+        {"engine", sim::engineName(ctx.model.engine)},
+        {"cross_engine", crossEngineJson(ctx.model, r, a.time_s)},
     };
 }
 
@@ -251,7 +267,8 @@ RunOutput runOne(const EvolveArgs& args, const RunContext& ctx, const std::strin
         writeFileAtomically(a.history, historyCsv(r));
     RunOutput o;
     o.json = runJson(*run, r, a, ctx, coach, wall);
-    o.human = runText(*run, r, wall);
+    o.human = runText(*run, r, wall) +
+              "  cross-engine check: " + o.json["cross_engine"]["note"].get<std::string>() + "\n";
     o.stage = run->config().stage;
     o.seed = run->config().seed;
     o.result = std::move(r);
@@ -323,8 +340,8 @@ int runAll(const EvolveArgs& a, const RunContext& ctx) {
 
 int runEvolve(const EvolveArgs& a) {
     installInterruptHandler();
-    const sim::SimModel model =
-        a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
+    sim::SimModel model = a.modelPath.empty() ? sim::defaultModel() : sim::loadModel(a.modelPath);
+    applyEngine(model, a.engine);
     const evo::FitnessMode mode = evaluation::fitnessModeFromName(a.fitness, "--fitness");
     const std::string key = evo::fitnessKey(model, a.time_s, mode);
     const auto factory = evo::simFitnessFactory(model, a.time_s, mode);
@@ -387,6 +404,7 @@ void addEvolveCommand(CLI::App& app, std::function<int()>& selected) {
     sub->add_option("--model", a->modelPath,
                     "Model file (default: bundled Ragno), e.g. one written by identify --out "
                     "(section 7: evolving on the identified model)");
+    addEngineOption(sub, a->engine);
     sub->add_option("--seed-from", a->seedFrom, "Gait to put into the initial population");
     sub->add_option("--out", a->out, "Write the best gait here");
     sub->add_option("--history", a->history, "Write iteration,best,mean,population CSV here");
