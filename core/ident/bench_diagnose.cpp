@@ -274,6 +274,7 @@ BenchDiagnoseResult diagnoseBench(const sim::BenchModel& start, const Dataset& d
                         "0, or kp 12 or 32)");
     LoopProgress progress{o.progress};
     if (!progress.next("identifying the start model", 0, std::nan(""))) {
+        r.start = r.model = start;
         r.cancelled = true;
         r.wall_s = since(t0);
         return r;

@@ -112,6 +112,7 @@ private slots:
         const BenchDiagnoseResult r = diagnoseBench(sim::loadDefaultBenchModel(), data, o);
         QVERIFY(r.cancelled);
         QCOMPARE(calls, 2);
+        QCOMPARE(r.model.name, r.start.name);
         QVERIFY(r.steps.empty());
         QVERIFY(r.startFit.heldOutAfter_rad > 0);
     }

@@ -408,6 +408,12 @@ void RealityGapPanel::showBenchComparison(std::shared_ptr<const ident::BenchComp
 void RealityGapPanel::showBenchLoop(std::shared_ptr<const ident::BenchDiagnoseResult> result) {
     benchLoop_->setResult(result);
     tabs_->setCurrentWidget(diagnosisStack_);
+    if (result->cancelled) { // the model in use stays; the steps completed are shown
+        status_->setText(
+            tr("Diagnosis loop cancelled after %1 steps; the model in use is unchanged")
+                .arg(result->steps.size()));
+        return;
+    }
     // the loop's final model is the one in use: the charts and the pendulum follow it
     benchModel_ = result->model;
     benchModel_.name = "diagnosed from " +

@@ -111,9 +111,9 @@ bool RealityGapRunner::diagnoseBench(const sim::BenchModel& model, DatasetPtr da
     return launch([this, model, data] {
         ident::BenchDiagnoseOptions options;
         options.threads = threads_;
-        options.progress = [this](const std::string& stage) {
-            QMetaObject::invokeMethod(
-                this, [this, stage] { emit progress(QString::fromStdString(stage), 0.5); });
+        options.progress = [this](const Progress& p) {
+            return postProgress(tr("Diagnosing (bench): %1").arg(QString::fromStdString(p.stage)),
+                                p.fraction);
         };
         auto result = std::make_shared<const ident::BenchDiagnoseResult>(
             ident::diagnoseBench(model, *data, options));

@@ -36,8 +36,8 @@ public:
     bool identify(const sim::SimModel& model, DatasetPtr data, ident::IdentifyOptions options);
     /// A bench data set (setup bench) in a bench model: the angle replay and its error.
     bool compareBench(const sim::BenchModel& model, DatasetPtr data);
-    /// The diagnosis loop on a bench data set (ident::diagnoseBench; it cannot be cancelled
-    /// between its fits: Cancel takes effect when the loop ends).
+    /// The diagnosis loop on a bench data set (ident::diagnoseBench); Cancel stops it after the
+    /// running fit, with the steps completed.
     bool diagnoseBench(const sim::BenchModel& model, DatasetPtr data);
     void cancel() { cancel_ = true; }
 

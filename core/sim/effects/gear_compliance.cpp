@@ -67,7 +67,7 @@ public:
                JointSelector::List,
                -1,
                false,
-               {Setups::Stand, Channels::Scored, false, JointPick::None, {}, Evidence::Activity}}) {
+               {Setups::Stand, Channels::AllByDefault, false, JointPick::None, {}, Evidence::Activity}}) {
     }
 
     std::unique_ptr<EffectRuntime> instantiate(const EffectSettings& s, double h) const override {
