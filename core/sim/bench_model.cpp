@@ -4,6 +4,7 @@
 #include "common/error.h"
 #include "common/json_util.h"
 #include "common/resources.h"
+#include "sim/json_bounded.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -14,17 +15,6 @@ namespace gs::sim {
 namespace {
 
 constexpr const char* kFormat = "gaitstudio-bench-robot";
-
-double boundedNumber(const JsonReader& r, const std::string& key, double fallback, double min,
-                     double max, const std::string& unit) {
-    if (!r.has(key))
-        return fallback;
-    const double v = r.number(key);
-    if (!(v >= min && v <= max))
-        r.fail(key, "must be in [" + jsonValueText(min) + ", " + jsonValueText(max) + "] " + unit,
-               jsonValueText(r.node().at(key)));
-    return v;
-}
 
 void rejectUnknownKeys(const JsonReader& r, const std::set<std::string>& known) {
     if (!r.node().is_object())

@@ -1,6 +1,7 @@
 #include "sim/model_servo.h"
 #include "sim/effects/registry.h"
 #include "sim/effects/servo_friction.h"
+#include "sim/json_bounded.h"
 
 #include <algorithm>
 #include <set>
@@ -20,17 +21,6 @@ bool robotServoFrictionEffect(const std::string& effect) {
 namespace {
 
 constexpr const char* kServoKeys[] = {"supply_v", "kp", "scale_to_torque_nm"};
-
-double bounded(const JsonReader& r, const std::string& key, double fallback, double min, double max,
-               const std::string& unit) {
-    if (!r.has(key))
-        return fallback;
-    const double v = r.number(key);
-    if (!(v >= min && v <= max))
-        r.fail(key, "must be in [" + jsonValueText(min) + ", " + jsonValueText(max) + "] " + unit,
-               jsonValueText(r.node().at(key)));
-    return v;
-}
 
 std::vector<int> readJoints(const JsonReader& servo) {
     std::vector<int> joints;
@@ -88,10 +78,10 @@ void readJointServos(const JsonReader& root, SimModel& m) {
     servo::DcJointServo& s = m.servos.dc;
     for (const auto& spec : servo::dcMotorParameterSpecs())
         servo::dcMotorParameter(s.motor, spec.name) =
-            bounded(servo, spec.name, spec.defaultValue, spec.min, spec.max, spec.unit);
-    s.supply_v = bounded(servo, "supply_v", s.supply_v, 0.5, 60.0, "V");
-    s.kp = bounded(servo, "kp", s.kp, 1.0, 254.0, "(register value)");
-    s.scaleToTorque_nm = bounded(servo, "scale_to_torque_nm", 0.0, 0.0, 20.0, "N m");
+            boundedNumber(servo, spec.name, spec.defaultValue, spec.min, spec.max, spec.unit);
+    s.supply_v = boundedNumber(servo, "supply_v", s.supply_v, 0.5, 60.0, "V");
+    s.kp = boundedNumber(servo, "kp", s.kp, 1.0, 254.0, "(register value)");
+    s.scaleToTorque_nm = boundedNumber(servo, "scale_to_torque_nm", 0.0, 0.0, 20.0, "N m");
     if (servo.has("scale_to_torque_nm") && !(s.scaleToTorque_nm > 0))
         servo.fail("scale_to_torque_nm", "must be positive (leave it out for the servo as given)",
                    jsonValueText(servo.node().at("scale_to_torque_nm")));

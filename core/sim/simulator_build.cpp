@@ -2,6 +2,7 @@
 #include "robot/kinematics.h"
 #include "sim/effects/registry.h"
 #include "sim/ode_thread.h"
+#include "sim/segment_frame.h"
 #include "sim/simulator_impl.h"
 
 #include <algorithm>
@@ -19,17 +20,6 @@ void setRotation(dBodyID b, const Eigen::Matrix3d& m) {
     dMatrix3 r = {m(0, 0), m(0, 1), m(0, 2), 0,       m(1, 0), m(1, 1),
                   m(1, 2), 0,       m(2, 0), m(2, 1), m(2, 2), 0};
     dBodySetRotation(b, r);
-}
-
-/// A frame whose x axis runs along `along` and whose y axis is `side` (made orthogonal).
-Eigen::Matrix3d segmentFrame(const Eigen::Vector3d& along, const Eigen::Vector3d& side) {
-    Eigen::Vector3d x = along.normalized();
-    Eigen::Vector3d y = (side - side.dot(x) * x).normalized();
-    Eigen::Matrix3d m;
-    m.col(0) = x;
-    m.col(1) = y;
-    m.col(2) = x.cross(y);
-    return m;
 }
 
 // Values ODE would refuse with a fatal error of its own (its mass check: dError/dDebug,

@@ -1,5 +1,6 @@
 #include "sim/mujoco/mujoco_xml.h"
 #include "robot/kinematics.h"
+#include "sim/segment_frame.h"
 
 #include <Eigen/Geometry>
 #include <limits>
@@ -8,16 +9,6 @@
 namespace gs::sim::mujoco {
 
 namespace {
-
-Eigen::Matrix3d segmentFrame(const Eigen::Vector3d& along, const Eigen::Vector3d& side) {
-    Eigen::Vector3d x = along.normalized();
-    Eigen::Vector3d y = (side - side.dot(x) * x).normalized();
-    Eigen::Matrix3d m;
-    m.col(0) = x;
-    m.col(1) = y;
-    m.col(2) = x.cross(y);
-    return m;
-}
 
 std::string vec(const Eigen::Vector3d& v) {
     std::ostringstream s;
