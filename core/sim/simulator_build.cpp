@@ -1,5 +1,6 @@
 #include "common/error.h"
 #include "robot/kinematics.h"
+#include "sim/effects/enabled_runtimes.h"
 #include "sim/effects/registry.h"
 #include "sim/ode_thread.h"
 #include "sim/segment_frame.h"
@@ -240,13 +241,7 @@ void Simulator::Impl::addArmature(dBodyID link, const Eigen::Vector3d& axis) {
 }
 
 void Simulator::Impl::makeEffectHooks() {
-    const auto& registry = effectRegistry();
-    for (size_t i = 0; i < registry.size(); ++i) {
-        if (!model.effects[i].enabled)
-            continue;
-        std::unique_ptr<EffectRuntime> r = registry[i]->instantiate(model.effects[i], h);
-        if (!r)
-            continue;
+    for (std::unique_ptr<EffectRuntime>& r : enabledRuntimes(model, h)) {
         const unsigned hooks = r->hooks();
         const std::pair<EffectRuntime::Hook, std::vector<EffectRuntime*>*> lists[] = {
             {EffectRuntime::OnBuild, &effects.onBuild},

@@ -1,5 +1,6 @@
 #include "sim/mujoco/mujoco_effects.h"
 #include "common/error.h"
+#include "sim/effects/enabled_runtimes.h"
 #include "sim/effects/registry.h"
 #include "sim/ode_thread.h"
 
@@ -98,13 +99,7 @@ std::string cannotExpress(const Effect& effect, const EffectSettings& settings, 
 
 Runtimes makeRuntimes(const SimModel& model, double h) {
     Runtimes out;
-    const auto& registry = effectRegistry();
-    for (size_t i = 0; i < registry.size(); ++i) {
-        if (!model.effects[i].enabled)
-            continue;
-        std::unique_ptr<EffectRuntime> r = registry[i]->instantiate(model.effects[i], h);
-        if (!r)
-            continue;
+    for (std::unique_ptr<EffectRuntime>& r : enabledRuntimes(model, h)) {
         const unsigned hooks = r->hooks();
         if (hooks & EffectRuntime::OnCommand)
             out.onCommand.push_back(r.get());
