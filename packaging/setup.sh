@@ -20,7 +20,7 @@ PACKAGES=(
     libosmesa6-dev libegl-dev libpng-dev
     libpagmo-dev libceres-dev
     libopenmpi-dev openmpi-bin
-    clang xvfb xauth
+    clang libclang-rt-14-dev xvfb xauth
     help2man appstream desktop-file-utils shared-mime-info python3
     qt6-svg-dev
     libmujoco-dev
