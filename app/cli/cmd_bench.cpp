@@ -143,8 +143,14 @@ Figures odeFigures(const sim::SimModel& model, const gait::Gait& gait, int n, in
 }
 
 #ifdef GS_HAVE_MUJOCO
+/// A MuJoCo evaluation costs about a sixth of an ODE one: six times as many keep its timed
+/// windows as long as ODE's, so thread start-up and scheduling noise weigh the same in both.
+constexpr int kMujocoEvaluationsPerOde = 6;
+
 /// The MuJoCo engine against the plain MuJoCo loop over the same MJCF model.
-Figures mujocoFigures(const sim::SimModel& odeModel, const gait::Gait& gait, int n, int threads) {
+Figures mujocoFigures(const sim::SimModel& odeModel, const gait::Gait& gait, int odeN,
+                      int threads) {
+    const int n = odeN * kMujocoEvaluationsPerOde;
     sim::SimModel model = odeModel;
     model.engine = sim::Engine::Mujoco;
     ReferenceRobot ref;
@@ -166,6 +172,7 @@ Figures mujocoFigures(const sim::SimModel& odeModel, const gait::Gait& gait, int
         {"mujoco_reference_distance_m", refDistance},
         {"mujoco_cost_vs_reference", refRate / rate1},
         {"speed_mps_mujoco", speed},
+        {"mujoco_evaluations", n},
     };
     std::ostringstream h;
     h.precision(3);
@@ -193,7 +200,8 @@ int runBench(const BenchArgs& a) {
     const bool ode = a.engine.empty() || only.engine == sim::Engine::Ode;
     const bool mujoco = sim::engineAvailable(sim::Engine::Mujoco) &&
                         (a.engine.empty() || only.engine == sim::Engine::Mujoco);
-    Json out = {{"gait", gait.name}, {"evaluation_s", 1.6}, {"threads", threads}};
+    Json out = {
+        {"gait", gait.name}, {"evaluation_s", 1.6}, {"threads", threads}, {"evaluations", n}};
     std::string human = "bench: " + gait.name + ", 1.6 s evaluations, floor, full robot\n";
     std::vector<Figures> parts;
     if (ode)
@@ -229,7 +237,9 @@ void addBenchCommand(CLI::App& app, std::function<int()>& selected) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* sub =
         app.add_subcommand("bench", "Measure simulation speed against plain ODE and MuJoCo loops");
-    sub->add_option("--evaluations", args->evaluations, "Evaluations per measurement (default 12)");
+    sub->add_option(
+        "--evaluations", args->evaluations,
+        "ODE evaluations per measurement, per thread (default 12; MuJoCo runs 6x as many)");
     sub->add_option("--threads", args->threads, "Threads for the all-cores figure (default: all)");
     sub->add_option("--gait", args->gaitPath, "Gait to walk (default: the bundled hand tripod)");
     sub->add_option("--engine", args->engine,

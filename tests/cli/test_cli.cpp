@@ -7,6 +7,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
+#include <cmath>
 
 namespace {
 
@@ -144,6 +145,29 @@ private slots:
             QCOMPARE(r.code, 2);
             QVERIFY2(r.err.contains("libmujoco-dev"), qPrintable(r.err));
         }
+    }
+
+    /// bench times each engine against its plain loop in one run; the figures are rates and
+    /// ratios of the same run (what they must reach is measured idle, README).
+    void benchPrintsBothEnginesAgainstTheirLoops() {
+        const Run r = cli({"bench", "--evaluations", "2", "--threads", "2", "--json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o["evaluations"].toInt(), 2);
+        QCOMPARE(o["threads"].toInt(), 2);
+        for (const char* key : {"evaluations_per_s_1t", "evaluations_per_s_all",
+                                "reference_evaluations_per_s", "cost_vs_reference"})
+            QVERIFY2(o[key].toDouble() > 0, key);
+        // the same robot, servo law and gait as the plain loop: the same walk
+        QVERIFY(std::abs(o["reference_distance_m"].toDouble() -
+                         o["speed_mps_exact"].toDouble() * 1.6) < 0.01);
+        if (!o.contains("mujoco_evaluations_per_s_1t"))
+            return; // built without MuJoCo
+        QCOMPARE(o["mujoco_evaluations"].toInt(), 12);
+        QVERIFY(o["mujoco_cost_vs_reference"].toDouble() > 0);
+        QVERIFY(o["ode_cost_vs_mujoco"].toDouble() > 1); // MuJoCo is the cheaper engine
+        const double ratio = o["speed_ratio_mujoco_vs_ode"].toDouble();
+        QVERIFY2(ratio > 0.9 && ratio < 1.1, qPrintable(QString::number(ratio)));
     }
 
     void missingDataSet() { expectBadInput({"compare", dir.filePath("nope")}, {"nope"}); }
