@@ -14,7 +14,7 @@ JOBS=${JOBS:-2}
 TEST_EXCLUDE=${TEST_EXCLUDE:-long}
 
 PACKAGES=(
-    build-essential cmake pkg-config git
+    build-essential cmake ninja-build pkg-config git
     qt6-base-dev libqt6opengl6-dev qt6-serialport-dev libgl-dev
     libqcustomplot-dev libode-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
     libosmesa6-dev libegl-dev libpng-dev
@@ -42,8 +42,14 @@ install_packages() {
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# A new build folder is generated for Ninja, which schedules the whole build as one graph
+# (Make works target by target); an existing folder keeps the generator it was made with.
+generator() {
+    [ -f "$1/CMakeCache.txt" ] || echo "-GNinja"
+}
+
 build() {
-    cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DGS_WERROR=ON
+    cmake -S . -B "$BUILD_DIR" $(generator "$BUILD_DIR") -DCMAKE_BUILD_TYPE=Release -DGS_WERROR=ON
     cmake --build "$BUILD_DIR" -j"$JOBS"
 }
 

@@ -1,6 +1,8 @@
 // The whole reality-gap loop through the robot link (issue 5): gaitstudio-robotd runs a model
 // with a hidden effect, `gaitstudio-cli robot record` records the 25 standard experiments from
 // it into a data set, and `gaitstudio-cli diagnose` on that recording names the hidden effect.
+// GS_DIAGNOSE_CANDIDATES (a comma list, as --candidates takes it) narrows the candidates: CI
+// runs the rivals of a command delay, `ctest -L long -R robot_diagnose_all` every effect.
 #include "robotd_process.h"
 #include "sim/model.h"
 #include "sim/parameters.h"
@@ -58,12 +60,18 @@ private slots:
                                   15 * 60 * 1000);
         QVERIFY2(rec.exitCode == 0, qPrintable(rec.err + rec.out));
 
-        const CliRun diag = runCli({"diagnose", recorded, "--json"}, 30 * 60 * 1000);
+        QStringList args = {"diagnose", recorded, "--json"};
+        const QString candidates = qEnvironmentVariable("GS_DIAGNOSE_CANDIDATES");
+        if (!candidates.isEmpty())
+            args << "--candidates" << candidates;
+        const CliRun diag = runCli(args, 30 * 60 * 1000);
         QVERIFY2(diag.exitCode == 0, qPrintable(diag.err + diag.out));
         const QJsonObject d = QJsonDocument::fromJson(diag.out.toUtf8()).object();
         qInfo("verdict %s in %.0f s: %s", qPrintable(d.value("verdict").toString()),
               d.value("wall_s").toDouble(), qPrintable(d.value("explanation").toString()));
         QCOMPARE(d.value("verdict").toString(), QString("latency"));
+        if (!candidates.isEmpty())
+            QCOMPARE(d.value("ranking").toArray().size(), candidates.split(',').size());
         const QJsonObject best = d.value("ranking").toArray().first().toObject();
         const double delay =
             best.value("parameters").toObject().value("latency.delay_ms").toDouble();
