@@ -27,6 +27,7 @@ add_library(gs_widgets STATIC
     evolution/fitness_chart.cpp
     evolution/experiment_plan.cpp
     evolution/evolution_runner.cpp
+    evolution/cross_engine_text.cpp
     evolution/experiment_wizard.cpp
     evolution/wizard_setup_pages.cpp
     evolution/wizard_run_pages.cpp

@@ -2,12 +2,14 @@
 
 #include "evo/stages.h"
 #include "project_document.h"
+#include "widgets/evolution/cross_engine_text.h"
 #include "widgets/evolution/experiment_wizard.h"
 #include "widgets/evolution/fitness_chart.h"
 
 #include <QAction>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QStyle>
 #include <QThread>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -16,7 +18,9 @@ namespace gs::studio {
 
 EvolutionDock::EvolutionDock(ProjectDocument* document, QWidget* parent)
     : QWidget(parent), document_(document), runner_(new widgets::EvolutionRunner(this)),
-      chart_(new widgets::FitnessChart(this)), status_(new QLabel(this)) {
+      chart_(new widgets::FitnessChart(this)), status_(new QLabel(this)),
+      crossRow_(new QWidget(this)), crossIcon_(new QLabel(crossRow_)),
+      crossLine_(new QLabel(crossRow_)) {
     chart_->setObjectName("projectFitnessChart");
     newExperiment_ = new QAction(tr("New &experiment\u2026"), this);
     newExperiment_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
@@ -33,10 +37,23 @@ EvolutionDock::EvolutionDock(ProjectDocument* document, QWidget* parent)
         bar->addWidget(b);
     }
     bar->addWidget(status_, 1);
+    crossIcon_->setObjectName("crossEngineWarning");
+    const int icon = style()->pixelMetric(QStyle::PM_SmallIconSize);
+    crossIcon_->setPixmap(style()->standardIcon(QStyle::SP_MessageBoxWarning).pixmap(icon, icon));
+    crossIcon_->setToolTip(tr("The engines disagree by more than 15 %"));
+    crossLine_->setObjectName("crossEngineLine");
+    crossLine_->setWordWrap(true);
+    crossLine_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* crossLayout = new QHBoxLayout(crossRow_);
+    crossLayout->setContentsMargins(8, 2, 6, 2);
+    crossLayout->addWidget(crossIcon_, 0, Qt::AlignTop);
+    crossLayout->addWidget(crossLine_, 1);
+    crossRow_->hide();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     layout->addLayout(bar);
+    layout->addWidget(crossRow_);
     layout->addWidget(chart_, 1);
 
     connect(newExperiment_, &QAction::triggered, this, &EvolutionDock::openWizard);
@@ -50,13 +67,18 @@ EvolutionDock::EvolutionDock(ProjectDocument* document, QWidget* parent)
             [this](int run, const std::vector<evo::HistoryPoint>& points, double) {
                 chart_->appendPoints(liveOffset_ + run, points);
             });
+    connect(runner_, &widgets::EvolutionRunner::runFinished, this, &EvolutionDock::logCrossEngine);
     connect(runner_, &widgets::EvolutionRunner::finished, this, [this](bool cancelled) {
         cancel_->setEnabled(false);
+        showBestCrossEngine();
         recordOutcomes();
         showProjectRuns();
         status_->setText(cancelled ? tr("cancelled; finished runs kept") : tr("finished"));
     });
-    connect(document_, &ProjectDocument::projectReplaced, this, &EvolutionDock::showProjectRuns);
+    connect(document_, &ProjectDocument::projectReplaced, this, [this] {
+        crossRow_->hide(); // it spoke of a plan of the previous project
+        showProjectRuns();
+    });
     showProjectRuns();
 }
 
@@ -117,6 +139,30 @@ void EvolutionDock::recordOutcomes() {
         r.bestFeasible = o.result.bestFitness.feasible;
         document_->addEvolution(r);
     }
+}
+
+void EvolutionDock::logCrossEngine(const widgets::RunOutcome& o) {
+    if (!o.error.isEmpty())
+        return;
+    emit message(widgets::crossEngineSpeeds(o));
+    const QString flag = widgets::crossEngineFlag(o);
+    if (!flag.isEmpty())
+        emit message(tr("warning: %1").arg(flag));
+}
+
+void EvolutionDock::showBestCrossEngine() {
+    const widgets::RunOutcome* best = nullptr;
+    for (const widgets::RunOutcome& o : runner_->outcomes())
+        if (o.error.isEmpty() &&
+            (!best || o.result.bestFitness.fitness > best->result.bestFitness.fitness))
+            best = &o;
+    crossRow_->setVisible(best != nullptr);
+    if (!best)
+        return;
+    const QString flag = widgets::crossEngineFlag(*best);
+    crossIcon_->setVisible(!flag.isEmpty());
+    crossLine_->setText(tr("Best gait: %1").arg(widgets::crossEngineSpeeds(*best)) +
+                        (flag.isEmpty() ? QString() : "\n" + flag));
 }
 
 void EvolutionDock::addPicked(const widgets::RunOutcome& o) {

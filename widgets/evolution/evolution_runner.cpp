@@ -10,7 +10,28 @@
 namespace gs::widgets {
 
 QString runLabel(const ExperimentPlan& plan, uint64_t seed) {
-    return QObject::tr("stage %1, seed %2").arg(QString::fromStdString(plan.stage)).arg(seed);
+    const QString label =
+        QObject::tr("stage %1, seed %2").arg(QString::fromStdString(plan.stage)).arg(seed);
+    // the paper's engine keeps the labels of earlier projects
+    return plan.runModel().engine == sim::Engine::Ode ? label
+                                                      : QObject::tr("%1 on MuJoCo").arg(label);
+}
+
+evaluation::CrossEngineCheck EvolutionRunner::crossCheck(const sim::SimModel& model, double time_s,
+                                                         const evo::EvolutionResult& result) {
+    evaluation::CrossEngineCheck c;
+    c.engine = model.engine == sim::Engine::Ode ? sim::Engine::Mujoco : sim::Engine::Ode;
+    if (cancel_) {
+        c.note = "not done: the run was cancelled";
+        return c;
+    }
+    try {
+        return evaluation::crossEngineCheck(model, result.best, time_s,
+                                            result.bestFitness.speed_mps);
+    } catch (const std::exception& e) { // the evolved run stays valid without its check
+        c.note = std::string("not done: ") + e.what();
+        return c;
+    }
 }
 
 EvolutionRunner::EvolutionRunner(QObject* parent) : QObject(parent) {
@@ -45,8 +66,9 @@ void EvolutionRunner::cancel() {
 
 void EvolutionRunner::work(ExperimentPlan plan, std::shared_ptr<Shared> shared) {
     const std::vector<evo::EvolutionConfig> configs = configsFor(plan);
+    const sim::SimModel model = plan.runModel();
     const evo::FitnessFactory factory =
-        evo::simFitnessFactory(plan.model, plan.cycleTime_s, plan.fitness);
+        evo::simFitnessFactory(model, plan.cycleTime_s, plan.fitness);
     const std::string key = fitnessModelKey(plan);
     const size_t runs = configs.size();
     for (size_t i = 0; i < runs && !cancel_; ++i) {
@@ -54,6 +76,7 @@ void EvolutionRunner::work(ExperimentPlan plan, std::shared_ptr<Shared> shared) 
         outcome->run = int(i);
         outcome->seed = configs[i].seed;
         outcome->label = runLabel(plan, configs[i].seed);
+        outcome->engine = model.engine;
         {
             const std::lock_guard lock(shared->mutex);
             shared->events.push_back({Event::Started, int(i), {}, outcome});
@@ -77,6 +100,8 @@ void EvolutionRunner::work(ExperimentPlan plan, std::shared_ptr<Shared> shared) 
         } catch (const std::exception& e) {
             outcome->error = QString::fromStdString(e.what());
         }
+        if (outcome->error.isEmpty())
+            outcome->crossEngine = crossCheck(model, plan.cycleTime_s, outcome->result);
         const std::lock_guard lock(shared->mutex);
         shared->events.push_back({Event::Finished, int(i), {}, outcome});
     }

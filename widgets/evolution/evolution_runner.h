@@ -3,7 +3,9 @@
 // evo::Evolution with the simulator fitness. The engine's progress callback is the only link:
 // it appends a history point under a mutex in one short step and returns false once Cancel
 // was pressed. A GUI timer (10 Hz) moves the new points out in one locked swap and emits them,
-// so a fast run never waits for the GUI and the GUI never waits for the run.
+// so a fast run never waits for the GUI and the GUI never waits for the run. After each run
+// the worker walks its best gait on the other engine (evaluation::crossEngineCheck).
+#include "evaluation/cross_engine.h"
 #include "evo/result.h"
 #include "widgets/evolution/experiment_plan.h"
 
@@ -22,7 +24,11 @@ struct RunOutcome {
     int run = 0;
     uint64_t seed = 0;
     QString label;
+    sim::Engine engine{}; // the engine the run evolved on
     evo::EvolutionResult result;
+    /// The best gait re-simulated on the other engine (not done for a cancelled run, or when
+    /// this build lacks the other engine: see its note).
+    evaluation::CrossEngineCheck crossEngine;
     QString error; // non-empty when the run could not start (bad configuration)
 };
 
@@ -63,6 +69,9 @@ private:
         bool finished = false;
     };
     void work(ExperimentPlan plan, std::shared_ptr<Shared> shared);
+    /// On the worker: the run's best gait walked on the other engine.
+    evaluation::CrossEngineCheck crossCheck(const sim::SimModel& model, double time_s,
+                                            const evo::EvolutionResult& result);
     void drain();
 
     ExperimentPlan plan_;

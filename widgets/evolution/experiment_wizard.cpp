@@ -35,6 +35,18 @@ void ExperimentWizard::accept() {
     QWizard::accept();
 }
 
+void ExperimentWizard::setStageBest(const std::string& stage, const RunOutcome& best) {
+    RunOutcome kept = best;
+    kept.result.finalPopulation.clear(); // the line needs the speeds, not the population
+    kept.result.history.clear();
+    for (auto& [s, o] : stageBests_)
+        if (s == stage) {
+            o = std::move(kept);
+            return;
+        }
+    stageBests_.emplace_back(stage, std::move(kept));
+}
+
 void ExperimentWizard::continueWithNextStage() {
     plan_.seedGaits.clear();
     if (picked_ && *picked_ < int(outcomes().size())) {

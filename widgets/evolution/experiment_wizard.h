@@ -3,7 +3,9 @@
 // Ts, evaluations, seeds and runs against the project's model; the pages build an
 // ExperimentPlan that the injected EvolutionRunner carries out (the wizard runs nothing
 // itself) while a FitnessChart grows; at the end the best gait of every run with its diagram
-// and speed, and the coach picks one, which can seed the next stage.
+// and speed, re-simulated on the other engine (the cross-engine check), and the coach picks
+// one, which can seed the next stage. "Evolve on MuJoCo, confirm on ODE" (settings page)
+// evolves on MuJoCo; the results then show each stage's MuJoCo and ODE speeds and the flag.
 #include "widgets/evolution/evolution_runner.h"
 #include "widgets/evolution/experiment_plan.h"
 
@@ -28,6 +30,11 @@ public:
     /// The run whose best gait the coach picked (results page), if any.
     std::optional<int> pickedRun() const { return picked_; }
     void setPickedRun(std::optional<int> run) { picked_ = run; }
+    /// The best run of each stage shown on the results page so far, in order.
+    const std::vector<std::pair<std::string, RunOutcome>>& stageBests() const {
+        return stageBests_;
+    }
+    void setStageBest(const std::string& stage, const RunOutcome& best);
     /// Starts again at the stage page with the next stage chosen, seeded with the picked gait
     /// and, with plan().coach (the default), the best gaits of every run of this stage.
     void continueWithNextStage();
@@ -43,6 +50,7 @@ private:
     EvolutionRunner* runner_;
     ExperimentPlan plan_;
     std::optional<int> picked_;
+    std::vector<std::pair<std::string, RunOutcome>> stageBests_;
 };
 
 } // namespace gs::widgets

@@ -45,12 +45,15 @@ public:
     QSpinBox* evaluations() const { return evaluations_; }
     QSpinBox* runs() const { return runs_; }
     QDoubleSpinBox* cycleTime() const { return ts_; }
+    /// "Evolve on MuJoCo, confirm on ODE" (ExperimentPlan::evolveOnMujoco).
+    QCheckBox* mujocoConfirmOde() const { return mujoco_; }
 
 private:
     ExperimentWizard* wizard_;
     QSpinBox *mp_, *evaluations_, *seed_, *runs_, *threads_;
     QDoubleSpinBox* ts_;
     QCheckBox* useSeedGaits_;
+    QCheckBox* mujoco_;
     QLabel* model_;
     QLabel* estimate_;
 };
@@ -70,6 +73,7 @@ private:
     FitnessChart* chart_;
     QProgressBar* progress_;
     QLabel* status_;
+    QLabel* command_;      // the same plan from the command line
     QStringList warnings_; // the runs' warnings, shown when all have finished
     QPushButton* cancel_;
     bool done_ = false;
@@ -82,6 +86,22 @@ public:
     void initializePage() override;
     bool validatePage() override;
     QTableWidget* table() const { return table_; }
+    /// The selected run's speeds on both engines and the cross-engine flag.
+    QLabel* crossEngine() const { return crossEngine_; }
+    /// Every stage's best gait on both engines, one line per stage.
+    QLabel* stageChecks() const { return stages_; }
+
+    enum Column {
+        RunColumn,
+        SpeedColumn,
+        OtherSpeedColumn,
+        RatioColumn,
+        CheckColumn,
+        FeasibleColumn,
+        EvaluationsColumn,
+        StoppedColumn,
+        ColumnCount
+    };
 
 private:
     void showRun(int row);
@@ -89,6 +109,8 @@ private:
     QTableWidget* table_;
     GaitDiagramView* diagram_;
     QLabel* summary_;
+    QLabel* crossEngine_;
+    QLabel* stages_; // every stage's best on both engines
     QPushButton* nextStage_;
     QCheckBox* coach_; // hand this stage's best gaits to the next (ExperimentPlan::coach)
 };

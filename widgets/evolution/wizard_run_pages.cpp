@@ -1,5 +1,6 @@
 // RunPage and ResultsPage: the plan carried out by the runner, then the best of each run.
 #include "evo/stages.h"
+#include "widgets/evolution/cross_engine_text.h"
 #include "widgets/evolution/experiment_wizard.h"
 #include "widgets/evolution/fitness_chart.h"
 #include "widgets/evolution/wizard_pages.h"
@@ -11,6 +12,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -24,6 +26,12 @@ RunPage::RunPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard_(wizard
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 1000);
     status_ = new QLabel(this);
+    command_ = new QLabel(this);
+    command_->setObjectName("cliCommand");
+    command_->setWordWrap(true);
+    command_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    command_->setToolTip(tr("The same runs from the command line; its --json reports the "
+                            "cross-engine check as \"cross_engine\""));
     cancel_ = new QPushButton(tr("Cancel run"), this);
     cancel_->setObjectName("cancelRun");
     cancel_->setToolTip(tr("Stops at the next batch; finished runs are kept"));
@@ -34,6 +42,7 @@ RunPage::RunPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard_(wizard
     layout->addWidget(chart_, 1);
     layout->addLayout(row);
     layout->addWidget(status_);
+    layout->addWidget(command_);
     EvolutionRunner* runner = wizard_->runner();
     connect(cancel_, &QPushButton::clicked, runner, &EvolutionRunner::cancel);
     connect(runner, &EvolutionRunner::runStarted, this, [this](int, const QString& label) {
@@ -74,11 +83,16 @@ RunPage::RunPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard_(wizard
 void RunPage::initializePage() {
     const ExperimentPlan& plan = wizard_->plan();
     const evo::StagePreset& preset = evo::stagePreset(plan.stage);
-    setSubTitle(tr("Stage %1, Mp = %2, %3 runs of %4 evaluations")
+    const sim::Engine engine = plan.runModel().engine;
+    const sim::Engine other = engine == sim::Engine::Ode ? sim::Engine::Mujoco : sim::Engine::Ode;
+    setSubTitle(tr("Stage %1, Mp = %2, %3 runs of %4 evaluations on %5; each best gait is "
+                   "confirmed on %6")
                     .arg(QString::fromStdString(plan.stage))
                     .arg(plan.maxPopulation)
                     .arg(plan.runs)
-                    .arg(plan.maxEvaluations));
+                    .arg(plan.maxEvaluations)
+                    .arg(engineDisplayName(engine), engineDisplayName(other)));
+    command_->setText(tr("Command line: %1").arg(QString::fromStdString(cliCommand(plan))));
     chart_->clear();
     warnings_.clear();
     chart_->setMaxPopulation(plan.maxPopulation);
@@ -101,10 +115,8 @@ ResultsPage::ResultsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard
     setTitle(tr("Results"));
     setSubTitle(tr("The best gait of each run. Pick one: it joins the project and can seed the "
                    "next stage."));
-    table_ = new QTableWidget(0, 5, this);
+    table_ = new QTableWidget(0, ColumnCount, this);
     table_->setObjectName("resultsTable");
-    table_->setHorizontalHeaderLabels(
-        {tr("Run"), tr("Speed (m/s)"), tr("Feasible"), tr("Evaluations"), tr("Stopped by")});
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -112,7 +124,15 @@ ResultsPage::ResultsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard
     table_->verticalHeader()->hide();
     diagram_ = new GaitDiagramView(this);
     summary_ = new QLabel(this);
+    crossEngine_ = new QLabel(this);
+    crossEngine_->setObjectName("crossEngine");
+    crossEngine_->setWordWrap(true);
+    stages_ = new QLabel(this);
+    stages_->setObjectName("stageChecks");
+    stages_->setWordWrap(true);
+    stages_->setToolTip(tr("The best gait of each stage of this wizard on both engines"));
     nextStage_ = new QPushButton(tr("Continue with the next stage"), this);
+    nextStage_->setObjectName("nextStage");
     nextStage_->setToolTip(tr("Start the next stage seeded with the picked gait"));
     coach_ = new QCheckBox(tr("Coach: hand the best gaits of every run to the next stage"), this);
     coach_->setObjectName("coach");
@@ -122,6 +142,8 @@ ResultsPage::ResultsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(table_, 1);
     layout->addWidget(diagram_, 2);
+    layout->addWidget(crossEngine_);
+    layout->addWidget(stages_);
     auto* row = new QHBoxLayout;
     row->addWidget(summary_, 1);
     row->addWidget(coach_);
@@ -134,24 +156,51 @@ ResultsPage::ResultsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard
 
 void ResultsPage::initializePage() {
     const auto& outcomes = wizard_->outcomes();
+    const sim::Engine engine = wizard_->plan().runModel().engine;
+    const sim::Engine other = engine == sim::Engine::Ode ? sim::Engine::Mujoco : sim::Engine::Ode;
+    table_->setHorizontalHeaderLabels(
+        {tr("Run"), tr("%1 speed (m/s)").arg(engineDisplayName(engine)),
+         tr("%1 speed (m/s)").arg(engineDisplayName(other)), tr("Ratio"), tr("Cross-engine check"),
+         tr("Feasible"), tr("Evaluations"), tr("Stopped by")});
     table_->setRowCount(int(outcomes.size()));
+    const QIcon warning = style()->standardIcon(QStyle::SP_MessageBoxWarning);
     int best = 0;
     for (int i = 0; i < int(outcomes.size()); ++i) {
-        const evo::EvolutionResult& r = outcomes[i].result;
-        const QStringList cells = {
-            outcomes[i].label,
-            outcomes[i].error.isEmpty() ? QString::number(r.bestFitness.speed_mps, 'f', 3)
-                                        : tr("error"),
-            r.bestFitness.feasible ? tr("yes") : tr("no"), QString::number(r.evaluations),
-            outcomes[i].error.isEmpty() ? evo::stopReasonName(r.stopReason) : outcomes[i].error};
-        for (int c = 0; c < cells.size(); ++c)
-            table_->setItem(i, c, new QTableWidgetItem(cells[c]));
+        const RunOutcome& o = outcomes[i];
+        const evo::EvolutionResult& r = o.result;
+        const bool ok = o.error.isEmpty();
+        const evaluation::CrossEngineCheck& c = o.crossEngine;
+        QStringList cells(ColumnCount);
+        cells[RunColumn] = o.label;
+        cells[SpeedColumn] = ok ? QString::number(r.bestFitness.speed_mps, 'f', 3) : tr("error");
+        cells[OtherSpeedColumn] =
+            c.done ? QString::number(c.speed_mps, 'f', 3) : QStringLiteral("\u2014");
+        cells[RatioColumn] = crossEngineRatio(o);
+        cells[CheckColumn] = ok ? crossEngineCell(o) : QString();
+        cells[FeasibleColumn] = r.bestFitness.feasible ? tr("yes") : tr("no");
+        cells[EvaluationsColumn] = QString::number(r.evaluations);
+        cells[StoppedColumn] = ok ? evo::stopReasonName(r.stopReason) : o.error;
+        for (int col = 0; col < ColumnCount; ++col)
+            table_->setItem(i, col, new QTableWidgetItem(cells[col]));
+        if (c.done && c.flagged) {
+            table_->item(i, CheckColumn)->setIcon(warning);
+            table_->item(i, CheckColumn)->setToolTip(crossEngineFlag(o));
+        }
         if (r.bestFitness.fitness > outcomes[best].result.bestFitness.fitness)
             best = i;
     }
     table_->resizeColumnsToContents();
-    if (!outcomes.empty())
+    if (!outcomes.empty()) {
         table_->selectRow(best);
+        showRun(best); // selectRow is silent when the current row already was `best`
+        wizard_->setStageBest(wizard_->plan().stage, outcomes[best]);
+    }
+    QStringList lines;
+    for (const auto& [stage, o] : wizard_->stageBests())
+        lines << (crossEngineFlag(o).isEmpty() ? QString() : QStringLiteral("\u26a0 ")) +
+                     tr("Stage %1 best \u2014 %2")
+                         .arg(QString::fromStdString(stage), crossEngineSpeeds(o));
+    stages_->setText(lines.join("\n"));
     const auto& presets = evo::stagePresets();
     nextStage_->setEnabled(!outcomes.empty() && wizard_->plan().stage != presets.back().name);
     coach_->setChecked(wizard_->plan().coach);
@@ -161,18 +210,24 @@ void ResultsPage::showRun(int row) {
     const auto& outcomes = wizard_->outcomes();
     if (row < 0 || row >= int(outcomes.size())) {
         diagram_->clear();
+        crossEngine_->clear();
         return;
     }
     wizard_->setPickedRun(row);
-    const evo::EvolutionResult& r = outcomes[row].result;
+    const RunOutcome& o = outcomes[row];
+    const evo::EvolutionResult& r = o.result;
     diagram_->setGait(r.best);
     summary_->setText(tr("%1: %2 m/s over %3 m, %4")
-                          .arg(outcomes[row].label)
+                          .arg(o.label)
                           .arg(r.bestFitness.speed_mps, 0, 'f', 3)
                           .arg(r.bestFitness.distance_m, 0, 'f', 3)
                           .arg(r.bestFitness.feasible
                                    ? tr("feasible")
                                    : QString::fromStdString(r.bestFitness.reason)));
+    const QString flag = crossEngineFlag(o);
+    crossEngine_->setText(o.error.isEmpty() ? crossEngineSpeeds(o) +
+                                                  (flag.isEmpty() ? QString() : "\n\u26a0 " + flag)
+                                            : QString());
 }
 
 bool ResultsPage::validatePage() {

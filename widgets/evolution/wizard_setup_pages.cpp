@@ -1,5 +1,6 @@
 // StagePage and SettingsPage: what to evolve and how long.
 #include "evo/stages.h"
+#include "sim/engine.h"
 #include "widgets/evolution/experiment_wizard.h"
 #include "widgets/evolution/wizard_pages.h"
 
@@ -105,6 +106,17 @@ SettingsPage::SettingsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wiza
     ts_->setSuffix(" s");
     ts_->setToolTip(tr("Ts: simulated time of each evaluation (n = Ts / Tp steps)"));
     useSeedGaits_ = new QCheckBox(this);
+    mujoco_ = new QCheckBox(tr("Evolve on MuJoCo, confirm on ODE"), this);
+    mujoco_->setObjectName("mujocoConfirmOde");
+    if (sim::engineAvailable(sim::Engine::Mujoco)) {
+        mujoco_->setToolTip(tr("The runs evolve on the MuJoCo engine (several times faster); "
+                               "each run's best gait is walked again on ODE, the paper's "
+                               "engine, and flagged when the speeds differ by more than 15 %"));
+    } else {
+        mujoco_->setEnabled(false);
+        mujoco_->setToolTip(tr("This build has no MuJoCo engine (install libmujoco-dev and "
+                               "rebuild)"));
+    }
     model_ = new QLabel(this);
     estimate_ = new QLabel(this);
     estimate_->setWordWrap(true);
@@ -117,9 +129,12 @@ SettingsPage::SettingsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wiza
     form->addRow(tr("Threads"), threads_);
     form->addRow(tr("Model"), model_);
     form->addRow(tr("Seed gaits"), useSeedGaits_);
+    form->addRow(tr("Engine"), mujoco_);
     form->addRow(QString(), estimate_);
     auto updateEstimate = [this] {
-        const double seconds = evaluations_->value() * runs_->value() * ts_->value() * 0.06 /
+        // s per simulated second; a MuJoCo evaluation costs about a sixth (README, bench)
+        const double perSecond = mujoco_->isChecked() ? 0.01 : 0.06;
+        const double seconds = evaluations_->value() * runs_->value() * ts_->value() * perSecond /
                                std::max(1, threads_->value());
         estimate_->setText(tr("About %1 min of simulation on this machine.")
                                .arg(std::max(0.1, seconds / 60.0), 0, 'f', 1));
@@ -127,6 +142,7 @@ SettingsPage::SettingsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wiza
     for (QSpinBox* s : {evaluations_, runs_, threads_})
         connect(s, &QSpinBox::valueChanged, this, updateEstimate);
     connect(ts_, &QDoubleSpinBox::valueChanged, this, updateEstimate);
+    connect(mujoco_, &QCheckBox::toggled, this, updateEstimate);
 }
 
 void SettingsPage::initializePage() {
@@ -138,7 +154,9 @@ void SettingsPage::initializePage() {
     runs_->setValue(p.runs);
     threads_->setMaximum(std::max(1, QThread::idealThreadCount()));
     threads_->setValue(std::clamp(p.threads, 1, threads_->maximum()));
-    model_->setText(QString::fromStdString(p.model.name + " (" + p.model.robot.name + ")"));
+    model_->setText(QString::fromStdString(p.model.name + " (" + p.model.robot.name + ", " +
+                                           sim::engineName(p.model.engine) + " engine)"));
+    mujoco_->setChecked(p.evolveOnMujoco && mujoco_->isEnabled());
     useSeedGaits_->setText(
         p.seedGaits.empty()
             ? tr("none")
@@ -155,6 +173,7 @@ bool SettingsPage::validatePage() {
     p.firstSeed = uint64_t(seed_->value());
     p.runs = runs_->value();
     p.threads = threads_->value();
+    p.evolveOnMujoco = mujoco_->isChecked();
     if (!useSeedGaits_->isChecked())
         p.seedGaits.clear();
     return true;
