@@ -147,7 +147,7 @@ void EvolutionDock::logCrossEngine(const widgets::RunOutcome& o) {
     emit message(widgets::crossEngineSpeeds(o));
     const QString flag = widgets::crossEngineFlag(o);
     if (!flag.isEmpty())
-        emit message(tr("warning: %1").arg(flag));
+        emit message(tr("warning: %1: %2").arg(o.label, flag));
 }
 
 void EvolutionDock::showBestCrossEngine() {

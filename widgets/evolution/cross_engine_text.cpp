@@ -55,9 +55,9 @@ QString crossEngineFlag(const RunOutcome& o) {
     const evaluation::CrossEngineCheck& c = o.crossEngine;
     if (!c.done || !c.flagged)
         return {};
-    return QObject::tr("%1: on %2 it walks %3 % %4 than on %5 (more than %6 %): the gait may "
-                       "live on an engine artefact")
-        .arg(o.label, engineDisplayName(c.engine))
+    return QObject::tr("on %1 it walks %2 % %3 than on %4 (more than %5 %): the gait may live on "
+                       "an engine artefact")
+        .arg(engineDisplayName(c.engine))
         .arg(100 * std::abs(c.difference), 0, 'f', 1)
         .arg(c.difference > 0 ? QObject::tr("faster") : QObject::tr("slower"),
              engineDisplayName(o.engine))

@@ -17,7 +17,8 @@ QString crossEngineRatio(const RunOutcome& o);
 /// "…: 0.084 m/s on ODE; MuJoCo: other engine not available" in a build without it.
 QString crossEngineSpeeds(const RunOutcome& o);
 
-/// The flag ("" when not flagged): how far apart and what it means.
+/// The flag ("" when not flagged): how far apart and what it means, e.g. "on MuJoCo it walks
+/// 23.0 % faster than on ODE (more than 15 %): the gait may live on an engine artefact".
 QString crossEngineFlag(const RunOutcome& o);
 
 /// The results table's cell: "ok (+4.8 %)", "+22 %: engine artefact?", or why not done.

@@ -124,6 +124,7 @@ ResultsPage::ResultsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard
     table_->verticalHeader()->hide();
     diagram_ = new GaitDiagramView(this);
     summary_ = new QLabel(this);
+    summary_->setWordWrap(true); // an infeasible gait's reasons are long
     crossEngine_ = new QLabel(this);
     crossEngine_->setObjectName("crossEngine");
     crossEngine_->setWordWrap(true);

@@ -1,6 +1,7 @@
 // StagePage and SettingsPage: what to evolve and how long.
 #include "evo/stages.h"
 #include "sim/engine.h"
+#include "widgets/evolution/cross_engine_text.h"
 #include "widgets/evolution/experiment_wizard.h"
 #include "widgets/evolution/wizard_pages.h"
 
@@ -154,8 +155,10 @@ void SettingsPage::initializePage() {
     runs_->setValue(p.runs);
     threads_->setMaximum(std::max(1, QThread::idealThreadCount()));
     threads_->setValue(std::clamp(p.threads, 1, threads_->maximum()));
-    model_->setText(QString::fromStdString(p.model.name + " (" + p.model.robot.name + ", " +
-                                           sim::engineName(p.model.engine) + " engine)"));
+    model_->setText(tr("%1 (%2, %3 engine)")
+                        .arg(QString::fromStdString(p.model.name),
+                             QString::fromStdString(p.model.robot.name),
+                             engineDisplayName(p.model.engine)));
     mujoco_->setChecked(p.evolveOnMujoco && mujoco_->isEnabled());
     useSeedGaits_->setText(
         p.seedGaits.empty()
