@@ -37,10 +37,12 @@ gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp LIBS gs_
             TIMEOUT 14400 LABELS long
             ENV GS_CONFUSION_MIN_CORRECT=0.85 QTEST_FUNCTION_TIMEOUT=14400000)
 # The quick version for CI: one seed of an effect seen on the stand and on the floor, diagnosed
-# against every candidate (test_diagnose covers the backlash example and none; test_robot_diagnose
-# a hidden effect recorded through the robot link).
+# against every candidate that acts on the joints or the load (test_diagnose covers the backlash
+# example and none against all; test_robot_diagnose a hidden effect recorded through the robot
+# link). The two contact effects, a third of the CPU, have their own rows in the long table.
 gs_add_test_run(test_diagnose_effects PROGRAM test_diagnose_confusion LABELS nosan TIMEOUT 1500
-                ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo)
+                ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo
+                    GS_CONFUSION_CANDIDATES=weak_servo,joint_friction,gear_compliance,payload,latency,backlash,deadband,sensor_offset)
 # A diverging stand leg, NaN in the measurement vs in the simulation, a fatal ODE error.
 gs_add_test(test_diverging SOURCES test_diverging.cpp LIBS gs_ident TIMEOUT 600
             ENV LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-ode-abandoned-world.supp
