@@ -1,5 +1,6 @@
 // Gaits walked in the simulator: the bundled hand tripod, and a short real stage-6 evolution
 // that must find a feasible strict tripod, identically on 1 and 2 threads.
+#include "../common/engine_under_test.h"
 #include "common/error.h"
 #include "common/resources.h"
 #include "evaluation/gait_evaluator.h"
@@ -19,7 +20,7 @@ class TestEvaluation : public QObject {
     Q_OBJECT
 private slots:
     void handTripodWalksStraightAndFeasibly() {
-        evaluation::GaitEvaluator ev(sim::defaultModel());
+        evaluation::GaitEvaluator ev(test::modelUnderTest());
         const auto g = gait::loadGait(resourcePath("gaits/hand-tripod.json"));
         const auto e = ev.evaluate(g, 1.6);
         qInfo("hand tripod: %.4f m/s, lateral %.4f m, yaw %.2f deg", e.speed_mps, e.lateral_m,
@@ -36,7 +37,7 @@ private slots:
         for (int leg = 0; leg < 6; ++leg)
             for (int s = 0; s < 16; ++s)
                 g.states[leg][s] = (s % 2) ? 3 : 4; // every leg in the air
-        evaluation::GaitEvaluator ev(sim::defaultModel());
+        evaluation::GaitEvaluator ev(test::modelUnderTest());
         const auto e = ev.evaluate(g, 1.6);
         QVERIFY(!e.feasible);
         QVERIFY(e.fitness < 0);
@@ -48,8 +49,9 @@ private slots:
         for (int leg = 0; leg < 6; ++leg)
             for (int s = 0; s < 16; ++s)
                 g.states[leg][s] = (s % 2) ? 3 : 4; // every leg in the air
-        evaluation::GaitEvaluator paper(sim::defaultModel(), evaluation::FitnessMode::Paper);
-        evaluation::GaitEvaluator feasible(sim::defaultModel(), evaluation::FitnessMode::Feasible);
+        evaluation::GaitEvaluator paper(test::modelUnderTest(), evaluation::FitnessMode::Paper);
+        evaluation::GaitEvaluator feasible(test::modelUnderTest(),
+                                           evaluation::FitnessMode::Feasible);
         const auto p = paper.evaluate(g, 1.6);
         const auto f = feasible.evaluate(g, 1.6);
         QVERIFY(!p.feasible && !f.feasible); // feasibility is reported either way
@@ -66,7 +68,7 @@ private slots:
         const auto hand = gait::loadGait(resourcePath("gaits/hand-tripod.json"));
         QCOMPARE(paper.evaluate(hand).fitness, feasible.evaluate(hand).fitness);
         // the modes are named in the cache key (the feasible one keeps the old key)
-        const sim::SimModel m = sim::defaultModel();
+        const sim::SimModel m = test::modelUnderTest();
         QVERIFY(evo::fitnessKey(m, 1.6, evo::FitnessMode::Paper) !=
                 evo::fitnessKey(m, 1.6, evo::FitnessMode::Feasible));
         QCOMPARE(evo::fitnessKey(m, 1.6, evo::FitnessMode::Feasible), sim::modelKey(m) + "/Ts=1.6");
@@ -150,7 +152,7 @@ private slots:
     }
 
     void shortStage6RunIsAFeasibleTripodOnAnyThreadCount() {
-        const sim::SimModel model = sim::defaultModel();
+        const sim::SimModel model = test::modelUnderTest();
         evo::EvolutionConfig c = evo::configForStage("6");
         c.maxPopulation = 60;
         c.maxEvaluations = 80;

@@ -1,5 +1,6 @@
 // The gait safety check: the bundled hand tripod passes; a reference out of range, a jump too
 // fast for the servo and a gait that tips the robot over each fail with the finding that says so.
+#include "../common/engine_under_test.h"
 #include "common/resources.h"
 #include "gait/gait_file.h"
 #include "safety/gait_safety.h"
@@ -39,7 +40,7 @@ QString describe(const safety::SafetyReport& r) {
 
 class TestSafety : public QObject {
     Q_OBJECT
-    sim::SimModel model = sim::defaultModel();
+    sim::SimModel model = test::modelUnderTest();
 
 private slots:
     void handTripodPasses() {

@@ -1,4 +1,5 @@
 // The ODE model: settling on point feet, servo response, determinism, effects, bad models.
+#include "../common/engine_under_test.h"
 #include "common/error.h"
 #include "robot/leg_states.h"
 #include "sim/effects/registry.h"
@@ -23,13 +24,8 @@ sim::ReferenceSchedule tripod(const robot::LegStateTable& table, std::vector<int
     };
 }
 
-/// The model of the engine-independent tests: ODE, or the engine GS_TEST_ENGINE names (the
-/// test_sim_mujoco run, tests/sim/CMakeLists.txt).
 sim::SimModel testModel() {
-    sim::SimModel m = sim::defaultModel();
-    if (const char* e = std::getenv("GS_TEST_ENGINE"))
-        m.engine = sim::parseEngine(e, "GS_TEST_ENGINE");
-    return m;
+    return test::modelUnderTest();
 }
 
 robot::JointArray zero() {
