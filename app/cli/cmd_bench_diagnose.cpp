@@ -71,6 +71,8 @@ int runDiagnoseBench(const BenchDiagnoseArgs& a, const ident::Dataset& data) {
     o.candidateEvaluations = a.candidateEvaluations;
     o.refitEvaluations = a.refitEvaluations;
     o.maxSteps = a.loop ? 8 : 1;
+    if (!a.holdOut.empty())
+        o.holdOut = ident::parseBenchHoldOut(a.holdOut);
     o.progress = [](const Progress& p) {
         progressLine("diagnose (bench): " + p.stage);
         return true;
@@ -99,25 +101,26 @@ int runDiagnoseBench(const BenchDiagnoseArgs& a, const ident::Dataset& data) {
             h << "  " << s.explanation << "\n";
     }
     const std::string verdict = r.steps.empty() ? "none" : r.steps.front().added;
-    emit(a.json,
-         {{"setup", "bench"},
-          {"measure", "heldout_angle_mae_rad"},
-          {"model", start.name},
-          {"verdict", verdict},
-          {"fit_experiments", r.fitIds},
-          {"heldout_experiments", r.heldOutIds},
-          {"start",
-           {{"parameters", parametersJson(r.startFit.parameters)},
-            {"heldout_angle_mae_rad", r.startFit.heldOutAfter_rad},
-            {"fit_angle_mae_rad", r.startFit.fitAfter_rad},
-            {"wall_s", r.startFit.wall_s}}},
-          {"steps", steps},
-          {"final_effects", sim::benchEffectList(r.model)},
-          {"heldout_angle_mae_rad_final",
-           r.steps.empty() ? r.startFit.heldOutAfter_rad : r.steps.back().heldOutAfter_rad},
-          {"out", a.out},
-          {"wall_s", r.wall_s}},
-         h.str());
+    Json out = {{"setup", "bench"},
+                {"measure", "heldout_angle_mae_rad"},
+                {"model", start.name},
+                {"verdict", verdict},
+                {"fit_experiments", r.fitIds},
+                {"heldout_experiments", r.heldOutIds},
+                {"start",
+                 {{"parameters", parametersJson(r.startFit.parameters)},
+                  {"heldout_angle_mae_rad", r.startFit.heldOutAfter_rad},
+                  {"fit_angle_mae_rad", r.startFit.fitAfter_rad},
+                  {"wall_s", r.startFit.wall_s}}},
+                {"steps", steps},
+                {"final_effects", sim::benchEffectList(r.model)},
+                {"heldout_angle_mae_rad_final",
+                 r.steps.empty() ? r.startFit.heldOutAfter_rad : r.steps.back().heldOutAfter_rad},
+                {"out", a.out},
+                {"wall_s", r.wall_s}};
+    if (!a.holdOut.empty())
+        out["hold_out"] = ident::benchHoldOutText(o.holdOut);
+    emit(a.json, out, h.str());
     return kExitOk;
 }
 

@@ -12,6 +12,7 @@ struct BenchDiagnoseArgs {
     bool json = false;
     bool loop = false; // off: one step (the ranking), on: until `none`
     int candidateEvaluations = 100, refitEvaluations = 400;
+    std::string holdOut; // empty: the default split (ident/bench_identify.h)
 };
 
 int runDiagnoseBench(const BenchDiagnoseArgs& a, const ident::Dataset& data);

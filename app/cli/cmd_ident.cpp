@@ -124,7 +124,7 @@ int runCompare(const CommonArgs& a) {
 }
 
 struct IdentifyArgs : CommonArgs {
-    std::string effects, optimizer = "cmaes", out, parameters;
+    std::string effects, optimizer = "cmaes", out, parameters, holdOut;
     int maxEvaluations = -1; // -1: 60 for the robot, 400 for a bench data set
     int refine = 10;
     uint64_t seed = 1;
@@ -142,6 +142,8 @@ int runIdentifyBench(const IdentifyArgs& a, const ident::Dataset& data) {
     o.parameters = splitList(a.parameters);
     o.maxEvaluations = a.maxEvaluations < 0 ? 400 : a.maxEvaluations;
     o.threads = a.threads;
+    if (!a.holdOut.empty())
+        o.holdOut = ident::parseBenchHoldOut(a.holdOut);
     o.progress = [](const Progress& p) {
         progressLine("identify (bench): " + std::to_string(p.done) +
                      " evaluations, best angle error " + std::to_string(p.best) + " rad");
@@ -171,21 +173,28 @@ int runIdentifyBench(const IdentifyArgs& a, const ident::Dataset& data) {
                           {"max", p.max}});
         h << "  " << p.name << " = " << p.value << " " << p.unit << "  (start " << p.start << ")\n";
     }
-    emit(a.json,
-         {{"setup", "bench"},
-          {"friction", sim::bamFrictionName(r.model)},
-          {"effects", sim::benchEffectList(r.model)},
-          {"fit_angle_mae_rad_before", r.fitBefore_rad},
-          {"fit_angle_mae_rad_after", r.fitAfter_rad},
-          {"heldout_angle_mae_rad_before", r.heldOutBefore_rad},
-          {"heldout_angle_mae_rad_after", r.heldOutAfter_rad},
-          {"fit_experiments", r.fitIds},
-          {"heldout_experiments", r.heldOutIds},
-          {"parameters", params},
-          {"evaluations", r.evaluations},
-          {"wall_s", r.wall_s}},
-         h.str());
+    Json out = {{"setup", "bench"},
+                {"friction", sim::bamFrictionName(r.model)},
+                {"effects", sim::benchEffectList(r.model)},
+                {"fit_angle_mae_rad_before", r.fitBefore_rad},
+                {"fit_angle_mae_rad_after", r.fitAfter_rad},
+                {"heldout_angle_mae_rad_before", r.heldOutBefore_rad},
+                {"heldout_angle_mae_rad_after", r.heldOutAfter_rad},
+                {"fit_experiments", r.fitIds},
+                {"heldout_experiments", r.heldOutIds},
+                {"parameters", params},
+                {"evaluations", r.evaluations},
+                {"wall_s", r.wall_s}};
+    if (!a.holdOut.empty())
+        out["hold_out"] = ident::benchHoldOutText(o.holdOut);
+    emit(a.json, out, h.str());
     return kExitOk;
+}
+
+/// --hold-out chooses the bench split; a robot data set has its own (weight 0).
+void requireBenchForHoldOut(const std::string& holdOut) {
+    if (!holdOut.empty())
+        throwInputError("", "--hold-out", "applies to bench data sets (setup bench) only", holdOut);
 }
 
 int runIdentify(const IdentifyArgs& a) {
@@ -194,6 +203,7 @@ int runIdentify(const IdentifyArgs& a) {
         requireOdeForBench(a.engine);
         return runIdentifyBench(a, data);
     }
+    requireBenchForHoldOut(a.holdOut);
     sim::SimModel model = modelOrDefault(a.modelPath, a.engine);
     for (const auto& e : splitList(a.effects)) {
         if (!sim::findEffect(e))
@@ -284,7 +294,7 @@ int runIdentify(const IdentifyArgs& a) {
 }
 
 struct DiagnoseArgs : CommonArgs {
-    std::string candidates, out;
+    std::string candidates, out, holdOut;
     bool loop = false;
     int candidateEvaluations = 100, refitEvaluations = 400;
     std::string channels = "all";
@@ -297,9 +307,10 @@ int runDiagnose(const DiagnoseArgs& a) {
     if (ident::isBenchDataset(data)) {
         requireOdeForBench(a.engine);
         return runDiagnoseBench({a.modelPath, a.out, a.candidates, a.threads, a.json, a.loop,
-                                 a.candidateEvaluations, a.refitEvaluations},
+                                 a.candidateEvaluations, a.refitEvaluations, a.holdOut},
                                 data);
     }
+    requireBenchForHoldOut(a.holdOut);
     if (a.loop || !a.out.empty())
         throwInputError("", a.loop ? "--loop" : "--out",
                         "the diagnosis loop runs on bench data sets (setup bench) so far");
@@ -411,6 +422,11 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
     identify->add_option("--max-evaluations", i->maxEvaluations,
                          "Global search budget (default 60; 0: local only; bench data: Nelder-Mead "
                          "evaluations, default 400)");
+    identify->add_option(
+        "--hold-out", i->holdOut,
+        "Bench data: which logs are held out of the fit (rank and judge): kp[=GAIN,...] "
+        "(default 12,32), trajectory[=NAME,...] (default sin_sin); without it, "
+        "weight 0, else kp 12 and 32");
     identify->add_option("--refine-iterations", i->refine,
                          "Levenberg-Marquardt iterations (default 10)");
     identify->add_option("--seed", i->seed, "Random seed");
@@ -442,6 +458,11 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
                      "Bench data: Nelder-Mead evaluations per candidate fit (default 100)");
     diag->add_option("--refit-evaluations", d->refitEvaluations,
                      "Bench data: evaluations of each re-identification (default 400)");
+    diag->add_option(
+        "--hold-out", d->holdOut,
+        "Bench data: which logs are held out of the fit (rank and judge): kp[=GAIN,...] "
+        "(default 12,32), trajectory[=NAME,...] (default sin_sin); without it, "
+        "weight 0, else kp 12 and 32");
     diag->add_flag("--mpi", d->mpi,
                    "Fit the candidates on MPI ranks (mpirun -n N ... --mpi); same result");
     diag->add_option("--mpi-timeout", d->mpiTimeout_s,

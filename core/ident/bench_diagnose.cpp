@@ -31,11 +31,13 @@ std::vector<std::string> modelParameters(const sim::BenchModel& m) {
 }
 
 BenchFitResult fit(const sim::BenchModel& m, const Dataset& data,
-                   const std::vector<std::string>& parameters, int evaluations, int threads) {
+                   const std::vector<std::string>& parameters, int evaluations,
+                   const BenchDiagnoseOptions& d) {
     BenchFitOptions o;
     o.parameters = parameters;
     o.maxEvaluations = evaluations;
-    o.threads = threads;
+    o.threads = d.threads;
+    o.holdOut = d.holdOut;
     return identifyBench(m, data, o);
 }
 
@@ -51,7 +53,7 @@ BenchCandidateResult tryTerm(const Term& t, const sim::BenchModel& model, const 
     std::vector<std::string> params = law;
     for (const auto& p : bench::termParameters(t))
         params.push_back(p);
-    const BenchFitResult r = fit(m, data, params, o.candidateEvaluations, o.threads);
+    const BenchFitResult r = fit(m, data, params, o.candidateEvaluations, o);
     fitted = r.model;
     BenchCandidateResult c;
     c.name = t.name;
@@ -234,8 +236,7 @@ bool runStep(sim::BenchModel& model, double& heldOut, double& fitError, const Da
                        heldOut))
         return false;
     const sim::BenchModel& candidate = tried.front().second;
-    BenchFitResult refit =
-        fit(candidate, data, modelParameters(candidate), o.refitEvaluations, o.threads);
+    BenchFitResult refit = fit(candidate, data, modelParameters(candidate), o.refitEvaluations, o);
     // The full refit starts from the candidate's fit; should it end worse on the held-out
     // experiments (Nelder-Mead in more dimensions), the candidate's own fit stays.
     const bool keepRefit = refit.heldOutAfter_rad <= winner.heldOut_rad;
@@ -267,11 +268,12 @@ BenchDiagnoseResult diagnoseBench(const sim::BenchModel& start, const Dataset& d
     BenchDiagnoseResult r;
     if (!isBenchDataset(data))
         throwInputError(data.folder, "experiments", "a bench diagnosis needs bench experiments");
-    benchSplit(data, r.fitIds, r.heldOutIds);
+    benchSplit(data, r.fitIds, r.heldOutIds, o.holdOut);
     if (r.heldOutIds.empty() || r.fitIds.empty())
         throwInputError(data.folder, "experiments",
                         "a bench diagnosis needs fit and held-out experiments (held out: weight "
-                        "0, or kp 12 or 32)");
+                        "0, or kp 12 or 32, or what --hold-out names)",
+                        benchHoldOutText(o.holdOut));
     LoopProgress progress{o.progress};
     if (!progress.next("identifying the start model", 0, std::nan(""))) {
         r.start = r.model = start;
@@ -279,7 +281,7 @@ BenchDiagnoseResult diagnoseBench(const sim::BenchModel& start, const Dataset& d
         r.wall_s = since(t0);
         return r;
     }
-    r.startFit = fit(start, data, modelParameters(start), o.refitEvaluations, o.threads);
+    r.startFit = fit(start, data, modelParameters(start), o.refitEvaluations, o);
     r.start = r.startFit.model;
     const Dataset held = data.subset(r.heldOutIds);
     sim::BenchModel model = r.start;

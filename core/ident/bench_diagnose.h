@@ -1,12 +1,12 @@
 #pragma once
 // The diagnosis loop on bench data (setup `bench`): which physical term the bench model lacks.
 // Each candidate (the DC-motor servo law in place of the paper's velocity servo, each servo
-// friction effect of sim/effects/servo_friction.h, a command delay (latency), the firmware's
-// goal rate limit, a dead band, a sensor offset) is added to the current model and fitted
-// with the servo law's parameters on the fit experiments; the candidates are ranked by one
-// measure, the held-out mean absolute angle error [rad]. The winner, if it lowers the held-out
-// error significantly, is added, the model re-identified (every parameter), and the loop runs
-// again until no candidate is significant (`none`).
+// friction effect of sim/effects/servo_friction.h, the gear's backlash, a command delay
+// (latency), the firmware's goal rate limit, a dead band, a sensor offset) is added to the current
+// model and fitted with the servo law's parameters on the fit experiments; the candidates are
+// ranked by one measure, the held-out mean absolute angle error [rad]. The winner, if it lowers the
+// held-out error significantly, is added, the model re-identified (every parameter), and the loop
+// runs again until no candidate is significant (`none`).
 #include "common/progress.h"
 #include "ident/bench_identify.h"
 
@@ -27,6 +27,7 @@ struct BenchDiagnoseOptions {
     int maxSteps = 8;
     double window_s = 1.0;               // the evidence window of an explanation
     std::vector<std::string> candidates; // empty: every candidate the model lacks
+    BenchHoldOut holdOut;                // which experiments rank and judge (bench_identify.h)
     /// Called before each fit (the start model's, each candidate's, each re-identification):
     /// done = fits finished; total = 0 (the number of steps is not known); fraction an
     /// estimate; best = the current held-out error [rad]. false cancels after the running fit.

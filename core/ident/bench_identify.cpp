@@ -8,6 +8,8 @@
 #include <cmath>
 #include <functional>
 #include <numeric>
+#include <sstream>
+#include <string>
 
 namespace gs::ident {
 
@@ -157,12 +159,90 @@ std::vector<std::string> benchFitParameterNames(const sim::BenchModel& model) {
     return out;
 }
 
+namespace {
+
+const std::vector<double> kHeldOutGains = {12, 32};
+const std::vector<std::string> kHeldOutTrajectories = {"sin_sin"};
+
+std::vector<std::string> splitList(const std::string& s) {
+    std::vector<std::string> out;
+    size_t from = 0;
+    for (size_t comma; (comma = s.find(',', from)) != std::string::npos; from = comma + 1)
+        out.push_back(s.substr(from, comma - from));
+    out.push_back(s.substr(from));
+    return out;
+}
+
+} // namespace
+
+BenchHoldOut parseBenchHoldOut(const std::string& text) {
+    const size_t eq = text.find('=');
+    const std::string kind = text.substr(0, eq);
+    BenchHoldOut h;
+    if (kind == "default" && eq == std::string::npos)
+        return h;
+    if (kind != "kp" && kind != "trajectory")
+        throwInputError("", "--hold-out",
+                        "expected kp, kp=GAIN,..., trajectory or trajectory=NAME,...", text);
+    h.by = kind == "kp" ? BenchHoldOut::By::Kp : BenchHoldOut::By::Trajectory;
+    if (eq == std::string::npos)
+        return h;
+    for (const std::string& item : splitList(text.substr(eq + 1))) {
+        if (item.empty())
+            throwInputError("", "--hold-out", "an empty item in the list", text);
+        if (h.by == BenchHoldOut::By::Trajectory) {
+            h.trajectories.push_back(item);
+            continue;
+        }
+        size_t used = 0;
+        double kp = std::nan("");
+        try {
+            kp = std::stod(item, &used);
+        } catch (const std::exception&) {
+        }
+        if (used != item.size() || !(kp >= 0))
+            throwInputError("", "--hold-out", "not a gain (a number >= 0)", item);
+        h.kps.push_back(kp);
+    }
+    return h;
+}
+
+std::string benchHoldOutText(const BenchHoldOut& h) {
+    if (h.by == BenchHoldOut::By::Default)
+        return "default";
+    std::string out = h.by == BenchHoldOut::By::Kp ? "kp=" : "trajectory=";
+    if (h.by == BenchHoldOut::By::Kp) {
+        const std::vector<double>& kps = h.kps.empty() ? kHeldOutGains : h.kps;
+        for (size_t i = 0; i < kps.size(); ++i) {
+            std::ostringstream v;
+            v << kps[i];
+            out += (i ? "," : "") + v.str();
+        }
+    } else {
+        const auto& names = h.trajectories.empty() ? kHeldOutTrajectories : h.trajectories;
+        for (size_t i = 0; i < names.size(); ++i)
+            out += (i ? "," : "") + names[i];
+    }
+    return out;
+}
+
 void benchSplit(const Dataset& data, std::vector<std::string>& fitIds,
-                std::vector<std::string>& heldOutIds) {
+                std::vector<std::string>& heldOutIds, const BenchHoldOut& h) {
     const bool anyZero = std::any_of(data.experiments.begin(), data.experiments.end(),
                                      [](const Experiment& e) { return e.weight == 0; });
+    const std::vector<double>& kps = h.kps.empty() ? kHeldOutGains : h.kps;
+    const auto& names = h.trajectories.empty() ? kHeldOutTrajectories : h.trajectories;
+    auto heldGain = [&](const Experiment& e) {
+        return std::find(kps.begin(), kps.end(), e.bench->kp) != kps.end();
+    };
     for (const auto& e : data.experiments) {
-        const bool held = anyZero ? e.weight == 0 : (e.bench->kp == 12 || e.bench->kp == 32);
+        bool held = false;
+        if (h.by == BenchHoldOut::By::Default)
+            held = anyZero ? e.weight == 0 : heldGain(e);
+        else if (h.by == BenchHoldOut::By::Kp)
+            held = heldGain(e);
+        else
+            held = std::find(names.begin(), names.end(), e.bench->trajectory) != names.end();
         (held ? heldOutIds : fitIds).push_back(e.id);
     }
 }
@@ -173,7 +253,7 @@ BenchFitResult identifyBench(const sim::BenchModel& start, const Dataset& data,
     if (!isBenchDataset(data))
         throwInputError(data.folder, "experiments", "a bench fit needs bench experiments only");
     BenchFitResult r;
-    benchSplit(data, r.fitIds, r.heldOutIds);
+    benchSplit(data, r.fitIds, r.heldOutIds, o.holdOut);
     if (r.fitIds.empty())
         throwInputError(data.folder, "experiments", "no experiment left to fit on");
     const Dataset fit = data.subset(r.fitIds);

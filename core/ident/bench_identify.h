@@ -18,13 +18,30 @@ namespace gs::ident {
 /// enabled effects' parameters.
 std::vector<std::string> benchFitParameterNames(const sim::BenchModel& model);
 
-/// Experiments held out of the fit: weight 0; if no experiment has weight 0, those with kp 12
-/// or 32 (a third of a bench series of kp 4, 8, 12, 16, 24, 32).
+/// Which experiments are held out of the fit. Default: weight 0; if no experiment has weight
+/// 0, those with kp 12 or 32 (a third of a bench series of kp 4, 8, 12, 16, 24, 32). Kp: the
+/// listed gains (empty: 12 and 32), whatever the weights. Trajectory: every log of the listed
+/// trajectories (empty: sin_sin, the sum of two sines; its kind of motion lies between the
+/// chirp and the slow lifts the fit keeps), whatever the weights and gains.
+struct BenchHoldOut {
+    enum class By { Default, Kp, Trajectory };
+    By by = By::Default;
+    std::vector<double> kps;
+    std::vector<std::string> trajectories;
+};
+
+/// Reads "kp", "kp=12,32", "trajectory", "trajectory=sin_sin,brutal" (the CLI's --hold-out);
+/// throws gs::InputError naming `--hold-out` and the text otherwise.
+BenchHoldOut parseBenchHoldOut(const std::string& text);
+/// The canonical text of a hold-out ("kp=12,32", "trajectory=sin_sin"; "default").
+std::string benchHoldOutText(const BenchHoldOut& holdOut);
+
 struct BenchFitOptions {
     std::vector<std::string> parameters; // empty: kt, R, armature, q_offset_rad + the friction
                                          // model's parameters
     int maxEvaluations = 400;
     int threads = 0;
+    BenchHoldOut holdOut;
     /// done: evaluations; total: maxEvaluations; best: the best mean angle error (rad).
     ProgressCallback progress;
 };
@@ -44,10 +61,9 @@ struct BenchFitResult {
     double wall_s = 0;
 };
 
-/// The fit and held-out experiments' ids (BenchFitOptions' rule: weight 0, or if none has
-/// weight 0, kp 12 or 32).
+/// The fit and held-out experiments' ids (BenchHoldOut's rule).
 void benchSplit(const Dataset& data, std::vector<std::string>& fitIds,
-                std::vector<std::string>& heldOutIds);
+                std::vector<std::string>& heldOutIds, const BenchHoldOut& holdOut = {});
 
 /// Throws gs::InputError for an unknown parameter name or a data set without bench data.
 BenchFitResult identifyBench(const sim::BenchModel& start, const Dataset& data,

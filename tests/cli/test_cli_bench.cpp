@@ -19,7 +19,8 @@ using clitest::cli;
 using clitest::Run;
 
 /// A tiny synthetic bam-layout log: `n` samples at 200 Hz, a goal step, torque off at the end.
-QByteArray syntheticLog(int n, const QString& entryOverride = {}, int overrideAt = -1) {
+QByteArray syntheticLog(int n, const QString& entryOverride = {}, int overrideAt = -1,
+                        const QString& trajectory = "step") {
     QJsonArray entries;
     for (int i = 0; i < n; ++i) {
         QJsonObject e{{"timestamp", 0.005 * i},
@@ -33,8 +34,9 @@ QByteArray syntheticLog(int n, const QString& entryOverride = {}, int overrideAt
                       {"load", 0.0}};
         entries.append(e);
     }
-    QJsonObject log{{"mass", 0.535}, {"length", 0.1},        {"kp", 16},
-                    {"vin", 15.0},   {"trajectory", "step"}, {"entries", entries}};
+    QJsonObject log{
+        {"mass", 0.535},     {"length", 0.1}, {"kp", 16}, {"vin", 15.0}, {"trajectory", trajectory},
+        {"entries", entries}};
     QByteArray text = QJsonDocument(log).toJson(QJsonDocument::Compact);
     if (overrideAt >= 0) {
         // Replace entries[overrideAt] by the given JSON text (for malformed cases).
@@ -107,6 +109,29 @@ private slots:
         clitest::expectBadInput(
             {"diagnose", out, "--loop", "--candidate-evaluations", "3", "--refit-evaluations", "3"},
             {"held-out experiments"});
+    }
+
+    void holdOutChoosesTheSplit() {
+        const QString a = write("hold_a.json", syntheticLog(12));
+        const QString b = write("hold_b.json", syntheticLog(20, {}, -1, "lift"));
+        const QString out = dir.filePath("hold-ds");
+        QVERIFY(cli({"import-bench", a, b, "--out", out}).code == 0);
+        // by trajectory: the `lift` log is held out, whatever its gain
+        const Run t = cli(
+            {"identify", out, "--max-evaluations", "6", "--hold-out", "trajectory=lift", "--json"});
+        QVERIFY2(t.code == 0, t.err.constData());
+        const QJsonObject to = QJsonDocument::fromJson(t.out).object();
+        QCOMPARE(to["hold_out"].toString(), QString("trajectory=lift"));
+        QCOMPARE(to["fit_experiments"].toArray().size(), 1);
+        QCOMPARE(to["heldout_experiments"].toArray()[0].toString(), QString("hold_b"));
+        QVERIFY(to["heldout_angle_mae_rad_after"].toDouble() > 0);
+        // by gain: kp 16 is both logs' gain, nothing is left to fit on
+        clitest::expectBadInput({"identify", out, "--hold-out", "kp=16"}, {"no experiment left"});
+        clitest::expectBadInput({"diagnose", out, "--hold-out", "trajectory=step,lift",
+                                 "--candidate-evaluations", "3", "--refit-evaluations", "3"},
+                                {"fit and held-out", "trajectory=step,lift"});
+        clitest::expectBadInput({"identify", out, "--hold-out", "speed"}, {"--hold-out", "speed"});
+        clitest::expectBadInput({"identify", out, "--hold-out", "kp=12,x"}, {"--hold-out", "x"});
     }
 
     void malformedLogs_data() {
