@@ -4,6 +4,7 @@
 #include "sim/effects/servo_friction.h"
 
 #include <algorithm>
+#include <memory>
 
 namespace gs::ident::bench {
 
@@ -17,6 +18,15 @@ constexpr const char* kOffset = "angle_offset";
 
 bool needsStribeck(const sim::Effect* e) {
     return e == &sim::loadStribeckEffect() || e == &sim::quadraticLoadEffect();
+}
+
+/// A gear effect (backlash) acts between the DC motor's side and the load: not beside the
+/// velocity servo.
+bool needsMotor(const sim::Effect* e) {
+    if (!e)
+        return false;
+    const std::unique_ptr<sim::EffectRuntime> r = e->instantiateBench(e->defaults());
+    return r && (r->hooks() & sim::EffectRuntime::OnGear);
 }
 
 } // namespace
@@ -72,7 +82,7 @@ std::set<std::string> presentTerms(const sim::BenchModel& m) {
 }
 
 bool addable(const Term& t, const std::set<std::string>& present) {
-    if (present.count(t.name))
+    if (present.count(t.name) || (needsMotor(t.effect) && !present.count(kMotor)))
         return false;
     return !needsStribeck(t.effect) || present.count(sim::stribeckEffect().name());
 }

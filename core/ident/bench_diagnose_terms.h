@@ -12,17 +12,19 @@ namespace gs::ident::bench {
 struct Term {
     std::string name;
     std::string physics;
-    const sim::Effect* effect = nullptr; // a servo friction effect, or null for a servo term
+    const sim::Effect* effect = nullptr; // a bench effect, or null for a servo term
 };
 
-/// Every term, in ranking-table order: the motor model, the servo friction effects (registry
-/// order), latency, goal rate limit, dead band, sensor offset.
+/// Every term, in ranking-table order: the motor model, the bench effects (registry order:
+/// backlash, then the servo friction effects), latency, goal rate limit, dead band, sensor
+/// offset.
 const std::vector<Term>& allTerms();
 const Term* findTerm(const std::string& name);
 
 /// The terms a model already has (the DC motor, enabled effects, non-zero servo terms).
 std::set<std::string> presentTerms(const sim::BenchModel& model);
-/// Whether the term can be added beside those (the Stribeck-weighted terms need stribeck).
+/// Whether the term can be added beside those (the Stribeck-weighted terms need stribeck,
+/// backlash the DC motor).
 bool addable(const Term& term, const std::set<std::string>& present);
 /// Adds the term at its start values.
 void addTerm(const Term& term, sim::BenchModel& model);

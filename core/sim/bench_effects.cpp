@@ -17,7 +17,7 @@ EffectSet defaultBenchEffects() {
 std::vector<const Effect*> benchEffects() {
     std::vector<const Effect*> out;
     for (const Effect* e : effectRegistry())
-        if (e->description().diagnosis.setups == Setups::Bench)
+        if (e->onBench())
             out.push_back(e);
     return out;
 }
@@ -43,7 +43,7 @@ std::string benchEffectNames() {
 
 EffectSettings& benchEffectSettings(BenchModel& model, const std::string& effect) {
     const Effect* e = effectNamed(effect);
-    if (!e || e->description().diagnosis.setups != Setups::Bench)
+    if (!e || !e->onBench())
         throwInputError(model.sourceFile, "effects",
                         "not an effect of the bench (bench effects: " + benchEffectNames() + ")",
                         effect);
@@ -74,7 +74,7 @@ void readBenchEffects(const JsonReader& root, BenchModel& m) {
             effects.fail("", "expected an object of effects", jsonValueText(effects.node()));
         for (const auto& [key, value] : effects.node().items()) {
             const Effect* e = effectNamed(key);
-            if (!e || e->description().diagnosis.setups != Setups::Bench)
+            if (!e || !e->onBench())
                 effects.fail(
                     key, "not an effect of the bench (bench effects: " + benchEffectNames() + ")");
             e->readJson(effects.at(key), benchEffectSettings(m, key));

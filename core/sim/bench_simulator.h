@@ -3,7 +3,11 @@
 // axis, along x) carrying the pendulum; gravity along -z, angle 0 = hanging down. Each step
 // applies the servo's torque and the friction torque of the model's friction effects
 // (sim/effects/servo_friction.h, applied by sim/servo/friction.h) to the hinge, ODE
-// integrates the rigid body with gravity.
+// integrates the rigid body with gravity. With a gear effect (OnGear: backlash) and the DC
+// motor, the motor side (armature, gearbox friction) has an angle and speed of its own: while
+// the pendulum is inside the band it swings alone and the motor turns its armature alone; a
+// face engages with an inelastic impact (momentum kept) and lets go when it would have to
+// pull the pendulum.
 #include "sim/bench_model.h"
 
 #include <memory>
@@ -40,15 +44,27 @@ public:
     /// The angle's moment of inertia the integration uses (load + armature).
     double totalInertia_kgm2() const { return inertia_; }
     bool blewUp() const { return blewUp_; }
+    /// The gear's state (a gear effect only): the motor side's angle (encoder frame) and the
+    /// engaged face (+1, -1; 0 free inside the band).
+    double motorSideAngle_rad() const { return motor_rad_; }
+    int gearContact() const { return contact_; }
 
 private:
     struct Ode;
+    double gravityTorque_nm() const;
+    void setRate(double w_rad_s);
+    void gearStep(const BenchStepInput& input, double h);
+    bool engagedGearStep(double h, double tm, double te);
+    void freeGearStep(double h, double tm);
     BenchModel model_;
     PendulumLoad load_;
     double inertia_ = 0;
     double motorTorque_ = 0, frictionTorque_ = 0;
     bool blewUp_ = false;
     std::vector<std::unique_ptr<EffectRuntime>> friction_; // the OnFriction hooks, in order
+    std::unique_ptr<EffectRuntime> gear_;                  // the OnGear hook, or none
+    double halfBand_rad_ = 0, motor_rad_ = 0, motorRate_rad_s_ = 0;
+    int contact_ = 0;
     std::unique_ptr<Ode> ode_;
 };
 

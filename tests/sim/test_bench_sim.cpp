@@ -128,6 +128,51 @@ private slots:
         QVERIFY(std::abs(s.rate_rad_s()) < 1e-4);
     }
 
+    void backlashIsLostMotionBetweenMotorAndPendulum() {
+        BenchModel plain = frictionless();
+        benchEffectSettings(plain, "coulomb_viscous").values[1] = 0.2;
+        BenchModel gear = plain;
+        EffectSettings& b = benchEffectSettings(gear, "backlash");
+        b.enabled = true;
+        b.values[0] = 4.0; // deg, full width
+        const double half = 2.0 * std::numbers::pi / 180;
+        BenchSimulator a(plain, 1.1682, 0.15), g(gear, 1.1682, 0.15);
+        a.reset(0.0, 0.0);
+        g.reset(0.0, 0.0);
+        QCOMPARE(g.gearContact(), 0);
+        const BenchStepInput in{0.8, true, 16, 15.0};
+        for (int i = 0; i < 4; ++i) {
+            a.step(in, 0.005);
+            g.step(in, 0.005);
+        }
+        // the motor crosses the band before it moves the pendulum
+        QVERIFY2(g.angle_rad() < 0.5 * a.angle_rad(),
+                 (std::to_string(g.angle_rad()) + " vs " + std::to_string(a.angle_rad())).c_str());
+        for (int i = 0; i < 60; ++i)
+            g.step(in, 0.005);
+        // lifting: the face below the pendulum drives it, half a band ahead of it
+        QCOMPARE(g.gearContact(), -1);
+        QVERIFY(std::abs(g.motorSideAngle_rad() - g.angle_rad() - half) < 1e-9);
+        for (int i = 0; i < 2000; ++i) {
+            a.step(in, 0.005);
+            g.step(in, 0.005);
+        }
+        // at rest the encoder (on the pendulum) sees the same equilibrium, the face still on
+        QVERIFY2(std::abs(g.angle_rad() - a.angle_rad()) < 2e-3,
+                 (std::to_string(g.angle_rad()) + " vs " + std::to_string(a.angle_rad())).c_str());
+        QCOMPARE(g.gearContact(), -1);
+        // a band of width 0 is no gear: the same run as without backlash
+        b.values[0] = 0.0;
+        BenchSimulator z(gear, 1.1682, 0.15), p(plain, 1.1682, 0.15);
+        z.reset(0.1, 0.0);
+        p.reset(0.1, 0.0);
+        for (int i = 0; i < 200; ++i) {
+            z.step(in, 0.005);
+            p.step(in, 0.005);
+        }
+        QCOMPARE(z.angle_rad(), p.angle_rad());
+    }
+
     void velocityServoIsThePapersEquationOne() {
         BenchModel m = frictionless();
         m.servoLaw = BenchServo::Velocity;
@@ -174,8 +219,8 @@ private slots:
         };
         expectError(replaced("\"coulomb_viscous\"", "\"stiction\""),
                     {"bench.json", "effects.stiction", "not an effect of the bench"});
-        expectError(replaced("\"coulomb_viscous\"", "\"backlash\""),
-                    {"bench.json", "effects.backlash", "not an effect of the bench"});
+        expectError(replaced("\"coulomb_viscous\"", "\"weak_servo\""),
+                    {"bench.json", "effects.weak_servo", "not an effect of the bench"});
         expectError(replaced("\"friction_base\": 0.05283", "\"friction_base\": 0.9"),
                     {"bench.json", "effects.coulomb_viscous.friction_base"});
         expectError(replaced("\"effects\": {", "\"friction\": {\"model\": \"m1\"}, \"effects\": {"),

@@ -74,7 +74,10 @@ private slots:
         benchEffectSettings(custom, "stribeck").enabled = true; // M4 without load_stribeck
         QCOMPARE(bamFrictionName(custom), std::string("custom"));
         QCOMPARE(benchEffectList(custom), std::string("coulomb_viscous+stribeck+load_friction"));
+        // The bench carries its own effects and the robot effect with a bench form (backlash).
         for (const Effect* e : benchEffects())
+            QVERIFY(e->onBench());
+        for (const Effect* e : bamFrictionModel(6))
             QVERIFY(e->description().diagnosis.setups == Setups::Bench);
     }
 

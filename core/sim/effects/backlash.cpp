@@ -1,6 +1,8 @@
 // Backlash: gear lost motion. The servo's own (motor-side) angle is a state of its own; the
 // gear either drives the link at one face of the band (contact ±1) or lets it move freely
-// inside it (0). The servo loop of eq. 1 acts on the motor-side angle.
+// inside it (0). The servo loop of eq. 1 acts on the motor-side angle. On the servo bench
+// (sim/bench_simulator.h) the same band sits between the DC motor's side (its armature, its
+// gearbox friction) and the pendulum; the encoder reads the pendulum.
 #include "sim/effects/backlash.h"
 #include "common/units.h"
 
@@ -78,6 +80,26 @@ private:
     std::array<double, robot::kJoints> omega_{}; // last commanded motor speed
 };
 
+/// The bench's form (sim/bench_simulator.h integrates the motor side): a face engages when
+/// the load reaches the band's edge pressing into it.
+class BenchGearRuntime : public EffectRuntime {
+public:
+    explicit BenchGearRuntime(const EffectSettings& s)
+        : halfBand_(0.5 * s.values[0] * kRadPerDeg) {}
+    unsigned hooks() const override { return OnGear; }
+    double gearHalfBand_rad() const override { return halfBand_; }
+    int gearEngages(double gap, double relative) const override {
+        if (gap >= halfBand_ && relative >= 0)
+            return 1;
+        if (gap <= -halfBand_ && relative <= 0)
+            return -1;
+        return 0;
+    }
+
+private:
+    double halfBand_;
+};
+
 class Backlash : public Effect {
 public:
     Backlash()
@@ -103,6 +125,12 @@ public:
         return std::make_unique<BacklashRuntime>(s, h);
     }
     StartGrid startGrid(bool) const override { return {{1.0}, {3.0}, {6.0}}; }
+    bool onBench() const override { return true; }
+    std::unique_ptr<EffectRuntime> instantiateBench(const EffectSettings& s) const override {
+        if (s.values[0] <= 0)
+            return nullptr;
+        return std::make_unique<BenchGearRuntime>(s);
+    }
 };
 
 } // namespace

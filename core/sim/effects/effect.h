@@ -131,6 +131,7 @@ public:
         OnContact = 1u << 5,  // contact(): surface of a floor contact
         OnSensors = 1u << 6,  // sense(): what the sensors read
         OnFriction = 1u << 7, // friction(): the servo's friction budget (bench)
+        OnGear = 1u << 8,     // gearHalfBand_rad()/gearEngages(): lost motion (bench)
     };
     virtual ~EffectRuntime() = default;
     virtual unsigned hooks() const = 0;
@@ -166,6 +167,13 @@ public:
     virtual void contact(dContact& /*c*/, bool /*foot*/) const {}
     virtual void sense(SensorFrame& /*s*/) const {}
     virtual void friction(FrictionContext& /*c*/) const {}
+    /// OnGear (the bench's DC-motor servo; sim/bench_simulator.h keeps the motor side's angle
+    /// and speed): half the width of the gear's lost-motion band [rad].
+    virtual double gearHalfBand_rad() const { return 0; }
+    /// OnGear: while the load is free inside the band, the face it engages now from the gap
+    /// (load angle - motor-side angle) and the relative speed (load - motor side): +1 the
+    /// face at +half band, -1 the one at -half band, 0 still free.
+    virtual int gearEngages(double /*gap_rad*/, double /*relative_rad_s*/) const { return 0; }
 };
 
 class Effect {
@@ -197,6 +205,15 @@ public:
     }
     /// Start points of a diagnosis fit, in the all-channel measure or the scored one.
     virtual StartGrid startGrid(bool /*allChannels*/) const { return {}; }
+
+    /// Whether a bench model (sim/bench_model.h) carries it: the Setups::Bench effects, and an
+    /// effect of the robot that has a bench form too (backlash).
+    virtual bool onBench() const { return d_.diagnosis.setups == Setups::Bench; }
+    /// Its hooks in the bench simulator (sim/bench_simulator.h): by default the same runtime
+    /// as in the robot's simulator.
+    virtual std::unique_ptr<EffectRuntime> instantiateBench(const EffectSettings& s) const {
+        return instantiate(s, 0.0);
+    }
 
 private:
     EffectDescription d_;
