@@ -65,3 +65,13 @@ gs_add_test_run(test_interval_coverage_20 PROGRAM test_interval_coverage LABELS 
 # Table 1 (paper section 6.2): forward speeds before and after over repetitions.
 gs_add_test(test_table1 SOURCES test_table1.cpp LIBS gs_ident TIMEOUT 600)
 gs_add_test(test_bench_diagnose SOURCES test_bench_diagnose.cpp LIBS gs_ident)
+# The bench rows of the confusion table (issue 13): each servo friction law (and none) hidden
+# in synthesized bench logs, 3 seeds: `ctest -L long -R bench_confusion` (figures:
+# docs/measurements/2026-12-21-bench-confusion.md). CI: one law, one seed, smaller fit budgets
+# (60 evaluations per candidate, 200 per re-identification; about 10 s).
+gs_add_test(test_bench_confusion SOURCES test_bench_confusion.cpp bench_synth_support.h
+            LIBS gs_ident TIMEOUT 7200 LABELS long ENV QTEST_FUNCTION_TIMEOUT=7200000)
+gs_add_test_run(test_bench_confusion_ci PROGRAM test_bench_confusion LABELS nosan
+                ENV GS_BENCH_CONFUSION_SEEDS=1 GS_BENCH_CONFUSION_EFFECTS=coulomb_viscous
+                    GS_BENCH_CONFUSION_CANDIDATE_EVALUATIONS=60
+                    GS_BENCH_CONFUSION_REFIT_EVALUATIONS=200)
