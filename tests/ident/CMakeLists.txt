@@ -19,9 +19,13 @@ gs_add_test_run(test_replay_shared PROGRAM test_replay NEEDS_SHARED
 gs_add_test(test_objective SOURCES test_objective.cpp LIBS gs_ident)
 # The synthesized 40 ms latency is a long test: CI names a hidden 40 ms latency end to end
 # through the robot link instead (test_robot_diagnose), the same check by a longer road.
+# The loop's second diagnosis over every candidate (backlash added: `none`) is a long test;
+# CI closes the loop with the candidates that compete for the same residual
+# (test_diagnose_channels: a sensor offset, then `none`).
 gs_add_test(test_diagnose SOURCES test_diagnose.cpp LIBS gs_ident TIMEOUT 1500 LABELS nosan
-            ARGS backlashExampleNamesBacklash loopClosesOnTheBacklashExample
-                 identifyRecoversServoParameters)
+            ARGS backlashExampleNamesBacklash identifyRecoversServoParameters)
+gs_add_test_run(test_diagnose_loop PROGRAM test_diagnose LABELS long TIMEOUT 1500
+                ARGS backlashExampleNamesBacklash loopClosesOnTheBacklashExample)
 gs_add_test_run(test_diagnose_baseline PROGRAM test_diagnose ARGS baselineExampleGetsNone
                 LABELS nosan TIMEOUT 1500 NEEDS_SHARED)
 gs_add_test_run(test_diagnose_latency PROGRAM test_diagnose ARGS hiddenLatencyIsNamed
