@@ -16,7 +16,7 @@ set_property(GLOBAL PROPERTY GS_TESTS_LEFT_OUT "")
 # or environment). ARGS: the test functions to run (QtTest), default all. ENV comes after the
 # defaults, so it overrides them. NEEDS_SHARED: left out where ../shared does not exist.
 function(gs_add_test_run name)
-    cmake_parse_arguments(T "NEEDS_SHARED" "PROGRAM;TIMEOUT" "ARGS;LABELS;ENV" ${ARGN})
+    cmake_parse_arguments(T "NEEDS_SHARED" "PROGRAM;TIMEOUT;COST" "ARGS;LABELS;ENV" ${ARGN})
     if(T_NEEDS_SHARED AND NOT GS_HAVE_SHARED)
         set_property(GLOBAL APPEND PROPERTY GS_TESTS_LEFT_OUT ${name})
         return()
@@ -32,12 +32,18 @@ function(gs_add_test_run name)
     if(T_TIMEOUT)
         set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
     endif()
+    # COST: its seconds on an idle 2-core machine. A clean clone has no timing history, and
+    # ctest -j2 then starts the tests in the order they are declared: the minutes-long
+    # diagnoses would start late and end alone. With COST they start first.
+    if(T_COST)
+        set_tests_properties(${name} PROPERTIES COST ${T_COST})
+    endif()
 endfunction()
 
 # gs_add_test(NAME SOURCES a.cpp ... LIBS lib ... [LABELS l ...] [TIMEOUT s] [ENV K=V ...]
 #             [ARGS a ...] [NEEDS_SHARED]): builds test program NAME and runs it as test NAME.
 function(gs_add_test name)
-    cmake_parse_arguments(T "NEEDS_SHARED" "TIMEOUT" "SOURCES;LIBS;LABELS;ENV;ARGS" ${ARGN})
+    cmake_parse_arguments(T "NEEDS_SHARED" "TIMEOUT;COST" "SOURCES;LIBS;LABELS;ENV;ARGS" ${ARGN})
     add_executable(${name} ${T_SOURCES})
     # The sanitizer run leaves these labels out (too slow, or MPI's own leaks): not built there.
     if(GS_SANITIZE AND T_LABELS MATCHES "nosan|long|mpi")
@@ -54,7 +60,7 @@ function(gs_add_test name)
         set(shared NEEDS_SHARED)
     endif()
     gs_add_test_run(${name} PROGRAM ${name} ARGS ${T_ARGS} LABELS ${T_LABELS}
-                    TIMEOUT ${T_TIMEOUT} ENV ${T_ENV} ${shared})
+                    TIMEOUT ${T_TIMEOUT} COST ${T_COST} ENV ${T_ENV} ${shared})
 endfunction()
 
 file(GLOB area_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)

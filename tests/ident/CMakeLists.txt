@@ -22,16 +22,16 @@ gs_add_test(test_objective SOURCES test_objective.cpp LIBS gs_ident)
 # The loop's second diagnosis over every candidate (backlash added: `none`) is a long test;
 # CI closes the loop with the candidates that compete for the same residual
 # (test_diagnose_channels: a sensor offset, then `none`).
-gs_add_test(test_diagnose SOURCES test_diagnose.cpp LIBS gs_ident TIMEOUT 1500 LABELS nosan
+gs_add_test(test_diagnose SOURCES test_diagnose.cpp LIBS gs_ident TIMEOUT 1500 LABELS nosan COST 220
             ARGS backlashExampleNamesBacklash identifyRecoversServoParameters)
 gs_add_test_run(test_diagnose_loop PROGRAM test_diagnose LABELS long TIMEOUT 1500
                 ARGS backlashExampleNamesBacklash loopClosesOnTheBacklashExample)
 gs_add_test_run(test_diagnose_baseline PROGRAM test_diagnose ARGS baselineExampleGetsNone
-                LABELS nosan TIMEOUT 1500 NEEDS_SHARED)
+                LABELS nosan TIMEOUT 1500 COST 206 NEEDS_SHARED)
 gs_add_test_run(test_diagnose_latency PROGRAM test_diagnose ARGS hiddenLatencyIsNamed
                 LABELS long TIMEOUT 900)
 gs_add_test(test_diagnose_channels SOURCES test_diagnose_channels.cpp LIBS gs_ident TIMEOUT 900
-            LABELS nosan)
+            LABELS nosan COST 285)
 # The confusion table of issue 3: every effect x 3 seeds (+ none), all candidates. Hours of CPU
 # in one test function, so QtTest's function timeout is the test's own 4 h:
 # `ctest -L long -R confusion`. CI runs the quick version below on the same code.
@@ -45,6 +45,7 @@ gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp LIBS gs_
 # example and none against all; test_robot_diagnose a hidden effect recorded through the robot
 # link). The two contact effects, a third of the CPU, have their own rows in the long table.
 gs_add_test_run(test_diagnose_effects PROGRAM test_diagnose_confusion LABELS nosan TIMEOUT 1500
+                COST 144
                 ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo
                     GS_CONFUSION_CANDIDATES=weak_servo,joint_friction,gear_compliance,payload,latency,backlash,deadband,sensor_offset)
 # A diverging stand leg, NaN in the measurement vs in the simulation, a fatal ODE error.

@@ -13,7 +13,7 @@ gs_add_test(test_cross_engine_dock SOURCES test_cross_engine_dock.cpp LIBS gaits
 gs_add_test(test_wizard_mujoco SOURCES test_wizard_mujoco.cpp LIBS gaitstudio_app TIMEOUT 120)
 gs_add_test(test_project SOURCES test_project.cpp LIBS gaitstudio_app)
 gs_add_test(test_widget_golden SOURCES test_widget_golden.cpp LIBS gs_widgets TIMEOUT 120)
-gs_add_test(test_event_loop SOURCES test_event_loop.cpp LIBS gs_widgets TIMEOUT 300)
+gs_add_test(test_event_loop SOURCES test_event_loop.cpp LIBS gs_widgets TIMEOUT 300 COST 42)
 gs_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS gs_widgets TIMEOUT 900)
 gs_add_test(test_experiment_replay SOURCES test_experiment_replay.cpp LIBS gs_widgets TIMEOUT 120)
 gs_add_test(test_bench_workbench SOURCES test_bench_workbench.cpp LIBS gs_widgets TIMEOUT 120)
