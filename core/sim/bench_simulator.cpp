@@ -162,16 +162,7 @@ void BenchSimulator::step(const BenchStepInput& in, double dt_s) {
             dJointSetHingeParam(ode_->hinge, dParamFMax, in.torqueEnabled ? v.torqueLimit_nm : 0.0);
         }
         const double te = -load_.gravityMoment_nm * std::sin(pendulum);
-        FrictionContext fc;
-        fc.motorTorque_nm = tm;
-        fc.externalTorque_nm = te;
-        fc.omega_rad_s = w;
-        for (const auto& r : friction_)
-            r->friction(fc);
-        const servo::FrictionBudget budget{fc.coulomb_nm, fc.viscous_nms_per_rad};
-        // The torque that would bring the joint to rest within this step.
-        const double stop = inertia_ / h * w + tm + te;
-        const double tf = servo::frictionTorque(budget, w, stop);
+        const double tf = gearboxFriction_nm(tm, te, w, inertia_, h);
         motorTorque_ = tm;
         frictionTorque_ = tf;
         // A parameter set that makes the explicit step unstable (stiff back-EMF on a small
@@ -194,6 +185,20 @@ void BenchSimulator::step(const BenchStepInput& in, double dt_s) {
 
 namespace gs::sim {
 
+/// The friction effects' torque on a joint of `inertia` turning at `w` under motor torque `tm`
+/// and external torque `te`, no more than would bring it to rest within the step `h`.
+double BenchSimulator::gearboxFriction_nm(double tm, double te, double w, double inertia,
+                                          double h) const {
+    FrictionContext fc;
+    fc.motorTorque_nm = tm;
+    fc.externalTorque_nm = te;
+    fc.omega_rad_s = w;
+    for (const auto& r : friction_)
+        r->friction(fc);
+    return servo::frictionTorque({fc.coulomb_nm, fc.viscous_nms_per_rad}, w,
+                                 inertia / h * w + tm + te);
+}
+
 void BenchSimulator::gearStep(const BenchStepInput& in, double h) {
     const double q = angle_rad();
     const double err = servoError(in.goal_rad - q, model_.deadband_rad);
@@ -210,14 +215,7 @@ void BenchSimulator::gearStep(const BenchStepInput& in, double h) {
 /// gear set free) when the face would have to pull the pendulum.
 bool BenchSimulator::engagedGearStep(double h, double tm, double te) {
     const double w = rate_rad_s();
-    FrictionContext fc;
-    fc.motorTorque_nm = tm;
-    fc.externalTorque_nm = te;
-    fc.omega_rad_s = w;
-    for (const auto& r : friction_)
-        r->friction(fc);
-    const double tf = servo::frictionTorque({fc.coulomb_nm, fc.viscous_nms_per_rad}, w,
-                                            inertia_ / h * w + tm + te);
+    const double tf = gearboxFriction_nm(tm, te, w, inertia_, h);
     // The torque the face puts on the pendulum: its share of the common acceleration less
     // gravity's.
     const double alpha = (tm + tf + te) / inertia_;
@@ -246,13 +244,7 @@ bool BenchSimulator::engagedGearStep(double h, double tm, double te) {
 void BenchSimulator::freeGearStep(double h, double tm) {
     const double jm = model_.motor.armature_kgm2;
     const double wm = motorRate_rad_s_;
-    FrictionContext fc;
-    fc.motorTorque_nm = tm;
-    fc.omega_rad_s = wm;
-    for (const auto& r : friction_)
-        r->friction(fc);
-    const double tf =
-        servo::frictionTorque({fc.coulomb_nm, fc.viscous_nms_per_rad}, wm, jm / h * wm + tm);
+    const double tf = gearboxFriction_nm(tm, 0.0, wm, jm, h);
     frictionTorque_ = tf;
     motorRate_rad_s_ = wm + h * (tm + tf) / jm;
     motor_rad_ += h * motorRate_rad_s_;

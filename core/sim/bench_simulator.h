@@ -53,6 +53,7 @@ private:
     struct Ode;
     double gravityTorque_nm() const;
     void setRate(double w_rad_s);
+    double gearboxFriction_nm(double tm, double te, double w, double inertia, double h) const;
     void gearStep(const BenchStepInput& input, double h);
     bool engagedGearStep(double h, double tm, double te);
     void freeGearStep(double h, double tm);
