@@ -25,6 +25,7 @@
 // GS_BENCH_CONFUSION_CANDIDATE_EVALUATIONS, GS_BENCH_CONFUSION_REFIT_EVALUATIONS (the loop's
 // fit budgets, default 100 and 400 as the CLI's).
 #ifndef Q_MOC_RUN // moc cannot parse <numbers>, which these headers include
+#include "../common/env_options.h"
 #include "bench_synth_support.h"
 #include "ident/bench_diagnose.h"
 #include "sim/effects/servo_friction.h"
@@ -37,28 +38,12 @@
 #include <sstream>
 
 using namespace gs;
+using gs::test::envDouble;
+using gs::test::envInt;
+using gs::test::splitList;
 using namespace gs::ident;
 
 namespace {
-
-std::vector<std::string> splitList(const char* text) {
-    std::vector<std::string> out;
-    std::stringstream s(text ? text : "");
-    for (std::string item; std::getline(s, item, ',');)
-        if (!item.empty())
-            out.push_back(item);
-    return out;
-}
-
-int envInt(const char* name, int fallback) {
-    const char* v = std::getenv(name);
-    return v ? std::atoi(v) : fallback;
-}
-
-double envDouble(const char* name, double fallback) {
-    const char* v = std::getenv(name);
-    return v ? std::atof(v) : fallback;
-}
 
 struct Row {
     std::string label;         // the row's name ("stribeck", "stribeck x3")
@@ -155,11 +140,11 @@ bool same(double a, double b) {
     return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
 }
 
-Case runCase(const Row& row, uint64_t seed, const test::BenchSynthSpec& spec,
+Case runCase(const Row& row, uint64_t seed, const ident::test::BenchSynthSpec& spec,
              const BenchDiagnoseOptions& o) {
     std::vector<double> truthValues;
     const sim::BenchModel truth = truthModel(row, seed, truthValues);
-    const Dataset data = test::synthesizeBench(truth, spec, seed);
+    const Dataset data = ident::test::synthesizeBench(truth, spec, seed);
     const BenchDiagnoseResult r = diagnoseBench(startModel(row.start), data, o);
     Case c;
     c.label = row.label;
@@ -290,7 +275,7 @@ private slots:
         if (wanted.empty())
             for (const Row& r : rows())
                 wanted.push_back(r.label);
-        test::BenchSynthSpec spec;
+        ident::test::BenchSynthSpec spec;
         if (envInt("GS_BENCH_CONFUSION_SMALL", 0)) {
             spec.setups = {{1.1682, 0.15}};
             spec.trajectories = {"brutal", "up_and_down", "lift_and_drop"};

@@ -7,6 +7,7 @@
 // all effects and "none"), GS_CONFUSION_CANDIDATES (comma list: restrict the candidates;
 // default all), GS_CONFUSION_MIN_CORRECT (share that must be right, default 1.0),
 // GS_CONFUSION_CHANNELS ("all", the default, or "scored": DiagnoseOptions::allChannels).
+#include "../common/env_options.h"
 #include "common/rng.h"
 #include "ident/diagnose.h"
 #include "ident/synthesize.h"
@@ -20,27 +21,11 @@
 #include <sstream>
 
 using namespace gs;
+using test::envDouble;
+using test::envInt;
+using test::splitList;
 
 namespace {
-
-std::vector<std::string> splitList(const char* text) {
-    std::vector<std::string> out;
-    std::stringstream s(text ? text : "");
-    for (std::string item; std::getline(s, item, ',');)
-        if (!item.empty())
-            out.push_back(item);
-    return out;
-}
-
-int envInt(const char* name, int fallback) {
-    const char* v = std::getenv(name);
-    return v ? std::atoi(v) : fallback;
-}
-
-double envDouble(const char* name, double fallback) {
-    const char* v = std::getenv(name);
-    return v ? std::atof(v) : fallback;
-}
 
 /// Draws the hidden effect's parameters in a range where the effect is physically plain
 /// (a 0.1 deg backlash is no diagnosis problem but a noise problem).
