@@ -21,16 +21,10 @@
 #include <QtTest>
 
 using namespace gs;
+using test::typeInto;
 
 class TestWizard : public QObject {
     Q_OBJECT
-
-    static void typeInto(QAbstractSpinBox* box, const QString& text) {
-        box->setFocus();
-        box->selectAll();
-        QTest::keyClicks(box, text);
-        QTest::keyClick(box, Qt::Key_Tab);
-    }
 
 private slots:
     void shortEvolutionFromTheWizard() {

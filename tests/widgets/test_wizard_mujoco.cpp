@@ -7,6 +7,7 @@
 #include "evolution_dock.h"
 #include "project_document.h"
 #include "sim/engine.h"
+#include "widget_test_util.h"
 #include "widgets/evolution/experiment_wizard.h"
 #include "widgets/evolution/wizard_pages.h"
 
@@ -24,16 +25,10 @@
 
 using namespace gs;
 using Results = widgets::ResultsPage;
+using test::typeInto;
 
 class TestWizardMujoco : public QObject {
     Q_OBJECT
-
-    static void typeInto(QAbstractSpinBox* box, const QString& text) {
-        box->setFocus();
-        box->selectAll();
-        QTest::keyClicks(box, text);
-        QTest::keyClick(box, Qt::Key_Tab);
-    }
 
     static void next(widgets::ExperimentWizard* wizard) {
         QTest::mouseClick(wizard->button(QWizard::NextButton), Qt::LeftButton);

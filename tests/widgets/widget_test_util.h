@@ -5,6 +5,7 @@
 #include "gait/gait_file.h"
 #include "render/png.h"
 
+#include <QAbstractSpinBox>
 #include <QImage>
 #include <QMouseEvent>
 #include <QWidget>
@@ -17,6 +18,14 @@ namespace gs::test {
 
 inline gait::Gait handTripod() {
     return gait::loadGait(resourcePath("gaits/hand-tripod.json"));
+}
+
+/// Types `text` into a spin box as a user does: focus, select all, type, Tab away.
+inline void typeInto(QAbstractSpinBox* box, const QString& text) {
+    box->setFocus();
+    box->selectAll();
+    QTest::keyClicks(box, text);
+    QTest::keyClick(box, Qt::Key_Tab);
 }
 
 /// Sends a mouse event with the given buttons held (QTest::mouseMove carries none).
