@@ -11,7 +11,7 @@ namespace gs::evaluation {
 CrossEngineCheck crossEngineCheck(const sim::SimModel& model, const gait::Gait& gait,
                                   double duration_s, double ownSpeed_mps, double tolerance) {
     CrossEngineCheck c;
-    c.engine = model.engine == sim::Engine::Ode ? sim::Engine::Mujoco : sim::Engine::Ode;
+    c.engine = otherEngine(model.engine);
     if (!sim::engineAvailable(c.engine)) {
         c.note = "not done: this build has no " + sim::engineName(c.engine) + " engine";
         return c;

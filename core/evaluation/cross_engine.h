@@ -11,6 +11,11 @@ namespace gs::evaluation {
 
 constexpr double kCrossEngineTolerance = 0.15;
 
+/// The engine a gait found on `engine` is checked on.
+constexpr sim::Engine otherEngine(sim::Engine engine) {
+    return engine == sim::Engine::Ode ? sim::Engine::Mujoco : sim::Engine::Ode;
+}
+
 struct CrossEngineCheck {
     bool done = false;     // false: the other engine is not built or cannot run the model
     sim::Engine engine{};  // the other engine

@@ -20,7 +20,7 @@ QString runLabel(const ExperimentPlan& plan, uint64_t seed) {
 evaluation::CrossEngineCheck EvolutionRunner::crossCheck(const sim::SimModel& model, double time_s,
                                                          const evo::EvolutionResult& result) {
     evaluation::CrossEngineCheck c;
-    c.engine = model.engine == sim::Engine::Ode ? sim::Engine::Mujoco : sim::Engine::Ode;
+    c.engine = evaluation::otherEngine(model.engine);
     if (cancel_) {
         c.note = "not done: the run was cancelled";
         return c;

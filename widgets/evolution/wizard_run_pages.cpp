@@ -84,7 +84,7 @@ void RunPage::initializePage() {
     const ExperimentPlan& plan = wizard_->plan();
     const evo::StagePreset& preset = evo::stagePreset(plan.stage);
     const sim::Engine engine = plan.runModel().engine;
-    const sim::Engine other = engine == sim::Engine::Ode ? sim::Engine::Mujoco : sim::Engine::Ode;
+    const sim::Engine other = evaluation::otherEngine(engine);
     setSubTitle(tr("Stage %1, Mp = %2, %3 runs of %4 evaluations on %5; each best gait is "
                    "confirmed on %6")
                     .arg(QString::fromStdString(plan.stage))
@@ -158,7 +158,7 @@ ResultsPage::ResultsPage(ExperimentWizard* wizard) : QWizardPage(wizard), wizard
 void ResultsPage::initializePage() {
     const auto& outcomes = wizard_->outcomes();
     const sim::Engine engine = wizard_->plan().runModel().engine;
-    const sim::Engine other = engine == sim::Engine::Ode ? sim::Engine::Mujoco : sim::Engine::Ode;
+    const sim::Engine other = evaluation::otherEngine(engine);
     table_->setHorizontalHeaderLabels(
         {tr("Run"), tr("%1 speed (m/s)").arg(engineDisplayName(engine)),
          tr("%1 speed (m/s)").arg(engineDisplayName(other)), tr("Ratio"), tr("Cross-engine check"),
