@@ -157,11 +157,26 @@ private slots:
         QVERIFY(!panel.client()->isUploading());
 
         // "Override and send": the upload goes through and is verified by the robot.
+        // The robot's 1 Hz STATUS can arrive while the upload is still running, before the slot
+        // is valid: one is injected after the first chunk, and must not count as verification.
         answer = true;
+        bool midUploadStatusSent = false;
+        QString afterMidUploadStatus;
+        const QMetaObject::Connection inject = connect(
+            panel.client(), &link::RobotClient::uploadProgress, this, [&](int done, int) {
+                if (midUploadStatusSent || done <= 0)
+                    return;
+                midUploadStatusSent = true;
+                emit panel.client()->statusReceived(link::Status{});
+                afterMidUploadStatus = controls->message();
+            });
         QTest::mouseClick(controls->uploadButton(), Qt::LeftButton);
         QTRY_COMPARE_WITH_TIMEOUT(asked, 2, 20000);
         QTRY_VERIFY2_WITH_TIMEOUT(controls->message().contains("Verified"),
                                   qPrintable(controls->message()), 30000);
+        disconnect(inject);
+        QVERIFY(midUploadStatusSent);
+        QVERIFY2(!afterMidUploadStatus.contains("not valid"), qPrintable(afterMidUploadStatus));
         QVERIFY(progress.count() > 0);
 
         // A safe gait is sent without asking. The gate's "passed" message is followed at once

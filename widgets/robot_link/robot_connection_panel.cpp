@@ -260,10 +260,10 @@ void RobotConnectionPanel::connectTo(const QString& url) {
         gaitControls_->setMessage(ok ? tr("Uploaded: %1; verifying\u2026").arg(text)
                                      : tr("Upload failed: %1").arg(text));
         emit message(gaitControls_->message());
+        verifySlot_ = ok ? uploadSlot_ : -1;
+        uploadSlot_ = -1;
         if (ok && client_)
             client_->requestStatus();
-        else
-            verifySlot_ = -1;
         updateEnabled();
     });
     setConnectionText(tr("connecting to %1\u2026").arg(url));
@@ -301,6 +301,7 @@ void RobotConnectionPanel::clientDisconnected(const QString& reason) {
     if (queue_)
         queue_->cancel(); // keeps the rows; recordingFinished() follows
     streamingGait_ = false;
+    uploadSlot_ = -1;
     verifySlot_ = -1;
     estopKey_->setEnabled(false);
     address_->setConnectionState(false, false);
@@ -430,7 +431,8 @@ void RobotConnectionPanel::uploadGait(int slot, bool playAfter, int cycles) {
                      if (!isConnected())
                          return;
                      streamingGait_ = false;
-                     verifySlot_ = slot;
+                     uploadSlot_ = slot;
+                     verifySlot_ = -1;
                      playAfterVerify_cycles_ = playAfter ? cycles : -1;
                      gaitControls_->setUploadProgress(0, 1);
                      client_->uploadGait(static_cast<uint8_t>(slot),

@@ -113,6 +113,9 @@ private:
     std::vector<link::JointCentideg> streamSteps_;
     bool streamingGait_ = false;
     // Upload verification: the slot to find valid in the next STATUS, then maybe PLAY.
+    // The slot being uploaded; it becomes verifySlot_ only when the upload has finished, so
+    // that the robot's periodic STATUS during the upload cannot be taken for the verification.
+    int uploadSlot_ = -1;
     int verifySlot_ = -1;
     int playAfterVerify_cycles_ = -1;
 
