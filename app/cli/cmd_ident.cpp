@@ -7,6 +7,7 @@
 #include "ident/bench_compare.h"
 #include "ident/bench_identify.h"
 #include "ident/diagnose.h"
+#include "ident/diagnose_loop.h"
 #include "ident/identify.h"
 #include "ident/synthesize.h"
 #include "ident/table1.h"
@@ -296,6 +297,7 @@ int runIdentify(const IdentifyArgs& a) {
 struct DiagnoseArgs : CommonArgs {
     std::string candidates, out, holdOut;
     bool loop = false;
+    int maxSteps = 4;
     int candidateEvaluations = 100, refitEvaluations = 400;
     std::string channels = "all";
     bool mpi = false;
@@ -311,23 +313,35 @@ int runDiagnose(const DiagnoseArgs& a) {
                                 data);
     }
     requireBenchForHoldOut(a.holdOut);
-    if (a.loop || !a.out.empty())
-        throwInputError("", a.loop ? "--loop" : "--out",
-                        "the diagnosis loop runs on bench data sets (setup bench) so far");
+    if (!a.out.empty() && !a.loop)
+        throwInputError("", "--out", "on Ragno data sets --out writes the model --loop ends with");
     const sim::SimModel model = modelOrDefault(a.modelPath, a.engine);
     ident::DiagnoseOptions o;
     o.threads = a.threads;
     o.candidates = splitList(a.candidates);
     o.allChannels = a.channels == "all";
-    o.progress = [](const Progress& p) {
+    const ProgressCallback progress = [](const Progress& p) {
         progressLine("diagnose: " + std::to_string(static_cast<int>(100 * p.fraction)) + " % " +
                      p.stage);
         return !interrupted();
     };
     installInterruptHandler();
     ident::DiagnoseResult r;
+    ident::DiagnoseLoopResult loop;
+    const auto run = [&] {
+        if (!a.loop) {
+            o.progress = progress;
+            r = ident::diagnose(model, data, o);
+            return;
+        }
+        ident::DiagnoseLoopOptions lo;
+        lo.diagnose = o;
+        lo.maxSteps = a.maxSteps;
+        lo.progress = progress;
+        loop = ident::diagnoseLoop(model, data, lo);
+    };
     if (!a.mpi) {
-        r = ident::diagnose(model, data, o);
+        run();
     } else {
 #ifdef GS_CLI_HAS_MPI
         // Every rank loads the data set; rank 0 diagnoses, the others fit candidates.
@@ -344,7 +358,7 @@ int runDiagnose(const DiagnoseArgs& a) {
         fo.abortRequested = [] { return mpi::Session::terminating() || interrupted(); };
         mpi::TaskFarm farm(session, fo, handler);
         o.candidateBackend = mpi::candidateBackend(farm);
-        r = ident::diagnose(model, data, o);
+        run();
         farm.stop();
 #else
         throwInputError("", "--mpi", "this gaitstudio-cli was built without MPI");
@@ -353,13 +367,51 @@ int runDiagnose(const DiagnoseArgs& a) {
     endProgress();
     std::ostringstream h;
     h.precision(3);
-    h << "verdict: " << r.verdict << "\n"
-      << r.explanation << "\n\nranking (" << r.wall_s << " s):\n";
-    for (const auto& c : r.ranking)
-        h << "  " << c.effect << (c.significant ? " *" : "  ") << " score " << c.score
-          << ", held-out " << c.heldoutBefore << " -> " << c.heldoutAfter << " m, fit "
-          << c.errorBefore << " -> " << c.errorAfter << ", dBIC " << c.deltaBic << "\n";
-    emit(a.json, ident::diagnoseToJson(r), h.str());
+    const auto rankingText = [&h](const ident::DiagnoseResult& d) {
+        h << "ranking (" << d.wall_s << " s):\n";
+        for (const auto& c : d.ranking)
+            h << "  " << c.effect << (c.significant ? " *" : "  ") << " score " << c.score
+              << ", held-out " << c.heldoutBefore << " -> " << c.heldoutAfter << " ("
+              << ident::errorMeasureName(c.measure) << "), fit " << c.errorBefore << " -> "
+              << c.errorAfter << ", dBIC " << c.deltaBic << "\n";
+    };
+    if (!a.loop) {
+        h << "verdict: " << r.verdict << "\n" << r.explanation << "\n\n";
+        rankingText(r);
+        emit(a.json, ident::diagnoseToJson(r), h.str());
+        return kExitOk;
+    }
+    for (size_t i = 0; i < loop.steps.size(); ++i) {
+        const ident::DiagnoseLoopStep& s = loop.steps[i];
+        h << "step " << i + 1 << ": " << s.added << (s.joint.empty() ? "" : " on " + s.joint)
+          << ", held-out " << s.heldoutBefore << " -> " << s.heldoutAfter << " ("
+          << ident::errorMeasureName(s.measure) << ")\n"
+          << s.diagnosis.explanation << "\n";
+        rankingText(s.diagnosis);
+        h << "\n";
+    }
+    h << "named: ";
+    for (size_t i = 0; i < loop.named.size(); ++i)
+        h << (i ? ", " : "") << loop.named[i];
+    h << (loop.named.empty() ? "nothing" : "")
+      << (loop.cancelled     ? " (cancelled)"
+          : loop.endedAtNone ? ", then none"
+                             : " (steps ran out before none)")
+      << " in " << loop.wall_s << " s\n";
+    Json out = ident::diagnoseLoopToJson(loop);
+    if (!a.out.empty()) {
+        sim::SimModel final_ = loop.model;
+        final_.name = model.name + " + " + (loop.named.empty() ? "nothing" : [&] {
+                          std::string n;
+                          for (const auto& e : loop.named)
+                              n += (n.empty() ? "" : " + ") + e;
+                          return n;
+                      }());
+        sim::saveModel(final_, a.out);
+        out["out"] = a.out;
+        h << "wrote the final model to " << a.out << "\n";
+    }
+    emit(a.json, out, h.str());
     return kExitOk;
 }
 
@@ -451,9 +503,13 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
                      "What floor candidates are fitted and judged on: 'all' (every measured "
                      "channel in units of the sensor noise, default) or 'scored' (paper eq. 8)")
         ->check(CLI::IsMember({"scored", "all"}));
-    diag->add_flag("--loop", d->loop,
-                   "Bench data: add the winner, re-identify, diagnose again until none");
-    diag->add_option("--out", d->out, "Bench data: write the final model (a bench robot file)");
+    diag->add_flag("--loop", d->loop, "Add the winner, re-identify, diagnose again until none");
+    diag->add_option("--out", d->out,
+                     "With --loop: write the final model (a model file; on bench data a bench "
+                     "robot file)");
+    diag->add_option("--max-steps", d->maxSteps,
+                     "With --loop on Ragno data: diagnoses at most (default 4)")
+        ->check(CLI::Range(1, 12));
     diag->add_option("--candidate-evaluations", d->candidateEvaluations,
                      "Bench data: Nelder-Mead evaluations per candidate fit (default 100)");
     diag->add_option("--refit-evaluations", d->refitEvaluations,

@@ -33,9 +33,12 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        if (!json || e.get_exit_code() == 0) {
-            const int code = app.exit(e);
-            return code == 0 ? 0 : gs::cli::kExitBadInput;
+        if (e.get_exit_code() == 0)
+            return app.exit(e); // --help
+        if (!json) {
+            // One line, as every other bad input (CLI11's own exit() adds a second).
+            std::cerr << "error: " << e.what() << " (--help lists the options)\n";
+            return gs::cli::kExitBadInput;
         }
         gs::cli::printError(true, gs::cli::errorJson(e.what(), gs::cli::kExitBadInput));
         return gs::cli::kExitBadInput;

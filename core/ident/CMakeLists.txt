@@ -33,6 +33,7 @@ add_library(gs_ident STATIC
     bench_compare.cpp
     diagnose_candidate.cpp
     diagnose_explain.cpp
+    diagnose_loop.cpp
     bench_identify.cpp
     bench_diagnose.cpp
     bench_diagnose_terms.cpp

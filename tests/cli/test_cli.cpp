@@ -187,6 +187,16 @@ private slots:
         expectBadInput({"compare", dir.filePath("ds")}, {"e.csv", "line 3", "foot1_x", "0.1x7"});
     }
 
+    void diagnoseOutNeedsTheLoopOnRagnoData() {
+        expectBadInput({"diagnose", GS_SOURCE_DIR "/resources/examples/backlash-example", "--out",
+                        dir.filePath("final.json")},
+                       {"--out", "--loop"});
+        expectBadInput({"diagnose", GS_SOURCE_DIR "/resources/examples/backlash-example",
+                        "--loop", "--max-steps", "0"},
+                       {"--max-steps"});
+        QVERIFY(!QFile::exists(dir.filePath("final.json")));
+    }
+
     void unknownStage() { expectBadInput({"evolve", "--stage", "9"}, {"9"}); }
 
     void unknownFitness() {

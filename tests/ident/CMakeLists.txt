@@ -37,7 +37,8 @@ gs_add_test(test_diagnose_channels SOURCES test_diagnose_channels.cpp LIBS gs_id
 # `ctest -L long -R confusion`. CI runs the quick version below on the same code.
 # It passes when 85 % of the cases are named right (measured: README; 17 of 30 on the scored
 # channels before the all-channel default).
-gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp LIBS gs_ident
+gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp hidden_effects.h
+            LIBS gs_ident
             TIMEOUT 14400 LABELS long
             ENV GS_CONFUSION_MIN_CORRECT=0.85 QTEST_FUNCTION_TIMEOUT=14400000)
 # The quick version for CI: one seed of an effect seen on the stand and on the floor, diagnosed
@@ -48,6 +49,10 @@ gs_add_test_run(test_diagnose_effects PROGRAM test_diagnose_confusion LABELS nos
                 COST 144
                 ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo
                     GS_CONFUSION_CANDIDATES=weak_servo,joint_friction,gear_compliance,payload,latency,backlash,deadband,sensor_offset)
+# Two hidden effects at once (issue 13): the diagnosis loop names both, in order, then `none`.
+# `ctest -L long -R pairs`: twelve pairs x 2 seeds over every candidate (hours of CPU).
+gs_add_test(test_diagnose_pairs SOURCES test_diagnose_pairs.cpp hidden_effects.h LIBS gs_ident
+            TIMEOUT 43200 LABELS long ENV QTEST_FUNCTION_TIMEOUT=43200000)
 # A diverging stand leg, NaN in the measurement vs in the simulation, a fatal ODE error.
 gs_add_test(test_diverging SOURCES test_diverging.cpp LIBS gs_ident TIMEOUT 600
             ENV LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-ode-abandoned-world.supp

@@ -1,8 +1,10 @@
 // Diagnosis on every measured channel (DiagnoseOptions::allChannels): a payload carried at an
 // offset, which the scored end positions barely show, is named from the joint angles, trunk
 // attitude and IMU of the floor experiments, with its offset; a sensor offset, which only its
-// own joint's measured angle shows, is named with its joint and size, and the loop closes.
+// own joint's measured angle shows, is named with its joint and size, and the loop
+// (ident::diagnoseLoop) closes at `none`.
 #include "ident/diagnose.h"
+#include "ident/diagnose_loop.h"
 #include "ident/synthesize.h"
 #include "sim/parameters.h"
 
@@ -45,7 +47,7 @@ private slots:
                 QCOMPARE(other.measure, ident::ErrorMeasure::Scored);
     }
 
-    void sensorOffsetIsNamedOnItsOwnChannel() {
+    void sensorOffsetIsNamedOnItsOwnChannelAndTheLoopCloses() {
         sim::SimModel truth = sim::defaultModel();
         sim::setEffectEnabled(truth, "sensor_offset", true);
         sim::setEffectJoint(truth, "sensor_offset", robot::jointIndex(2, 2)); // leg3_tibia
@@ -53,23 +55,67 @@ private slots:
         ident::SynthesizeOptions so;
         so.seed = 4;
         const ident::Dataset data = ident::synthesizeDataset(truth, so);
-        ident::DiagnoseOptions o;
+        ident::DiagnoseLoopOptions lo;
         // stand candidates only: what competes with an offset for a joint's angle residual
-        o.candidates = {"sensor_offset", "deadband", "backlash"};
-        const ident::DiagnoseResult r = ident::diagnose(sim::defaultModel(), data, o);
+        lo.diagnose.candidates = {"sensor_offset", "deadband", "backlash"};
+        std::vector<std::string> stages;
+        lo.progress = [&](const Progress& p) {
+            stages.push_back(p.stage);
+            return true;
+        };
+        const ident::DiagnoseLoopResult loop = ident::diagnoseLoop(sim::defaultModel(), data, lo);
+        QCOMPARE(loop.steps.size(), size_t(2));
+        const ident::DiagnoseResult& r = loop.steps[0].diagnosis;
         qInfo("%s (%.0f s)", r.explanation.c_str(), r.wall_s);
-        QCOMPARE(QString::fromStdString(r.verdict), QString("sensor_offset"));
+        QCOMPARE(QString::fromStdString(loop.steps[0].added), QString("sensor_offset"));
         const ident::CandidateResult& c = r.ranking.front();
         QCOMPARE(QString::fromStdString(c.joint), QString("leg3_tibia"));
+        QCOMPARE(QString::fromStdString(loop.steps[0].joint), QString("leg3_tibia"));
         const double offset = c.values.at("sensor_offset.offset_deg");
         QVERIFY2(std::abs(offset + 3.0) < 0.2, qPrintable(QString::number(offset)));
         QVERIFY(c.heldoutAfter < 0.2 * c.heldoutBefore);
+        QCOMPARE(loop.steps[0].heldoutAfter, c.heldoutAfter);
 
-        // the loop closes: with the offset in the model nothing is left to explain
-        o.candidates = {"deadband", "backlash"};
-        const ident::DiagnoseResult again = ident::diagnose(c.model, data, o);
-        qInfo("again: %s", again.explanation.c_str());
-        QCOMPARE(QString::fromStdString(again.verdict), QString("none"));
+        // the loop closes: with the offset in the model nothing is left to explain, and the
+        // second step tried only what the model lacks
+        qInfo("again: %s", loop.steps[1].diagnosis.explanation.c_str());
+        QCOMPARE(QString::fromStdString(loop.steps[1].added), QString("none"));
+        QVERIFY(loop.endedAtNone && !loop.cancelled);
+        QCOMPARE(loop.named, std::vector<std::string>{"sensor_offset"});
+        for (const auto& candidate : loop.steps[1].diagnosis.ranking)
+            QVERIFY(candidate.effect != "sensor_offset");
+        // the final model: the offset re-identified with the servo, on its joint
+        QVERIFY(sim::effectEnabled(loop.model, "sensor_offset"));
+        QCOMPARE(sim::effectJoint(loop.model, "sensor_offset"), robot::jointIndex(2, 2));
+        const double final_ = sim::getParameter(loop.model, "sensor_offset.offset_deg");
+        QVERIFY2(std::abs(final_ + 3.0) < 0.2, qPrintable(QString::number(final_)));
+        // progress names the step
+        QVERIFY(!stages.empty() && stages.front().rfind("step 1: ", 0) == 0);
+        QVERIFY(stages.back().rfind("step 2: ", 0) == 0);
+
+        const Json json = ident::diagnoseLoopToJson(loop);
+        QCOMPARE(json["steps"].size(), size_t(2));
+        QCOMPARE(QString::fromStdString(json["steps"][0]["added"].get<std::string>()),
+                 QString("sensor_offset"));
+        QVERIFY(json["ended_at_none"].get<bool>());
+    }
+
+    void aCancelledLoopKeepsTheStepsItFinished() {
+        sim::SimModel truth = sim::defaultModel();
+        sim::setEffectEnabled(truth, "sensor_offset", true);
+        sim::setEffectJoint(truth, "sensor_offset", robot::jointIndex(2, 2));
+        sim::setParameter(truth, "sensor_offset.offset_deg", -3.0);
+        ident::SynthesizeOptions so;
+        so.seed = 4;
+        so.only = {"leg3_j3", "leg2_j1", "exp1"};
+        const ident::Dataset data = ident::synthesizeDataset(truth, so);
+        ident::DiagnoseLoopOptions lo;
+        lo.diagnose.candidates = {"sensor_offset"};
+        lo.progress = [](const Progress&) { return false; };
+        const ident::DiagnoseLoopResult loop = ident::diagnoseLoop(sim::defaultModel(), data, lo);
+        QVERIFY(loop.cancelled);
+        QVERIFY(loop.steps.empty() && loop.named.empty() && !loop.endedAtNone);
+        QVERIFY(!sim::effectEnabled(loop.model, "sensor_offset"));
     }
 };
 
