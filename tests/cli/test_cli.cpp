@@ -191,8 +191,8 @@ private slots:
         expectBadInput({"diagnose", GS_SOURCE_DIR "/resources/examples/backlash-example", "--out",
                         dir.filePath("final.json")},
                        {"--out", "--loop"});
-        expectBadInput({"diagnose", GS_SOURCE_DIR "/resources/examples/backlash-example",
-                        "--loop", "--max-steps", "0"},
+        expectBadInput({"diagnose", GS_SOURCE_DIR "/resources/examples/backlash-example", "--loop",
+                        "--max-steps", "0"},
                        {"--max-steps"});
         QVERIFY(!QFile::exists(dir.filePath("final.json")));
     }
