@@ -162,8 +162,8 @@ private slots:
         answer = true;
         bool midUploadStatusSent = false;
         QString afterMidUploadStatus;
-        const QMetaObject::Connection inject = connect(
-            panel.client(), &link::RobotClient::uploadProgress, this, [&](int done, int) {
+        const QMetaObject::Connection inject =
+            connect(panel.client(), &link::RobotClient::uploadProgress, this, [&](int done, int) {
                 if (midUploadStatusSent || done <= 0)
                     return;
                 midUploadStatusSent = true;

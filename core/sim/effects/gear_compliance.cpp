@@ -55,20 +55,23 @@ private:
 class GearCompliance : public Effect {
 public:
     GearCompliance()
-        : Effect(
-              {"gear_compliance",
-               "the gear is a torsional spring-damper between the motor and the link",
-               "joint angles that sag under load and ring after fast steps: stand steps with "
-               "the leg's weight on the femur and tibia, gaits",
-               {{"stiffness_nm_per_rad", "N m/rad", "torsional stiffness of each joint's gear", 1.0,
-                 1000.0, 20.0, 4.0, 12.0},
-                {"damping_nms_per_rad", "N m s/rad", "damping of each joint's gear", 0.0, 1.0, 0.02,
-                 0.005, 0.03}},
-               JointSelector::List,
-               -1,
-               false,
-               {Setups::Stand, Channels::AllByDefault, false, JointPick::None, {}, Evidence::Activity}}) {
-    }
+        : Effect({"gear_compliance",
+                  "the gear is a torsional spring-damper between the motor and the link",
+                  "joint angles that sag under load and ring after fast steps: stand steps with "
+                  "the leg's weight on the femur and tibia, gaits",
+                  {{"stiffness_nm_per_rad", "N m/rad", "torsional stiffness of each joint's gear",
+                    1.0, 1000.0, 20.0, 4.0, 12.0},
+                   {"damping_nms_per_rad", "N m s/rad", "damping of each joint's gear", 0.0, 1.0,
+                    0.02, 0.005, 0.03}},
+                  JointSelector::List,
+                  -1,
+                  false,
+                  {Setups::Stand,
+                   Channels::AllByDefault,
+                   false,
+                   JointPick::None,
+                   {},
+                   Evidence::Activity}}) {}
 
     std::unique_ptr<EffectRuntime> instantiate(const EffectSettings& s, double h) const override {
         if (!(s.values[0] > 0))
