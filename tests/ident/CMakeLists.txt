@@ -17,6 +17,13 @@ gs_add_test(test_replay SOURCES test_replay.cpp LIBS gs_ident
 gs_add_test_run(test_replay_shared PROGRAM test_replay NEEDS_SHARED
                 ARGS standardExperimentsMatchTheSharedData baselineReplaysWithinNoise)
 gs_add_test(test_objective SOURCES test_objective.cpp LIBS gs_ident)
+# The engine-independent replay and scoring tests again on the MuJoCo engine, when it is built
+# (the shared baseline was made by an ODE simulator: test_replay_shared stays on ODE).
+if(TARGET gs_sim_mujoco)
+    gs_add_test_run(test_replay_mujoco PROGRAM test_replay ENV GS_TEST_ENGINE=mujoco
+                    ARGS synthesizedDataReplaysExactly noiseIsSeededAndSized)
+    gs_add_test_run(test_objective_mujoco PROGRAM test_objective ENV GS_TEST_ENGINE=mujoco)
+endif()
 # The synthesized 40 ms latency is a long test: CI names a hidden 40 ms latency end to end
 # through the robot link instead (test_robot_diagnose), the same check by a longer road.
 # The loop's second diagnosis over every candidate (backlash added: `none`) is a long test;

@@ -134,14 +134,29 @@ inline std::string parameterErrors(const sim::SimModel& truth,
         const auto it = values.find(name);
         if (it == values.end())
             continue;
-        const double t = sim::getParameter(truth, name), v = it->second;
-        const double err = std::abs(t) > 1e-12 ? std::abs(v / t - 1) : std::abs(v);
-        errors.push_back(err);
-        out << " " << name << "=" << v << " (truth " << t << ", " << 100 * err << " %)";
+        double t = sim::getParameter(truth, name), v = it->second;
+        out << " " << name << "=" << v;
         if (onStartGrid(e, v)) {
             onGrid.push_back(name + " = " + std::to_string(v) + " (seed of " + effect + ")");
             out << " ON A START POINT";
         }
+        out << " (truth " << t;
+        // The data fix a payload's mass together with the trunk's (the fit trades one for the
+        // other): what is scored is their sum.
+        if (name == "payload.mass_kg" && values.count("trunk_mass")) {
+            t += truth.base.trunkMass_kg;
+            v += values.at("trunk_mass");
+            out << "; with the trunk " << v << " for " << t;
+        }
+        // An offset under 10 mm moves the centre of mass of a 1.3 kg robot by under 3 mm,
+        // below what the noise of the attitude and the end positions resolves.
+        if (effect == "payload" && (p.key == "x_m" || p.key == "y_m") && std::abs(t) < 0.01) {
+            out << ", under 10 mm: not scored)";
+            continue;
+        }
+        const double err = std::abs(t) > 1e-12 ? std::abs(v / t - 1) : std::abs(v);
+        errors.push_back(err);
+        out << ", " << 100 * err << " %)";
     }
     return out.str();
 }

@@ -1,6 +1,7 @@
 // The identification objective's two measures: paper eq. 8 on the scored channels, and every
 // measured channel in units of the sensor noise (a model that made the data scores about one
 // per experiment, whatever the channels' units).
+#include "../common/engine_under_test.h"
 #include "ident/objective.h"
 #include "ident/synthesize.h"
 #include "sim/model.h"
@@ -41,7 +42,7 @@ class TestObjective : public QObject {
     Q_OBJECT
 private slots:
     void allChannelsScoreTheTruthAsNoise() {
-        const sim::SimModel truth = sim::defaultModel();
+        const sim::SimModel truth = test::modelUnderTest();
         const ident::Dataset data = noisyData(truth);
         const auto all = everyExperiment(data);
         const ident::Objective f(truth, data, {}, all, 2, ident::ErrorMeasure::AllChannels);
@@ -64,13 +65,13 @@ private slots:
     void allChannelsSeeWhatTheScoredChannelsHide() {
         // A payload's offset barely moves the scored end positions of a gait but tilts the
         // trunk: the all-channel measure grows far more than eq. 8 does.
-        sim::SimModel truth = sim::defaultModel();
+        sim::SimModel truth = test::modelUnderTest();
         sim::setEffectEnabled(truth, "payload", true);
         sim::setParameter(truth, "payload.mass_kg", 0.4);
         sim::setParameter(truth, "payload.y_m", 0.05);
         const ident::Dataset data = noisyData(truth);
         const auto all = everyExperiment(data);
-        sim::SimModel heavier = sim::defaultModel();
+        sim::SimModel heavier = test::modelUnderTest();
         heavier.base.trunkMass_kg += 0.4; // the mass without the offset
         const ident::Objective truthAll(truth, data, {}, all, 2, ident::ErrorMeasure::AllChannels);
         const ident::Objective heavierAll(heavier, data, {}, all, 2,
@@ -80,7 +81,7 @@ private slots:
     }
 
     void residualLengthIsFixedPerExperimentSet() {
-        const sim::SimModel m = sim::defaultModel();
+        const sim::SimModel m = test::modelUnderTest();
         const ident::Dataset data = noisyData(m);
         const auto all = everyExperiment(data);
         const ident::Objective f(m, data, {"k"}, all, 2, ident::ErrorMeasure::AllChannels);

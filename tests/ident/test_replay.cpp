@@ -2,6 +2,7 @@
 // defaults, no hidden effect; run as test_replay_shared where ../shared exists): frames,
 // signs, leg numbering, leg-state IK and the replay itself must reproduce it to within the
 // measurement noise. The rest runs on synthesized data as test_replay.
+#include "../common/engine_under_test.h"
 #include "ident/compare.h"
 #include "ident/standard_experiments.h"
 #include "ident/synthesize.h"
@@ -23,7 +24,7 @@ class TestReplay : public QObject {
     }
 
 private slots:
-    void initTestCase() { model = sim::defaultModel(); }
+    void initTestCase() { model = test::modelUnderTest(); }
 
     void standardExperimentsMatchTheSharedData() {
         const ident::Dataset& baseline = sharedBaseline();
