@@ -298,6 +298,11 @@ void MainWindow::connectRealityGap() {
             document_->setModel(model);
             log(tr("Model identified: error %1 \u2192 %2").arg(r->errorBefore).arg(r->errorAfter));
         });
+    connect(realityGap_, &widgets::RealityGapPanel::modelDiagnosed, this,
+            [this](const sim::SimModel& model, const QString& summary) {
+                document_->setModel(model);
+                log(tr("Model diagnosed: %1; it is the model in use").arg(summary));
+            });
     connect(document_, &ProjectDocument::modelChanged, this, [this] {
         gait_->setModel(document_->project().model);
         realityGap_->setModel(document_->project().model);

@@ -12,6 +12,7 @@
 #include "widgets/reality_gap/identification_view.h"
 #include "widgets/reality_gap/reality_gap_panel.h"
 
+#include <QCheckBox>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -219,6 +220,43 @@ private slots:
         QVERIFY(panel.identification()->errorPoints() >= 1);
         QVERIFY(panel.identification()->parameters()->rowCount() >= 7);
         QVERIFY(panel.identification()->table1()->rowCount() >= 1);
+    }
+
+    /// "Until none": the loop names the hidden sensor offset, stops at `none`, and its final
+    /// model becomes the one in use (compared again, announced by modelDiagnosed).
+    void diagnoseUntilNoneAdoptsTheFinalModel() {
+        QTemporaryDir dir;
+        sim::SimModel truth = sim::defaultModel();
+        sim::setEffectEnabled(truth, "sensor_offset", true);
+        sim::setEffectJoint(truth, "sensor_offset", robot::jointIndex(2, 2)); // leg3_tibia
+        sim::setParameter(truth, "sensor_offset.offset_deg", -3.0);
+        ident::SynthesizeOptions o;
+        o.only = {"leg3_j3", "leg2_j1", "exp1"};
+        o.seed = 4;
+        o.threads = 2;
+        ident::saveDataset(ident::synthesizeDataset(truth, o), dir.path().toStdString());
+
+        RealityGapPanel panel;
+        panel.show();
+        QVERIFY(panel.openDataset(dir.path(), nullptr, false));
+        QVERIFY(panel.untilNoneBox()->isVisible());
+        panel.setLoopCandidates({"sensor_offset", "deadband"});
+        QSignalSpy adopted(&panel, &RealityGapPanel::modelDiagnosed);
+        QSignalSpy compared(panel.runner(), &RealityGapRunner::compared);
+        panel.untilNoneBox()->setChecked(true);
+        panel.diagnose();
+        QVERIFY(panel.runner()->isBusy());
+        QVERIFY(adopted.wait(600000));
+        const QString summary = adopted.front().at(1).toString();
+        QVERIFY2(summary.startsWith("sensor_offset on leg3_tibia") && summary.endsWith("none"),
+                 qPrintable(summary));
+        QVERIFY(sim::effectEnabled(panel.model(), "sensor_offset"));
+        QCOMPARE(sim::effectJoint(panel.model(), "sensor_offset"), robot::jointIndex(2, 2));
+        const double offset = sim::getParameter(panel.model(), "sensor_offset.offset_deg");
+        QVERIFY2(std::abs(offset + 3.0) < 0.3, qPrintable(QString::number(offset)));
+        QVERIFY(QString::fromStdString(panel.model().name).startsWith("diagnosed from"));
+        QVERIFY(compared.wait(120000)); // the lists and charts follow the final model
+        QVERIFY(panel.comparison());
     }
 };
 

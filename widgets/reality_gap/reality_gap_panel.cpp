@@ -147,6 +147,7 @@ RealityGapPanel::RealityGapPanel(QWidget* parent)
                 for (const std::string& w : r->warnings)
                     emit message(QString::fromStdString(w));
             });
+    connect(runner_, &RealityGapRunner::loopDiagnosed, this, &RealityGapPanel::showLoop);
     connect(runner_, &RealityGapRunner::benchCompared, this, &RealityGapPanel::showBenchComparison);
     connect(runner_, &RealityGapRunner::benchDiagnosed, this, &RealityGapPanel::showBenchLoop);
     connect(runner_, &RealityGapRunner::errorPoint, identification_,
@@ -204,6 +205,12 @@ QWidget* RealityGapPanel::makeToolbar() {
            "every measured channel in units of the sensor noise, not only on the scored ones"));
     allChannels_->setChecked(true);
     row->addWidget(allChannels_);
+    untilNone_ = new QCheckBox(tr("Until none"), bar);
+    untilNone_->setToolTip(
+        tr("Diagnose: add the winner, identify again and diagnose again until no effect lowers "
+           "the held-out error significantly; the final model replaces the one in use "
+           "(gaitstudio-cli diagnose --loop)"));
+    row->addWidget(untilNone_);
     identify_ = button(tr("Identify"), tr("Fit the model's free parameters to the data set"));
     cancel_ = button(tr("Cancel"), tr("Stop the running job"));
     title_ = new QLabel(tr("No data set"), bar);
@@ -290,8 +297,43 @@ void RealityGapPanel::diagnose() {
         }
         return;
     }
+    if (untilNone_->isChecked()) {
+        if (runner_->diagnoseLoop(model_, data_, allChannels_->isChecked(), loopCandidates_))
+            status_->setText(tr("Diagnosing until none (minutes per step)\u2026"));
+        return;
+    }
     if (runner_->diagnose(model_, data_, allChannels_->isChecked()))
         status_->setText(tr("Diagnosing\u2026"));
+}
+
+void RealityGapPanel::showLoop(std::shared_ptr<const ident::DiagnoseLoopResult> result) {
+    QStringList steps;
+    for (const ident::DiagnoseLoopStep& s : result->steps)
+        steps << QString::fromStdString(s.added + (s.joint.empty() ? "" : " on " + s.joint));
+    const QString summary = steps.isEmpty() ? tr("no step") : steps.join(QString(" \u2192 "));
+    if (!result->steps.empty()) {
+        // the last diagnosis's ranking, shared with the loop's result
+        diagnosis_->setResult(
+            std::shared_ptr<const ident::DiagnoseResult>(result, &result->steps.back().diagnosis));
+        tabs_->setCurrentWidget(diagnosisStack_);
+        for (const ident::DiagnoseLoopStep& s : result->steps)
+            for (const std::string& w : s.diagnosis.warnings)
+                emit message(QString::fromStdString(w));
+    }
+    emit message(tr("Diagnosis loop: %1 (%2 s)").arg(summary).arg(result->wall_s, 0, 'f', 0));
+    if (result->cancelled || result->named.empty() || !result->endedAtNone) {
+        status_->setText(
+            result->cancelled
+                ? tr("Diagnosis loop cancelled after %1; the model in use stays").arg(summary)
+                : tr("Diagnosis loop: %1; the model in use stays").arg(summary));
+        return;
+    }
+    model_ = result->model;
+    model_.name = "diagnosed from " +
+                  QFileInfo(QString::fromStdString(data_->folder)).fileName().toStdString();
+    status_->setText(tr("Diagnosis loop: %1; final model in use").arg(summary));
+    emit modelDiagnosed(model_, summary);
+    runner_->compare(model_, data_); // the lists and charts follow the new model
 }
 
 void RealityGapPanel::addEffect(const ident::CandidateResult& candidate) {
@@ -389,6 +431,7 @@ void RealityGapPanel::showKind() {
     replayStack_->setCurrentWidget(bench_ ? static_cast<QWidget*>(benchReplay_) : replay3d_);
     diagnosisStack_->setCurrentWidget(bench_ ? static_cast<QWidget*>(benchLoop_) : diagnosis_);
     allChannels_->setVisible(!bench_);
+    untilNone_->setVisible(!bench_); // on bench data Diagnose always runs the loop
     identify_->setToolTip(bench_ ? tr("Bench data: gaitstudio-cli identify DATASET fits the bench "
                                       "model; here Diagnose runs the whole loop")
                                  : tr("Fit the model's free parameters to the data set"));

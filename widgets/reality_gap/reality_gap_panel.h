@@ -45,7 +45,13 @@ public:
     bool openDataset(const QString& path, QString* error = nullptr, bool compareNow = true);
     const DatasetPtr& dataset() const { return data_; }
     void compare();
+    /// One diagnosis, or with "Until none" checked the whole loop (ident::diagnoseLoop), whose
+    /// final model replaces the one in use.
     void diagnose();
+    /// What the loop tries (empty, the default: every effect the model lacks).
+    void setLoopCandidates(std::vector<std::string> candidates) {
+        loopCandidates_ = std::move(candidates);
+    }
     void addEffect(const ident::CandidateResult& candidate);
     void identify();
     /// What Identify (and adding an effect, with at most 40 evaluations) runs with.
@@ -56,6 +62,7 @@ public:
     ChannelChart* channelChart() const { return chart_; }
     ErrorHeatMap* heatMap() const { return heat_; }
     DiagnosisView* diagnosis() const { return diagnosis_; }
+    QCheckBox* untilNoneBox() const { return untilNone_; }
     IdentificationView* identification() const { return identification_; }
     /// The selected experiment in 3D: simulated robot, measured ghost.
     ExperimentReplayView* replayView() const { return replay3d_; }
@@ -71,6 +78,8 @@ signals:
     /// Identification finished with a better model (effects and parameters).
     void modelIdentified(const gs::sim::SimModel& model,
                          std::shared_ptr<const gs::ident::IdentifyResult> result);
+    /// The diagnosis loop ended at `none` with effects named: `model` has them, fitted.
+    void modelDiagnosed(const gs::sim::SimModel& model, const QString& summary);
     void message(const QString& text);
 
 private:
@@ -84,6 +93,7 @@ private:
     void showReplay(const QString& experimentId);
     void showBenchComparison(std::shared_ptr<const ident::BenchComparison> result);
     void showBenchLoop(std::shared_ptr<const ident::BenchDiagnoseResult> result);
+    void showLoop(std::shared_ptr<const ident::DiagnoseLoopResult> result);
     void showKind(); // Ragno's views or the bench's
 
     RealityGapRunner* runner_;
@@ -111,6 +121,8 @@ private:
     QProgressBar* progress_;
     QToolButton *compare_, *diagnose_, *identify_, *cancel_;
     QCheckBox* allChannels_;
+    QCheckBox* untilNone_;
+    std::vector<std::string> loopCandidates_;
 };
 
 } // namespace gs::widgets

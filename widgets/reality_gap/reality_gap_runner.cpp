@@ -81,6 +81,22 @@ bool RealityGapRunner::diagnose(const sim::SimModel& model, DatasetPtr data, boo
     });
 }
 
+bool RealityGapRunner::diagnoseLoop(const sim::SimModel& model, DatasetPtr data, bool allChannels,
+                                    std::vector<std::string> candidates) {
+    return launch([this, model, data, allChannels, candidates] {
+        ident::DiagnoseLoopOptions options;
+        options.diagnose.threads = threads_;
+        options.diagnose.allChannels = allChannels;
+        options.diagnose.candidates = candidates;
+        options.progress = [this](const Progress& p) {
+            return postProgress(QString::fromStdString(p.stage), p.fraction);
+        };
+        auto result = std::make_shared<const ident::DiagnoseLoopResult>(
+            ident::diagnoseLoop(model, *data, options));
+        return std::function<void()>([this, result] { emit loopDiagnosed(result); });
+    });
+}
+
 bool RealityGapRunner::identify(const sim::SimModel& model, DatasetPtr data,
                                 ident::IdentifyOptions options) {
     return launch([this, model, data, options]() mutable {

@@ -7,6 +7,7 @@
 #include "ident/compare.h"
 #include "ident/dataset.h"
 #include "ident/diagnose.h"
+#include "ident/diagnose_loop.h"
 #include "ident/identify.h"
 
 #include <QObject>
@@ -32,6 +33,10 @@ public:
     bool compare(const sim::SimModel& model, DatasetPtr data);
     /// allChannels: DiagnoseOptions::allChannels (floor candidates judged on every channel).
     bool diagnose(const sim::SimModel& model, DatasetPtr data, bool allChannels = true);
+    /// The diagnosis loop (ident::diagnoseLoop): add the winner, re-identify, diagnose again
+    /// until `none`. Cancel stops it with the steps completed. Empty candidates: every effect.
+    bool diagnoseLoop(const sim::SimModel& model, DatasetPtr data, bool allChannels = true,
+                      std::vector<std::string> candidates = {});
     /// Identification with `options` (its progress callback is replaced).
     bool identify(const sim::SimModel& model, DatasetPtr data, ident::IdentifyOptions options);
     /// A bench data set (setup bench) in a bench model: the angle replay and its error.
@@ -47,6 +52,7 @@ signals:
     void errorPoint(int evaluations, double error);
     void compared(std::shared_ptr<const gs::ident::ComparisonResult> result);
     void diagnosed(std::shared_ptr<const gs::ident::DiagnoseResult> result);
+    void loopDiagnosed(std::shared_ptr<const gs::ident::DiagnoseLoopResult> result);
     void identified(std::shared_ptr<const gs::ident::IdentifyResult> result);
     void benchCompared(std::shared_ptr<const gs::ident::BenchComparison> result);
     void benchDiagnosed(std::shared_ptr<const gs::ident::BenchDiagnoseResult> result);
