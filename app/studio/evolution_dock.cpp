@@ -137,6 +137,8 @@ void EvolutionDock::recordOutcomes() {
         r.bestSpeed_mps = o.result.bestFitness.speed_mps;
         r.bestFitness = o.result.bestFitness.fitness;
         r.bestFeasible = o.result.bestFitness.feasible;
+        r.engine = o.engine;
+        r.crossEngine = o.crossEngine;
         document_->addEvolution(r);
     }
 }

@@ -57,8 +57,30 @@ std::vector<evo::HistoryPoint> historyFromJson(const JsonReader& rows) {
     return out;
 }
 
+Json crossEngineToJson(const evaluation::CrossEngineCheck& c) {
+    return {{"done", c.done},
+            {"engine", sim::engineName(c.engine)},
+            {"speed_mps", evo::numberToJson(c.speed_mps)},
+            {"difference", evo::numberToJson(c.difference)},
+            {"flagged", c.flagged},
+            {"note", c.note}};
+}
+
+evaluation::CrossEngineCheck crossEngineFromJson(const JsonReader& n) {
+    evaluation::CrossEngineCheck c;
+    c.done = n.boolean("done", false);
+    c.engine = sim::parseEngine(n.string("engine", "ode"), n.file() + ": " + n.keyPath("engine"));
+    c.speed_mps = evo::numberFromJson(n.at("speed_mps"));
+    c.difference = evo::numberFromJson(n.at("difference"));
+    c.flagged = n.boolean("flagged", false);
+    c.note = n.string("note", "");
+    return c;
+}
+
 Json evolutionToJson(const EvolutionRecord& r) {
     return {{"label", r.label},
+            {"engine", sim::engineName(r.engine)},
+            {"cross_engine", crossEngineToJson(r.crossEngine)},
             {"stage", r.stage},
             {"seed", r.seed},
             {"max_population", r.maxPopulation},
@@ -86,6 +108,12 @@ EvolutionRecord evolutionFromJson(const JsonReader& n) {
     r.bestFeasible = n.boolean("best_feasible", false);
     r.best = gait::gaitFromJson(n.at("best_gait").node(), n.file() + ": " + n.keyPath("best_gait"));
     r.history = historyFromJson(n.at("history"));
+    // Projects written before the cross-engine check: ODE, not checked.
+    if (n.has("engine"))
+        r.engine =
+            sim::parseEngine(n.string("engine", "ode"), n.file() + ": " + n.keyPath("engine"));
+    if (n.has("cross_engine"))
+        r.crossEngine = crossEngineFromJson(n.at("cross_engine"));
     return r;
 }
 

@@ -4,6 +4,7 @@
 // and identifications. Plain C++; reading validates and throws gs::InputError naming the file
 // and key, so a broken file never reaches the project in memory.
 #include "common/json_util.h"
+#include "evaluation/cross_engine.h"
 #include "evo/result.h"
 #include "gait/gait.h"
 #include "sim/model.h"
@@ -30,6 +31,9 @@ struct EvolutionRecord {
     double bestSpeed_mps = 0;
     double bestFitness = 0;
     bool bestFeasible = false;
+    sim::Engine engine = sim::Engine::Ode; // the engine the run evolved on
+    /// The best gait re-simulated on the other engine (`done` false: not checked, and why).
+    evaluation::CrossEngineCheck crossEngine;
 
     bool operator==(const EvolutionRecord&) const = default;
 };

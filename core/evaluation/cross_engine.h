@@ -23,6 +23,8 @@ struct CrossEngineCheck {
     double difference = 0; // relative to the own engine's speed: other / own - 1
     bool flagged = false;  // |difference| > tolerance
     std::string note;      // why not done, or what the flag means
+
+    bool operator==(const CrossEngineCheck&) const = default;
 };
 
 /// Walks `gait` for `duration_s` on the engine that `model` does not name; `ownSpeed_mps` is

@@ -51,6 +51,13 @@ class TestProject : public QObject {
         r.bestSpeed_mps = 0.081;
         r.bestFitness = 0.081;
         r.bestFeasible = true;
+        r.engine = sim::Engine::Mujoco;
+        r.crossEngine.done = true;
+        r.crossEngine.engine = sim::Engine::Ode;
+        r.crossEngine.speed_mps = 0.0945;
+        r.crossEngine.difference = 0.1667;
+        r.crossEngine.flagged = true;
+        r.crossEngine.note = "16.7 % apart";
         p.evolution.push_back(r);
         IdentificationRecord id;
         id.dataset = p.datasets[0];
@@ -85,6 +92,9 @@ private slots:
         QVERIFY(back.evolution[0].history == p.evolution[0].history);
         QVERIFY(back.evolution[0].best == p.evolution[0].best);
         QVERIFY(back.evolution == p.evolution);
+        QCOMPARE(back.evolution[0].engine, sim::Engine::Mujoco);
+        QCOMPARE(back.evolution[0].crossEngine.speed_mps, 0.0945);
+        QVERIFY(back.evolution[0].crossEngine.flagged);
         QVERIFY(back.identification == p.identification);
         QVERIFY(back == p);
         // Data sets inside the project folder are written relative to it.
@@ -106,6 +116,23 @@ private slots:
         other.open(second);
         QVERIFY(other.project() == doc.project());
         QCOMPARE(other.project().gaits[0].states[2][3], 4);
+    }
+
+    /// A project written before the cross-engine check (no "engine", no "cross_engine") opens
+    /// with its runs on ODE, not checked.
+    void runsWithoutTheCrossEngineCheckOpen() {
+        QTemporaryDir dir;
+        const Project p = richProject(dir.path());
+        Json doc = Json::parse(projectToText(p, dir.path().toStdString()));
+        doc["evolution"][0].erase("engine");
+        doc["evolution"][0].erase("cross_engine");
+        const QString path = dir.filePath("old.gaitstudio");
+        write(path, QByteArray::fromStdString(doc.dump(2)));
+        const Project back = loadProject(path.toStdString());
+        QCOMPARE(back.evolution.size(), size_t(1));
+        QCOMPARE(back.evolution[0].engine, sim::Engine::Ode);
+        QVERIFY(!back.evolution[0].crossEngine.done);
+        QCOMPARE(back.evolution[0].bestSpeed_mps, p.evolution[0].bestSpeed_mps);
     }
 
     void brokenFilesAreRefusedWithTheReason_data() {
