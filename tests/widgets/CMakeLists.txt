@@ -8,15 +8,9 @@ set(GS_WIDGETS_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/widgets-output")
 gs_add_test(test_gait_editor SOURCES test_gait_editor.cpp LIBS gs_widgets TIMEOUT 120)
 gs_add_test(test_wizard SOURCES test_wizard.cpp LIBS gaitstudio_app TIMEOUT 300)
 # The cross-engine check in the studio: the Evolution dock's report and the wizard's
-# "Evolve on MuJoCo, confirm on ODE" (each a few seconds). Without MuJoCo there is no other
-# engine: the dock says so (cross_engine_text.cpp) and the wizard hides the option.
-set(GS_MUJOCO_WIDGET_TESTS "")
-if(TARGET gs_sim_mujoco)
-    gs_add_test(test_cross_engine_dock SOURCES test_cross_engine_dock.cpp LIBS gaitstudio_app
-                TIMEOUT 120)
-    gs_add_test(test_wizard_mujoco SOURCES test_wizard_mujoco.cpp LIBS gaitstudio_app TIMEOUT 120)
-    set(GS_MUJOCO_WIDGET_TESTS test_cross_engine_dock test_wizard_mujoco)
-endif()
+# "Evolve on MuJoCo, confirm on ODE" (each a few seconds).
+gs_add_test(test_cross_engine_dock SOURCES test_cross_engine_dock.cpp LIBS gaitstudio_app TIMEOUT 120)
+gs_add_test(test_wizard_mujoco SOURCES test_wizard_mujoco.cpp LIBS gaitstudio_app TIMEOUT 120)
 gs_add_test(test_project SOURCES test_project.cpp LIBS gaitstudio_app)
 gs_add_test(test_widget_golden SOURCES test_widget_golden.cpp LIBS gs_widgets TIMEOUT 120)
 gs_add_test(test_event_loop SOURCES test_event_loop.cpp LIBS gs_widgets TIMEOUT 300 COST 42)
@@ -37,7 +31,7 @@ if(TARGET gaitstudio-robotd)
         GS_WIDGETS_OUTPUT_DIR="${GS_WIDGETS_OUTPUT_DIR}")
     add_dependencies(test_robot_panel gaitstudio-robotd)
 endif()
-foreach(t test_gait_editor test_wizard ${GS_MUJOCO_WIDGET_TESTS} test_project
+foreach(t test_gait_editor test_wizard test_cross_engine_dock test_wizard_mujoco test_project
         test_widget_golden test_event_loop test_bench_workbench test_reality_gap test_plot_export test_studio_files)
     target_compile_definitions(${t} PRIVATE GS_WIDGETS_OUTPUT_DIR="${GS_WIDGETS_OUTPUT_DIR}")
 endforeach()
