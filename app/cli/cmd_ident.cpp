@@ -390,10 +390,13 @@ int runDiagnose(const DiagnoseArgs& a) {
         rankingText(s.diagnosis);
         h << "\n";
     }
-    h << "named: ";
-    for (size_t i = 0; i < loop.named.size(); ++i)
-        h << (i ? ", " : "") << loop.named[i];
-    h << (loop.named.empty() ? "nothing" : "")
+    const auto named = [&loop](const char* separator) {
+        std::string text;
+        for (const auto& e : loop.named)
+            text += (text.empty() ? "" : separator) + e;
+        return text.empty() ? std::string("nothing") : text;
+    };
+    h << "named: " << named(", ")
       << (loop.cancelled     ? " (cancelled)"
           : loop.endedAtNone ? ", then none"
                              : " (steps ran out before none)")
@@ -401,12 +404,7 @@ int runDiagnose(const DiagnoseArgs& a) {
     Json out = ident::diagnoseLoopToJson(loop);
     if (!a.out.empty()) {
         sim::SimModel final_ = loop.model;
-        final_.name = model.name + " + " + (loop.named.empty() ? "nothing" : [&] {
-                          std::string n;
-                          for (const auto& e : loop.named)
-                              n += (n.empty() ? "" : " + ") + e;
-                          return n;
-                      }());
+        final_.name = model.name + " + " + named(" + ");
         sim::saveModel(final_, a.out);
         out["out"] = a.out;
         h << "wrote the final model to " << a.out << "\n";

@@ -109,9 +109,7 @@ EvolutionRecord evolutionFromJson(const JsonReader& n) {
     r.best = gait::gaitFromJson(n.at("best_gait").node(), n.file() + ": " + n.keyPath("best_gait"));
     r.history = historyFromJson(n.at("history"));
     // Projects written before the cross-engine check: ODE, not checked.
-    if (n.has("engine"))
-        r.engine =
-            sim::parseEngine(n.string("engine", "ode"), n.file() + ": " + n.keyPath("engine"));
+    r.engine = sim::parseEngine(n.string("engine", "ode"), n.file() + ": " + n.keyPath("engine"));
     if (n.has("cross_engine"))
         r.crossEngine = crossEngineFromJson(n.at("cross_engine"));
     return r;

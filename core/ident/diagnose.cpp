@@ -362,9 +362,7 @@ Json diagnoseToJson(const DiagnoseResult& r) {
     Json evidence = Json::array();
     for (const auto& w : r.evidence)
         evidence.push_back(w.activity);
-    Json base = Json::object();
-    for (const auto& name : sim::freeParameterNames(r.baseModel))
-        base[name] = sim::getParameter(r.baseModel, name);
+    const Json base = sim::freeParameterValues(r.baseModel);
     return {{"verdict", r.verdict},    {"base_error", r.baseError}, {"base_heldout", r.baseHeldout},
             {"base_parameters", base}, {"ranking", ranking},        {"explanation", r.explanation},
             {"evidence", evidence},    {"warnings", r.warnings},    {"wall_s", r.wall_s},

@@ -73,25 +73,19 @@ Json diagnoseLoopToJson(const DiagnoseLoopResult& r) {
     Json steps = Json::array();
     for (size_t i = 0; i < r.steps.size(); ++i) {
         const DiagnoseLoopStep& s = r.steps[i];
-        Json values = Json::object();
-        for (const auto& [k, v] : s.values)
-            values[k] = v;
         steps.push_back({{"step", i + 1},
                          {"added", s.added},
                          {"joint", s.joint},
-                         {"parameters", values},
+                         {"parameters", Json(s.values)},
                          {"heldout_before", s.heldoutBefore},
                          {"heldout_after", s.heldoutAfter},
                          {"measure", errorMeasureName(s.measure)},
                          {"explanation", s.diagnosis.explanation},
                          {"diagnosis", diagnoseToJson(s.diagnosis)}});
     }
-    Json final_ = Json::object();
-    for (const auto& name : sim::freeParameterNames(r.model))
-        final_[name] = sim::getParameter(r.model, name);
     return {{"steps", steps},
             {"named", r.named},
-            {"final_parameters", final_},
+            {"final_parameters", sim::freeParameterValues(r.model)},
             {"ended_at_none", r.endedAtNone},
             {"cancelled", r.cancelled},
             {"wall_s", r.wall_s}};

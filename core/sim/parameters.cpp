@@ -127,4 +127,11 @@ std::vector<std::string> freeParameterNames(const SimModel& model) {
     return names;
 }
 
+std::map<std::string, double> freeParameterValues(const SimModel& model) {
+    std::map<std::string, double> values;
+    for (const auto& name : freeParameterNames(model))
+        values[name] = getParameter(model, name);
+    return values;
+}
+
 } // namespace gs::sim

@@ -5,6 +5,7 @@
 #include "sim/effects/registry.h"
 #include "sim/model.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,5 +42,7 @@ std::vector<std::string> enabledEffects(const SimModel& model);
 
 /// Base parameters plus the parameters of every enabled effect.
 std::vector<std::string> freeParameterNames(const SimModel& model);
+/// Each of freeParameterNames(model) with its value in `model`.
+std::map<std::string, double> freeParameterValues(const SimModel& model);
 
 } // namespace gs::sim

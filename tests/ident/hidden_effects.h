@@ -161,6 +161,19 @@ inline std::string parameterErrors(const sim::SimModel& truth,
     return out.str();
 }
 
+/// The closing lines of a table: how many estimates, their median and largest relative error,
+/// and each one left on a start-grid point.
+inline std::string parameterSummary(const std::vector<double>& errors,
+                                    const std::vector<std::string>& onGrid) {
+    std::ostringstream s;
+    s << errors.size() << " estimates, median " << 100 * median(errors) << " %, largest "
+      << 100 * (errors.empty() ? 0 : *std::max_element(errors.begin(), errors.end()))
+      << " %; on a start-grid point: " << onGrid.size();
+    for (const auto& g : onGrid)
+        s << "\n  " << g;
+    return s.str();
+}
+
 /// The truth's free parameters and the joints of its one-joint effects, for the log.
 inline std::string hiddenText(const sim::SimModel& truth) {
     std::ostringstream hidden;

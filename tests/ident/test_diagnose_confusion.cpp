@@ -96,13 +96,8 @@ private slots:
         }
         s << "\n"
           << correct << " of " << total << " named correctly; slowest diagnosis " << slowest
-          << " s\nparameter errors of the named effects: " << paramErrors.size()
-          << " estimates, median " << 100 * test::median(paramErrors) << " %, largest "
-          << 100 * (paramErrors.empty() ? 0
-                                        : *std::max_element(paramErrors.begin(), paramErrors.end()))
-          << " %; on a start-grid point: " << onGrid.size();
-        for (const auto& g : onGrid)
-            s << "\n  " << g;
+          << " s\nparameter errors of the named effects: "
+          << test::parameterSummary(paramErrors, onGrid);
         qInfo("%s", s.str().c_str());
         const double need = envDouble("GS_CONFUSION_MIN_CORRECT", 1.0);
         QVERIFY2(correct >= need * total - 1e-9, s.str().c_str());

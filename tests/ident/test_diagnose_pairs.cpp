@@ -98,9 +98,7 @@ private slots:
                 atNone += r.endedAtNone;
                 correct += gotBoth && r.endedAtNone && r.named.size() == 2;
 
-                std::map<std::string, double> final_;
-                for (const auto& name : sim::freeParameterNames(r.model))
-                    final_[name] = sim::getParameter(r.model, name);
+                const std::map<std::string, double> final_ = sim::freeParameterValues(r.model);
                 std::string estimates;
                 for (const std::string& e : {first, second})
                     if (contains(r.named, e))
@@ -129,13 +127,8 @@ private slots:
           << both << " of " << total << " cases named both hidden effects (" << inOrder
           << " in the listed order); the loop ended at none in " << atNone << "; both and "
           << "exactly both, then none: " << correct << " of " << total
-          << "\nparameter errors of the named hidden effects (final model): " << paramErrors.size()
-          << " estimates, median " << 100 * test::median(paramErrors) << " %, largest "
-          << 100 * (paramErrors.empty() ? 0
-                                        : *std::max_element(paramErrors.begin(), paramErrors.end()))
-          << " %; on a start-grid point: " << onGrid.size();
-        for (const auto& g : onGrid)
-            s << "\n  " << g;
+          << "\nparameter errors of the named hidden effects (final model): "
+          << test::parameterSummary(paramErrors, onGrid);
         qInfo("%s", s.str().c_str());
         const double need = envDouble("GS_PAIRS_MIN_CORRECT", 0.7);
         QVERIFY2(correct >= need * total - 1e-9, s.str().c_str());
