@@ -95,8 +95,14 @@ std::vector<std::string> candidatesOf(const sim::SimModel& current, const Diagno
                 warnings.push_back(e.name + ": not a candidate, it would drive a joint that an "
                                             "effect of the model drives already");
         }
-    for (const std::string& effect : candidates)
+    for (const std::string& effect : candidates) {
         effectOf(effect); // names an unknown one
+        if (const std::string why = sim::engineCannotExpress(current, effect); !why.empty())
+            throwInputError(current.sourceFile, "candidates",
+                            "the " + sim::engineName(current.engine) +
+                                " engine cannot express this effect (" + why + ")",
+                            effect);
+    }
     return candidates;
 }
 
@@ -137,20 +143,48 @@ struct Run {
     }
 };
 
-/// 1. Re-identifies the current model: servo (and enabled effects) on the stand, trunk mass
-///    on the floor.
+/// The parameters re-identified with the base model: on the stand the servo's and those of the
+/// enabled effects the stand sees; on the floor the trunk mass and those of the enabled effects
+/// only the floor sees (a payload or soft floor added by an earlier step of the loop, fitted
+/// then with a few floor iterations only, is refined here).
+/// The compass search's budget per floor parameter when the model carries floor effects.
+constexpr int kFloorSearchEvaluations = 12;
+
+struct BaseParameters {
+    std::vector<std::string> stand = {"k", "omega_max"};
+    std::vector<std::string> floor = {"trunk_mass"};
+};
+
+BaseParameters baseParametersOf(const sim::SimModel& current) {
+    BaseParameters out;
+    for (const auto& e : sim::enabledEffects(current)) {
+        auto& to = hintsOf(e).setups == sim::Setups::Floor ? out.floor : out.stand;
+        for (const auto& p : sim::findEffect(e)->parameters)
+            to.push_back(p);
+    }
+    return out;
+}
+
+/// 1. Re-identifies the current model: servo and stand-seen effects on the stand, trunk mass
+///    and floor effects on the floor.
 sim::SimModel reidentify(const Run& run, const sim::SimModel& current,
-                         const std::vector<std::string>& servo) {
+                         const BaseParameters& params) {
     sim::SimModel base = current;
     if (!run.lists.stand.empty())
-        base = fitParameters(base, run.data, servo, run.lists.stand, run.threads,
+        base = fitParameters(base, run.data, params.stand, run.lists.stand, run.threads,
                              run.opt.refineIterations, {})
                    .model;
-    if (!run.lists.floor.empty() && !run.cancelled)
-        base = fitParameters(base, run.data, {"trunk_mass"}, run.lists.floor, run.threads, 2,
-                             trunkMassGrid(run.floorMeasure().kind), run.floorMeasure())
-                   .model;
-    return base;
+    if (run.lists.floor.empty() || run.cancelled)
+        return base;
+    const Grid trunk = trunkMassGrid(run.floorMeasure().kind);
+    if (params.floor.size() == 1)
+        return fitParameters(base, run.data, params.floor, run.lists.floor, run.threads, 2, trunk,
+                             run.floorMeasure())
+            .model;
+    return searchParameters(base, run.data, params.floor, run.lists.floor, run.threads,
+                            kFloorSearchEvaluations * static_cast<int>(params.floor.size()), trunk,
+                            run.floorMeasure())
+        .model;
 }
 
 /// The base model's figures the candidates are compared with.
@@ -290,11 +324,9 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     const std::vector<std::string> candidates = candidatesOf(current, opt, out.warnings);
 
     report(stageAt("re-identifying the base model", 0.02));
-    std::vector<std::string> servo = {"k", "omega_max"};
-    for (const auto& e : sim::enabledEffects(current))
-        for (const auto& p : sim::findEffect(e)->parameters)
-            servo.push_back(p);
-    out.baseModel = reidentify(run, current, servo);
+    const BaseParameters params = baseParametersOf(current);
+    const std::vector<std::string>& servo = params.stand;
+    out.baseModel = reidentify(run, current, params);
     const BaseFigures figures = baseFigures(run, candidates, servo, out);
 
     report(stageAt("comparing the base model with the data", 0.1));

@@ -71,6 +71,18 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
     return {f.modelAt(u), best, f.residuals(u)}; // u is most often still remembered
 }
 
+Fit searchParameters(const sim::SimModel& start, const Dataset& data,
+                     const std::vector<std::string>& names, const ExperimentList& list, int threads,
+                     int maxEvaluations, const Grid& grid, const Measure& measure) {
+    const Fit started = fitParameters(start, data, names, list, threads, 0, grid, measure);
+    const std::unique_ptr<Objective> objective =
+        objectiveFor(started.model, data, names, list, threads, measure);
+    const SearchResult s =
+        searchCompass([&](const std::vector<double>& u) { return objective->error(u); },
+                      objective->normalisedStart(), 0.05, 0.005, maxEvaluations);
+    return {objective->modelAt(s.best), s.bestError, objective->residuals(s.best)};
+}
+
 const sim::Effect& effectOf(const std::string& name) {
     const sim::Effect* e = sim::effectNamed(name);
     if (!e)

@@ -6,6 +6,7 @@
 #include "ident/objective.h"
 
 #include <cstdint>
+#include <functional>
 
 namespace gs::ident {
 
@@ -28,6 +29,15 @@ SearchResult searchEA(const Objective& f, const std::vector<double>& start, int 
 /// CMA-ES (pagmo2), one generation per call so that progress and cancel work.
 SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, int maxEvaluations,
                          uint64_t seed, const ProgressCallback& progress);
+
+/// Compass (pattern) search of [0, 1]^p from `start`: each coordinate is tried at ±step; a move
+/// that lowers the error is kept, and when none does the step halves. It needs no derivatives,
+/// so it walks the rough error of floor experiments (contacts make it jagged on the scale of
+/// the finite-difference probes), where Levenberg-Marquardt stalls. Stops after
+/// `maxEvaluations` errors (the start's included) or when the step falls below `minStep`.
+using ErrorFunction = std::function<double(const std::vector<double>&)>;
+SearchResult searchCompass(const ErrorFunction& error, const std::vector<double>& start,
+                           double step, double minStep, int maxEvaluations);
 
 struct RefineResult {
     std::vector<double> best;

@@ -141,6 +141,10 @@ private slots:
             const QJsonObject o = QJsonDocument::fromJson(r.out).object();
             QCOMPARE(o["engine"].toString(), QString("mujoco"));
             QVERIFY(o["speed_mps"].isDouble());
+            // a candidate the engine cannot express is refused before any fit, by name
+            expectBadInput({"diagnose", GS_SOURCE_DIR "/resources/examples/backlash-example",
+                            "--engine", "mujoco", "--candidates", "latency,backlash"},
+                           {"candidates", "backlash", "mujoco"});
         } else { // without it: a clear message
             QCOMPARE(r.code, 2);
             QVERIFY2(r.err.contains("libmujoco-dev"), qPrintable(r.err));

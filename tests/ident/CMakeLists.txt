@@ -17,12 +17,15 @@ gs_add_test(test_replay SOURCES test_replay.cpp LIBS gs_ident
 gs_add_test_run(test_replay_shared PROGRAM test_replay NEEDS_SHARED
                 ARGS standardExperimentsMatchTheSharedData baselineReplaysWithinNoise)
 gs_add_test(test_objective SOURCES test_objective.cpp LIBS gs_ident)
+gs_add_test(test_compass_search SOURCES test_compass_search.cpp LIBS gs_ident)
 # The engine-independent replay and scoring tests again on the MuJoCo engine, when it is built
 # (the shared baseline was made by an ODE simulator: test_replay_shared stays on ODE).
 if(TARGET gs_sim_mujoco)
     gs_add_test_run(test_replay_mujoco PROGRAM test_replay ENV GS_TEST_ENGINE=mujoco
                     ARGS synthesizedDataReplaysExactly noiseIsSeededAndSized)
     gs_add_test_run(test_objective_mujoco PROGRAM test_objective ENV GS_TEST_ENGINE=mujoco)
+    gs_add_test_run(test_identify_mujoco PROGRAM test_diagnose ENV GS_TEST_ENGINE=mujoco
+                    ARGS identifyRecoversServoParameters)
 endif()
 # The synthesized 40 ms latency is a long test: CI names a hidden 40 ms latency end to end
 # through the robot link instead (test_robot_diagnose), the same check by a longer road.
@@ -39,6 +42,11 @@ gs_add_test_run(test_diagnose_latency PROGRAM test_diagnose ARGS hiddenLatencyIs
                 LABELS long TIMEOUT 900)
 gs_add_test(test_diagnose_channels SOURCES test_diagnose_channels.cpp LIBS gs_ident TIMEOUT 900
             LABELS nosan COST 285)
+if(TARGET gs_sim_mujoco)
+    gs_add_test_run(test_diagnose_loop_mujoco PROGRAM test_diagnose_channels LABELS nosan
+                    ENV GS_TEST_ENGINE=mujoco TIMEOUT 600
+                    ARGS sensorOffsetIsNamedOnItsOwnChannelAndTheLoopCloses)
+endif()
 # The confusion table of issue 3: every effect x 3 seeds (+ none), all candidates. Hours of CPU
 # in one test function, so QtTest's function timeout is the test's own 4 h:
 # `ctest -L long -R confusion`. CI runs the quick version below on the same code.

@@ -1,6 +1,7 @@
 // The reality-gap loop on data with a hidden effect: diagnose names it, the fit recovers it,
 // and once it is in the model the diagnosis says "none". Every diagnosis here weighs all
 // candidates of the effect library; the confusion table over every effect is `ctest -L long`.
+#include "../common/engine_under_test.h"
 #include "ident/diagnose.h"
 #include "ident/identify.h"
 #include "ident/synthesize.h"
@@ -71,7 +72,7 @@ private slots:
     }
 
     void identifyRecoversServoParameters() {
-        sim::SimModel truth = sim::defaultModel();
+        sim::SimModel truth = test::modelUnderTest();
         truth.base.servoGain_per_s = 11.0;
         truth.base.omegaMax_rad_s = 5.2;
         ident::SynthesizeOptions so;
@@ -86,7 +87,7 @@ private slots:
             reports.push_back(p);
             return true;
         };
-        const ident::IdentifyResult r = ident::identify(sim::defaultModel(), d, o);
+        const ident::IdentifyResult r = ident::identify(test::modelUnderTest(), d, o);
         QVERIFY(r.errorAfter < 0.5 * r.errorBefore);
         // the searches' reports as the whole call's: simulations counted up, the global
         // search's best error never above the start's, the fraction below 1 until the end

@@ -3,9 +3,11 @@
 // attitude and IMU of the floor experiments, with its offset; a sensor offset, which only its
 // own joint's measured angle shows, is named with its joint and size, and the loop
 // (ident::diagnoseLoop) closes at `none`.
+#include "../common/engine_under_test.h"
 #include "ident/diagnose.h"
 #include "ident/diagnose_loop.h"
 #include "ident/synthesize.h"
+#include "sim/engine.h"
 #include "sim/parameters.h"
 
 #include <QTest>
@@ -47,8 +49,37 @@ private slots:
                 QCOMPARE(other.measure, ident::ErrorMeasure::Scored);
     }
 
-    void sensorOffsetIsNamedOnItsOwnChannelAndTheLoopCloses() {
+    /// What an earlier step of the loop added with a few floor iterations is refined when the
+    /// model is re-identified: the floor effect's parameters with the trunk mass, on the floor.
+    void anEnabledPayloadIsRefinedOnTheFloor() {
         sim::SimModel truth = sim::defaultModel();
+        sim::setEffectEnabled(truth, "payload", true);
+        sim::setParameter(truth, "payload.mass_kg", 0.4);
+        sim::setParameter(truth, "payload.y_m", 0.08);
+        ident::SynthesizeOptions so;
+        so.seed = 1;
+        so.only = {"exp1", "exp5", "exp6"}; // a stand experiment and two gaits
+        const ident::Dataset data = ident::synthesizeDataset(truth, so);
+        sim::SimModel current = sim::defaultModel();
+        sim::setEffectEnabled(current, "payload", true);
+        sim::setParameter(current, "payload.mass_kg", 0.2);
+        sim::setParameter(current, "payload.y_m", 0.04); // a point of its start grid
+        ident::DiagnoseOptions o;
+        o.candidates = {"latency"};
+        const ident::DiagnoseResult r = ident::diagnose(current, data, o);
+        const double y = sim::getParameter(r.baseModel, "payload.y_m");
+        const double total = sim::getParameter(r.baseModel, "payload.mass_kg") +
+                             sim::getParameter(r.baseModel, "trunk_mass");
+        qInfo("re-identified: payload at y = %.3f m, trunk + payload %.3f kg (truth 0.08 m, "
+              "1.41 kg; start 0.04 m, 1.2 kg) (%.0f s)",
+              y, total, r.wall_s);
+        QVERIFY2(std::abs(y - 0.08) < 0.015, qPrintable(QString::number(y)));
+        QVERIFY2(std::abs(total - 1.41) < 0.1, qPrintable(QString::number(total)));
+        QCOMPARE(QString::fromStdString(r.verdict), QString("none"));
+    }
+
+    void sensorOffsetIsNamedOnItsOwnChannelAndTheLoopCloses() {
+        sim::SimModel truth = test::modelUnderTest();
         sim::setEffectEnabled(truth, "sensor_offset", true);
         sim::setEffectJoint(truth, "sensor_offset", robot::jointIndex(2, 2)); // leg3_tibia
         sim::setParameter(truth, "sensor_offset.offset_deg", -3.0);
@@ -56,14 +87,18 @@ private slots:
         so.seed = 4;
         const ident::Dataset data = ident::synthesizeDataset(truth, so);
         ident::DiagnoseLoopOptions lo;
-        // stand candidates only: what competes with an offset for a joint's angle residual
-        lo.diagnose.candidates = {"sensor_offset", "deadband", "backlash"};
+        // stand candidates only: what competes with an offset for a joint's angle residual (the
+        // MuJoCo engine cannot express backlash)
+        for (const char* e : {"sensor_offset", "deadband", "backlash"})
+            if (sim::engineCannotExpress(truth, e).empty())
+                lo.diagnose.candidates.push_back(e);
         std::vector<std::string> stages;
         lo.progress = [&](const Progress& p) {
             stages.push_back(p.stage);
             return true;
         };
-        const ident::DiagnoseLoopResult loop = ident::diagnoseLoop(sim::defaultModel(), data, lo);
+        const ident::DiagnoseLoopResult loop =
+            ident::diagnoseLoop(test::modelUnderTest(), data, lo);
         QCOMPARE(loop.steps.size(), size_t(2));
         const ident::DiagnoseResult& r = loop.steps[0].diagnosis;
         qInfo("%s (%.0f s)", r.explanation.c_str(), r.wall_s);
