@@ -91,6 +91,9 @@ gs_add_test_run(test_interval_coverage_20 PROGRAM test_interval_coverage LABELS 
                 TIMEOUT 14400 ENV GS_COVERAGE_SETS=20 QTEST_FUNCTION_TIMEOUT=14400000)
 # Table 1 (paper section 6.2): forward speeds before and after over repetitions.
 gs_add_test(test_table1 SOURCES test_table1.cpp LIBS gs_ident TIMEOUT 600)
+if(TARGET gs_sim_mujoco)
+    gs_add_test_run(test_table1_mujoco PROGRAM test_table1 ENV GS_TEST_ENGINE=mujoco TIMEOUT 600)
+endif()
 gs_add_test(test_bench_diagnose SOURCES test_bench_diagnose.cpp LIBS gs_ident)
 # The bench rows of the confusion table (issue 13): each servo friction law (and none) hidden
 # in synthesized bench logs, 3 seeds: `ctest -L long -R bench_confusion` (figures:

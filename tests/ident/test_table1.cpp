@@ -1,6 +1,7 @@
 // The paper's Table 1 (section 6.2): per gait experiment the measured forward speed, the
 // simulated speed before and after identification, the relative errors, averaged over
 // repetitions (identification runs with their own seeds) with the standard deviation.
+#include "../common/engine_under_test.h"
 #include "ident/objective.h"
 #include "ident/paper_search.h"
 #include "ident/synthesize.h"
@@ -30,12 +31,12 @@ private slots:
     // identify --method paper: three EA runs over the whole box, then the box narrowed around
     // the best (strongly for k and omega_max, slightly for the masses) and a fourth run.
     void paperMethodNarrowsTheSearchSpace() {
-        sim::SimModel truth = sim::defaultModel();
+        sim::SimModel truth = test::modelUnderTest();
         truth.base.servoGain_per_s = 12;
         ident::SynthesizeOptions so;
         so.only = {"exp1"};
         const ident::Dataset data = ident::synthesizeDataset(truth, so);
-        ident::Objective f(sim::defaultModel(), data, {"k", "omega_max", "trunk_mass"},
+        ident::Objective f(test::modelUnderTest(), data, {"k", "omega_max", "trunk_mass"},
                            ident::fitExperiments(data), 1);
         const double before = f.error(f.normalisedStart());
         int calls = 0;
@@ -57,7 +58,7 @@ private slots:
     }
 
     void tableOverRepetitions() {
-        sim::SimModel truth = sim::defaultModel();
+        sim::SimModel truth = test::modelUnderTest();
         truth.base.servoGain_per_s = 12;
         truth.base.omegaMax_rad_s = 5;
         ident::SynthesizeOptions so;
@@ -71,7 +72,7 @@ private slots:
         o.refineIterations = 1;
         o.seed = 7;
         std::vector<uint64_t> seeds;
-        const auto runs = ident::identifyRepeated(sim::defaultModel(), data, o, 2, &seeds);
+        const auto runs = ident::identifyRepeated(test::modelUnderTest(), data, o, 2, &seeds);
         QCOMPARE(runs.size(), size_t(2));
         QCOMPARE(seeds, (std::vector<uint64_t>{7, 8}));
         const ident::Table1 t = ident::paperTable1(runs, seeds);

@@ -14,6 +14,10 @@ gs_add_test(test_wizard_mujoco SOURCES test_wizard_mujoco.cpp LIBS gaitstudio_ap
 gs_add_test(test_project SOURCES test_project.cpp LIBS gaitstudio_app)
 gs_add_test(test_widget_golden SOURCES test_widget_golden.cpp LIBS gs_widgets TIMEOUT 120)
 gs_add_test(test_event_loop SOURCES test_event_loop.cpp LIBS gs_widgets TIMEOUT 300 COST 42)
+if(TARGET gs_sim_mujoco)
+    gs_add_test_run(test_event_loop_mujoco PROGRAM test_event_loop ENV GS_TEST_ENGINE=mujoco
+                    TIMEOUT 300)
+endif()
 gs_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS gs_widgets TIMEOUT 900)
 gs_add_test(test_experiment_replay SOURCES test_experiment_replay.cpp LIBS gs_widgets TIMEOUT 120)
 gs_add_test(test_bench_workbench SOURCES test_bench_workbench.cpp LIBS gs_widgets TIMEOUT 120)

@@ -1,5 +1,6 @@
 // During an evolution at full speed the GUI's event loop never stalls for more than 50 ms:
 // a 10 ms QTimer measures the gaps while the chart takes the runner's points.
+#include "../common/engine_under_test.h"
 #include "widgets/evolution/evolution_runner.h"
 #include "widgets/evolution/fitness_chart.h"
 
@@ -28,7 +29,7 @@ private slots:
                     chart.appendPoints(run, p);
                 });
         ExperimentPlan plan;
-        plan.model = sim::defaultModel();
+        plan.model = test::modelUnderTest();
         plan.stage = std::string("6");
         plan.maxPopulation = 12;
         plan.maxEvaluations = 160; // the tripod stage repeats phenotypes: many cache hits
