@@ -1,5 +1,4 @@
 #include "engine_option.h"
-#include "common/error.h"
 #include "sim/engine.h"
 
 namespace gs::cli {
@@ -10,13 +9,8 @@ void addEngineOption(CLI::App* sub, std::string& engine) {
 }
 
 void applyEngine(sim::SimModel& model, const std::string& engine) {
-    if (engine.empty())
-        return;
-    model.engine = sim::parseEngine(engine, "--engine");
-    if (!sim::engineAvailable(model.engine))
-        throwInputError("", "--engine",
-                        "this build has no MuJoCo engine (CMake did not find libmujoco-dev)",
-                        engine);
+    if (!engine.empty())
+        sim::selectEngine(model, engine, "--engine");
 }
 
 } // namespace gs::cli

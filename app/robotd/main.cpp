@@ -14,6 +14,7 @@
 #include "common/error.h"
 #include "robot_server.h"
 #include "robotd_options.h"
+#include "sim/engine.h"
 #include "sim/model.h"
 #include "virtual_robot.h"
 
@@ -45,6 +46,12 @@ int run(gs::robotd::RobotdOptions& o, int argc, char** argv) {
     checkOptions(o);
     gs::sim::SimModel model =
         o.modelPath.empty() ? gs::sim::defaultModel() : gs::sim::loadModel(o.modelPath);
+    if (!o.engine.empty())
+        gs::sim::selectEngine(model, o.engine, "--engine");
+    if (o.quickSolver && model.engine != gs::sim::Engine::Ode)
+        gs::throwInputError("", "--quick",
+                            "is ODE's iterative stepper; the model runs on the " +
+                                gs::sim::engineName(model.engine) + " engine");
     if (o.quickSolver)
         model.solver.stepper = gs::sim::Stepper::Quick;
 
@@ -86,7 +93,8 @@ int run(gs::robotd::RobotdOptions& o, int argc, char** argv) {
         std::cout << "gaitstudio-robotd: serial line on serial:" << path << "\n";
     }
     log(&controller, "model \"" + model.name + "\"" +
-                         (o.modelPath.empty() ? "" : " from " + o.modelPath) +
+                         (o.modelPath.empty() ? "" : " from " + o.modelPath) + " on the " +
+                         gs::sim::engineName(model.engine) + " engine" +
                          (auth.required() ? ", HELLO token required" : "") + ", FEEDBACK up to " +
                          std::to_string(o.maxFeedbackRate_hz) + " Hz");
 
@@ -138,6 +146,8 @@ int main(int argc, char** argv) {
         "Joint speed of moves the host did not command (STOP, watchdog), deg/s (default 60)");
     cli.add_option("--name", o.name, "Robot name in HELLO_REPLY");
     cli.add_flag("--quick", o.quickSolver, "ODE's iterative stepper (faster, less exact)");
+    cli.add_option("--engine", o.engine,
+                   "Physics engine: ode (the paper's, default) or mujoco (when built with it)");
     cli.add_option("--max-connections", o.maxConnections,
                    "TCP connections at once; more are closed at once (default 16)");
     cli.add_option("--hello-timeout-ms", o.helloTimeout_ms,

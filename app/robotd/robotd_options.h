@@ -19,6 +19,7 @@ struct RobotdOptions {
     double safeSpeed_deg_s = 60;
     std::string name = "Ragno (virtual)";
     bool quickSolver = false;   // ODE's iterative stepper, for slow machines
+    std::string engine;         // --engine: empty = the model file's (ODE by default)
     int maxConnections = 16;    // TCP connections at once
     int helloTimeout_ms = 5000; // a connection that is not admitted by then is closed
     int maxOutput_kib = 256;    // unread output per connection before it is dropped

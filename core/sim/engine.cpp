@@ -17,6 +17,14 @@ bool engineAvailable(Engine engine) {
 #endif
 }
 
+void selectEngine(SimModel& model, const std::string& name, const std::string& where) {
+    const Engine engine = parseEngine(name, where);
+    if (!engineAvailable(engine))
+        throwInputError("", where,
+                        "this build has no MuJoCo engine (CMake did not find libmujoco-dev)", name);
+    model.engine = engine;
+}
+
 std::string engineCannotExpress(const SimModel& model, const std::string& effect) {
 #ifdef GS_HAVE_MUJOCO
     if (model.engine == Engine::Mujoco) {

@@ -67,4 +67,8 @@ std::string engineCannotExpress(const SimModel& model, const std::string& effect
 /// Whether this build has the engine (ODE always; MuJoCo when CMake found it).
 bool engineAvailable(Engine engine);
 
+/// Puts `model` on the engine `name` ("ode", "mujoco"), as asked by the option or key `where`;
+/// InputError for an unknown name or an engine this build lacks (naming its Debian package).
+void selectEngine(SimModel& model, const std::string& name, const std::string& where);
+
 } // namespace gs::sim

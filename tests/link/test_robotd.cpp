@@ -259,6 +259,45 @@ private slots:
         runCommand(*c, [&] { return c->stop(); });
     }
 
+    /// The virtual robot on the MuJoCo engine (--engine mujoco) walks the hand tripod too.
+    void walksOnTheMujocoEngine() {
+        RobotdProcess mujoco({"--engine", "mujoco"});
+        if (!mujoco.start()) {
+            if (mujoco.log().contains("libmujoco-dev"))
+                QSKIP("this build has no MuJoCo engine");
+            QFAIL(qPrintable(mujoco.log()));
+        }
+        QVERIFY2(mujoco.log().contains("on the mujoco engine"), qPrintable(mujoco.log()));
+        RobotClient::Options o;
+        o.requestMocap = true;
+        auto c = connectClient(mujoco.tcpUrl(), o);
+        QVERIFY(c->isConnected());
+        resetRobot(*c);
+        QString message;
+        QVERIFY2(uploadAndWait(*c, 0, gaitBytes(), &message), qPrintable(message));
+        Collector col(*c);
+        QVERIFY(runCommand(*c, [&] { return c->play(0, 3); }).ok);
+        wait(1500);
+        QVERIFY(col.mocap.size() >= 2);
+        const double forward_mm =
+            (col.mocap.back().trunk_um[1] - col.mocap.front().trunk_um[1]) / 1e3;
+        qInfo("on MuJoCo: trunk moved %.1f mm forward in 1.5 s", forward_mm);
+        QVERIFY(forward_mm > 20);
+    }
+
+    void engineOptionIsChecked() {
+        for (const QStringList& args :
+             {QStringList{"--engine", "bullet"}, QStringList{"--engine", "mujoco", "--quick"}}) {
+            QProcess p;
+            p.start(RobotdProcess::robotdPath(), QStringList{"--listen", "127.0.0.1:0"} + args);
+            QVERIFY(p.waitForFinished(10000));
+            QCOMPARE(p.exitCode(), 2);
+            const QString err = QString::fromUtf8(p.readAllStandardError());
+            QVERIFY2(err.contains("--engine") || err.contains("--quick"), qPrintable(err));
+            QVERIFY2(err.contains(args.last()) || err.contains("libmujoco-dev"), qPrintable(err));
+        }
+    }
+
     void estopFreezes() {
         auto c = connectClient(robotd_.tcpUrl(), [] {
             RobotClient::Options o;
