@@ -25,7 +25,7 @@ if(TARGET gs_sim_mujoco)
                     ARGS synthesizedDataReplaysExactly noiseIsSeededAndSized)
     gs_add_test_run(test_objective_mujoco PROGRAM test_objective ENV GS_TEST_ENGINE=mujoco)
     gs_add_test_run(test_identify_mujoco PROGRAM test_diagnose ENV GS_TEST_ENGINE=mujoco
-                    ARGS identifyRecoversServoParameters)
+                    LABELS nosan ARGS identifyRecoversServoParameters)
 endif()
 # The synthesized 40 ms latency is a long test: CI names a hidden 40 ms latency end to end
 # through the robot link instead (test_robot_diagnose), the same check by a longer road.
