@@ -143,13 +143,13 @@ struct Run {
     }
 };
 
+/// The compass search's budget per floor parameter when the model carries floor effects.
+constexpr int kFloorSearchEvaluations = 12;
+
 /// The parameters re-identified with the base model: on the stand the servo's and those of the
 /// enabled effects the stand sees; on the floor the trunk mass and those of the enabled effects
 /// only the floor sees (a payload or soft floor added by an earlier step of the loop, fitted
 /// then with a few floor iterations only, is refined here).
-/// The compass search's budget per floor parameter when the model carries floor effects.
-constexpr int kFloorSearchEvaluations = 12;
-
 struct BaseParameters {
     std::vector<std::string> stand = {"k", "omega_max"};
     std::vector<std::string> floor = {"trunk_mass"};

@@ -42,12 +42,11 @@ Grid grid1(const std::vector<double>& values) {
     return g;
 }
 
-Fit fitParameters(const sim::SimModel& start, const Dataset& data,
-                  const std::vector<std::string>& names, const ExperimentList& list, int threads,
-                  int iterations, const Grid& grid, const Measure& measure) {
-    const std::unique_ptr<Objective> objective =
-        objectiveFor(start, data, names, list, threads, measure);
-    const Objective& f = *objective;
+namespace {
+
+/// The best of the objective's start and the grid's points: its normalised coordinates and
+/// error.
+std::pair<std::vector<double>, double> bestStart(const Objective& f, const Grid& grid) {
     std::vector<double> u = f.normalisedStart();
     double best = f.error(u);
     for (const auto& point : grid) {
@@ -60,6 +59,18 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
             u = v;
         }
     }
+    return {u, best};
+}
+
+} // namespace
+
+Fit fitParameters(const sim::SimModel& start, const Dataset& data,
+                  const std::vector<std::string>& names, const ExperimentList& list, int threads,
+                  int iterations, const Grid& grid, const Measure& measure) {
+    const std::unique_ptr<Objective> objective =
+        objectiveFor(start, data, names, list, threads, measure);
+    const Objective& f = *objective;
+    auto [u, best] = bestStart(f, grid);
     if (iterations > 0) {
         const RefineResult r = refineLM(f, u, iterations, {}, false, JacobianUpdate::Broyden);
         const double e = f.error(r.best);
@@ -74,13 +85,13 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
 Fit searchParameters(const sim::SimModel& start, const Dataset& data,
                      const std::vector<std::string>& names, const ExperimentList& list, int threads,
                      int maxEvaluations, const Grid& grid, const Measure& measure) {
-    const Fit started = fitParameters(start, data, names, list, threads, 0, grid, measure);
     const std::unique_ptr<Objective> objective =
-        objectiveFor(started.model, data, names, list, threads, measure);
-    const SearchResult s =
-        searchCompass([&](const std::vector<double>& u) { return objective->error(u); },
-                      objective->normalisedStart(), 0.05, 0.005, maxEvaluations);
-    return {objective->modelAt(s.best), s.bestError, objective->residuals(s.best)};
+        objectiveFor(start, data, names, list, threads, measure);
+    const Objective& f = *objective;
+    // the compass search asks for its start's error again: the objective remembers it
+    const SearchResult s = searchCompass([&f](const std::vector<double>& u) { return f.error(u); },
+                                         bestStart(f, grid).first, 0.05, 0.005, maxEvaluations);
+    return {f.modelAt(s.best), s.bestError, f.residuals(s.best)};
 }
 
 const sim::Effect& effectOf(const std::string& name) {

@@ -54,7 +54,6 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
                   const std::vector<std::string>& names, const ExperimentList& list, int threads,
                   int iterations, const Grid& grid, const Measure& measure = {});
 
-/// The effect of that name (throws InputError naming the candidate if unknown).
 /// A fit on a rough error (floor experiments): the grid, then a compass search of at most
 /// `maxEvaluations` errors (optimizers.h), for parameters Levenberg-Marquardt's probes cannot
 /// see through.
@@ -62,6 +61,7 @@ Fit searchParameters(const sim::SimModel& start, const Dataset& data,
                      const std::vector<std::string>& names, const ExperimentList& list, int threads,
                      int maxEvaluations, const Grid& grid, const Measure& measure);
 
+/// The effect of that name (throws InputError naming the candidate if unknown).
 const sim::Effect& effectOf(const std::string& name);
 
 /// The start grid of an effect's parameters in a measure.

@@ -34,8 +34,9 @@ private slots:
     }
 
     void walksThroughARippleFinerThanItsStep() {
-        // a ripple of 1 % of the bowl's depth every 0.004: its slope (±1.6) dwarfs the bowl's
-        // near the target, so a derivative from a small probe points anywhere
+        // a ripple of 0.005 peak to peak (under 2 % of the start's error) every 0.004: its
+        // slope (up to ±3.9) dwarfs the bowl's within 0.1 of the target, so a derivative from
+        // a small probe points anywhere
         const std::vector<double> target = {0.8, 0.3};
         auto rough = [&](const std::vector<double>& u) {
             return bowl(u, target) + 0.0025 * (1 + std::sin(2 * M_PI * u[0] / 0.004));
