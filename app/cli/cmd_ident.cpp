@@ -414,13 +414,14 @@ int runDiagnose(const DiagnoseArgs& a) {
 }
 
 struct SynthesizeArgs {
-    std::string truth, out, noise = "default";
+    std::string truth, out, noise = "default", engine;
     uint64_t seed = 1;
     bool json = false;
 };
 
 int runSynthesize(const SynthesizeArgs& a) {
-    const sim::SimModel truth = sim::loadModel(a.truth);
+    sim::SimModel truth = sim::loadModel(a.truth);
+    applyEngine(truth, a.engine); // data from the other engine: an engine gap of known size
     ident::SynthesizeOptions o;
     o.seed = a.seed;
     if (a.noise == "none")
@@ -530,6 +531,7 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
     syn->add_option("--out", s->out, "Data set folder to write")->required();
     syn->add_option("--seed", s->seed, "Noise seed");
     syn->add_option("--noise", s->noise, "default or none");
+    addEngineOption(syn, s->engine);
     syn->add_flag("--json", s->json, "One JSON object on stdout");
     syn->callback([s, &selected] { selected = [s] { return runSynthesize(*s); }; });
 }

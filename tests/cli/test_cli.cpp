@@ -136,6 +136,11 @@ private slots:
     void engineOption() {
         const QString g = write(dir, "good.json", kGoodGait);
         expectBadInput({"simulate", g, "--engine", "bullet"}, {"--engine", "bullet"});
+        const QString truth =
+            write(dir, "truth.json", R"({"format":"gaitstudio-model","version":1})");
+        expectBadInput(
+            {"synthesize", "--model", truth, "--out", dir.filePath("syn"), "--engine", "bullet"},
+            {"--engine", "bullet"});
         const Run r = cli({"simulate", g, "--engine", "mujoco", "--json"});
         if (r.code == 0) { // built with MuJoCo: the output names the engine
             const QJsonObject o = QJsonDocument::fromJson(r.out).object();

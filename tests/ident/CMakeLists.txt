@@ -78,6 +78,16 @@ gs_add_test(test_diverging SOURCES test_diverging.cpp LIBS gs_ident TIMEOUT 600
 gs_add_test_run(test_diverging_fits PROGRAM test_diverging LABELS nosan TIMEOUT 900
                 ARGS identifyGivesALargeError diagnoseGivesALargeError
                      identifyAndDiagnoseIndependentOfThreads)
+# On MuJoCo, what does not depend on the engine: NaN in the measurement and in the simulation,
+# and identify and diagnose alike on 1 and 2 threads. Not the divergence (an over-relaxed ERP
+# is ODE's solver; the MuJoCo servo is integrated implicitly and cannot be made to diverge by
+# a model parameter) nor ODE's own fatal checks.
+if(TARGET gs_sim_mujoco)
+    gs_add_test_run(test_diverging_mujoco PROGRAM test_diverging LABELS nosan TIMEOUT 900
+                    ENV GS_TEST_ENGINE=mujoco
+                    ARGS nanInTheMeasurementIsSkippedAndCounted nanInTheSimulationIsAFailedReplay
+                         identifyAndDiagnoseIndependentOfThreads)
+endif()
 gs_add_test(test_bench_compare SOURCES test_bench_compare.cpp LIBS gs_ident
             ARGS aModelReproducesItsOwnData commandDelayShiftsTheResponse
                  goalRateLimitTurnsAStepIntoARamp identifyRecoversAKnownServo notABenchExperiment)

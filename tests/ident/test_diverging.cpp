@@ -3,10 +3,12 @@
 // diagnose, never a perfect fit; NaN in the measurement is a sample skipped and counted, kept
 // apart from NaN in the simulation. A model that makes ODE fail one of its checks (dError /
 // dDebug, which abort the process by default) fails one replay instead of ending the process.
+#include "../common/engine_under_test.h"
 #include "ident/compare.h"
 #include "ident/diagnose.h"
 #include "ident/identify.h"
 #include "ident/synthesize.h"
+#include "sim/engine.h"
 #include "sim/model.h"
 #include "sim/simulator.h"
 
@@ -26,7 +28,7 @@ const ident::Dataset& standData() {
         o.only = {"exp1", "exp2", "ver1"};
         o.seed = 5;
         o.threads = 2;
-        return ident::synthesizeDataset(sim::defaultModel(), o);
+        return ident::synthesizeDataset(test::modelUnderTest(), o);
     }();
     return data;
 }
@@ -113,7 +115,7 @@ private slots:
         ident::CompareOptions o;
         o.threads = 2;
         o.only = {x.id};
-        const ident::ComparisonResult r = ident::compareModel(sim::defaultModel(), data, o);
+        const ident::ComparisonResult r = ident::compareModel(test::modelUnderTest(), data, o);
         const ident::ExperimentScore& s = r.experiments.front();
         QVERIFY(!s.blewUp);
         QVERIFY(s.error < 0.1 * ident::kBlowUpError);
@@ -128,7 +130,7 @@ private slots:
     void nanInTheSimulationIsAFailedReplay() {
         // A replay whose simulated channel holds a NaN where the measurement has a value.
         const ident::Experiment& x = standData().experiments.front();
-        ident::ReplaySession session(sim::defaultModel());
+        ident::ReplaySession session(test::modelUnderTest());
         ident::ExperimentReplay r = session.replay(x);
         QVERIFY(!r.blewUp);
         const ident::ExperimentScore good = ident::scoreExperiment(x, r);
@@ -141,7 +143,7 @@ private slots:
 
     // Identify and diagnose give the same result on 1 and 2 threads (small budgets).
     void identifyAndDiagnoseIndependentOfThreads() {
-        sim::SimModel start = sim::defaultModel();
+        sim::SimModel start = test::modelUnderTest();
         start.base.servoGain_per_s = 9;
         ident::IdentifyOptions io;
         io.parameters = {"k", "omega_max"};
@@ -162,7 +164,9 @@ private slots:
 
         ident::DiagnoseOptions d;
         d.refineIterations = 1;
-        d.candidates = {"backlash", "latency"};
+        for (const char* c : {"backlash", "latency", "deadband"}) // two the engine expresses
+            if (d.candidates.size() < 2 && sim::engineCannotExpress(start, c).empty())
+                d.candidates.push_back(c);
         d.threads = 1;
         const ident::DiagnoseResult a = ident::diagnose(start, standData(), d);
         d.threads = 2;

@@ -66,10 +66,18 @@ target_include_directories(test_link_transport PRIVATE ${PROJECT_SOURCE_DIR}/app
                            ${PROJECT_SOURCE_DIR}/app/cli)
 gs_add_test(test_robot_record SOURCES test_robot_record.cpp robotd_process.cpp
             LIBS gs_link_transport gs_dataset Qt6::Network TIMEOUT 180
-            ARGS linkDropKeepsRowsMarksIncomplete)
+            ARGS linkDropKeepsRowsMarksIncomplete recordingMatchesItsEngine)
 # Compares what the virtual robot records with the shared baseline example.
 gs_add_test_run(test_robot_record_shared PROGRAM test_robot_record TIMEOUT 180 NEEDS_SHARED
                 ARGS recordsExp1AndExp5)
+# The virtual robot on MuJoCo (gaitstudio-robotd --engine mujoco). Not recordsExp1AndExp5:
+# the shared example was made by an ODE simulator, and its exp5 walks 0.45 m there against
+# 0.34 m on MuJoCo (the engine gap, docs/simulator.md).
+if(TARGET gs_sim_mujoco)
+    gs_add_test_run(test_robot_record_mujoco PROGRAM test_robot_record TIMEOUT 180
+                    ENV GS_TEST_ENGINE=mujoco
+                    ARGS linkDropKeepsRowsMarksIncomplete recordingMatchesItsEngine)
+endif()
 target_compile_definitions(test_robot_record PRIVATE ${GS_LINK_TOOL_DEFS})
 add_dependencies(test_robot_record gaitstudio-robotd gaitstudio-cli)
 gs_add_test(test_link_streaming_long SOURCES test_link_streaming_long.cpp robotd_process.cpp

@@ -33,6 +33,10 @@ void RobotdProcess::readStdout() {
 
 bool RobotdProcess::start(int timeout_ms) {
     QStringList args = args_;
+    // The *_mujoco runs of the link tests: the virtual robot simulates on the engine under test.
+    if (const QString engine = qEnvironmentVariable("GS_TEST_ENGINE");
+        !engine.isEmpty() && !args.contains("--engine") && !args.contains("--quick"))
+        args << "--engine" << engine;
     if (!args.contains("--listen"))
         args << "--listen"
              << "127.0.0.1:0";

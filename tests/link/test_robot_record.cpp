@@ -120,6 +120,42 @@ private slots:
         QVERIFY(std::abs(y - yRef) < 0.05);
     }
 
+    // What the virtual robot records is what its engine simulates: compared with the model on
+    // the engine the robot runs (GS_TEST_ENGINE, default ODE) the error is small, on the other
+    // engine it is the engine gap, several times larger.
+    void recordingMatchesItsEngine() {
+        const QString engine = qEnvironmentVariable("GS_TEST_ENGINE").isEmpty()
+                                   ? "ode"
+                                   : qEnvironmentVariable("GS_TEST_ENGINE");
+        const QString other = engine == "ode" ? "mujoco" : "ode";
+        RobotdProcess robotd;
+        QVERIFY2(robotd.start(), qPrintable(robotd.log()));
+        QTemporaryDir tmp;
+        const QString out = tmp.filePath("recorded");
+        const CliRun r = runCli({"robot", "record", "--experiments", "paper", "--only", "exp1,exp5",
+                                 "--out", out, "--robot", robotd.tcpUrl(), "--json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
+        auto total = [&](const QString& e, CliRun& run) {
+            run = runCli({"compare", out, "--engine", e, "--json"});
+            return QJsonDocument::fromJson(run.out.toUtf8())
+                .object()
+                .value("total_error")
+                .toDouble();
+        };
+        CliRun own, gap;
+        const double ownError = total(engine, own);
+        QVERIFY2(own.exitCode == 0, qPrintable(own.err));
+        const double gapError = total(other, gap);
+        if (gap.exitCode == 2 && gap.err.contains("libmujoco-dev"))
+            QSKIP("built without MuJoCo: no other engine to compare with");
+        QVERIFY2(gap.exitCode == 0, qPrintable(gap.err));
+        qInfo("recorded on %s: compare error %.4f on %s, %.4f on %s", qPrintable(engine), ownError,
+              qPrintable(engine), gapError, qPrintable(other));
+        QVERIFY(ownError > 0); // the sensors' noise
+        // measured: own 0.04…0.18 (the link's timing varies), the gap 0.76…0.88
+        QVERIFY2(gapError > 2 * ownError, "the recording must follow the robot's own engine");
+    }
+
     void linkDropKeepsRowsMarksIncomplete() {
         RobotdProcess robotd;
         QVERIFY2(robotd.start(), qPrintable(robotd.log()));

@@ -32,8 +32,14 @@ Run start(const QString& program, const QStringList& args, const QStringList& en
             p.readAllStandardError()};
 }
 
+// The engine under test (test_mpi_mujoco: GS_TEST_ENGINE=mujoco) for every CLI call.
+QStringList withEngine(const QStringList& args) {
+    const QString engine = qEnvironmentVariable("GS_TEST_ENGINE");
+    return engine.isEmpty() ? args : args + QStringList{"--engine", engine};
+}
+
 Run cli(const QStringList& args) {
-    return start(GS_CLI_PATH, args);
+    return start(GS_CLI_PATH, withEngine(args));
 }
 
 Run mpirun(int ranks, const QStringList& args, const QStringList& env = {},
@@ -41,7 +47,7 @@ Run mpirun(int ranks, const QStringList& args, const QStringList& env = {},
     return start("mpirun",
                  mpirunOptions +
                      QStringList{"--oversubscribe", "-n", QString::number(ranks), GS_CLI_PATH} +
-                     args,
+                     withEngine(args),
                  env);
 }
 

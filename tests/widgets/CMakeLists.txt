@@ -20,6 +20,10 @@ if(TARGET gs_sim_mujoco)
 endif()
 gs_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS gs_widgets TIMEOUT 900)
 gs_add_test(test_experiment_replay SOURCES test_experiment_replay.cpp LIBS gs_widgets TIMEOUT 120)
+if(TARGET gs_sim_mujoco) # the simulated robot of the replay, on MuJoCo (the ghost is measured)
+    gs_add_test_run(test_experiment_replay_mujoco PROGRAM test_experiment_replay TIMEOUT 120
+                    ENV GS_TEST_ENGINE=mujoco ARGS ghostToggleChangesTheImage)
+endif()
 gs_add_test(test_bench_workbench SOURCES test_bench_workbench.cpp LIBS gs_widgets TIMEOUT 120)
 # Every chart's PNG/SVG/PDF/CSV export and the heat map as a colour map; the studio's drops,
 # recent lists and Help windows.
@@ -34,6 +38,10 @@ if(TARGET gaitstudio-robotd)
         GS_ROBOTD_PATH="$<TARGET_FILE:gaitstudio-robotd>" GS_CLI_PATH=""
         GS_WIDGETS_OUTPUT_DIR="${GS_WIDGETS_OUTPUT_DIR}")
     add_dependencies(test_robot_panel gaitstudio-robotd)
+    if(TARGET gs_sim_mujoco) # the panel against a virtual robot that simulates on MuJoCo
+        gs_add_test_run(test_robot_panel_mujoco PROGRAM test_robot_panel TIMEOUT 180
+                        ENV GS_TEST_ENGINE=mujoco)
+    endif()
 endif()
 foreach(t test_gait_editor test_wizard test_cross_engine_dock test_wizard_mujoco test_project
         test_widget_golden test_event_loop test_bench_workbench test_reality_gap test_plot_export test_studio_files)

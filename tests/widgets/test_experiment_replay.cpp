@@ -1,6 +1,7 @@
 // The reality-gap workbench's 3D replay: the measured robot posed from the data set (forward
 // kinematics of the measured joint angles, the measured trunk pose) drawn as a translucent
 // ghost over the simulated robot, switched by "Show measured ghost" (offscreen image view).
+#include "../common/engine_under_test.h"
 #include "ident/replay.h"
 #include "render/robot_scene.h"
 #include "widgets/reality_gap/experiment_replay_view.h"
@@ -47,7 +48,7 @@ private slots:
         const ident::Dataset data = ident::loadDataset(example().toStdString());
         const ident::Experiment* e = data.find("exp5"); // a floor gait: trunk pose measured
         QVERIFY(e);
-        const sim::SimModel model = sim::defaultModel();
+        const sim::SimModel model = test::modelUnderTest();
         ident::ReplaySession session(model);
         const ident::ExperimentReplay replay = session.replay(*e);
 

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace gs::sim::mujoco {
 
@@ -40,37 +41,66 @@ std::string inertial(double mass, const Eigen::Vector3d& size) {
     return "<inertial pos=\"0 0 0\" mass=\"" + num(mass) + "\" diaginertia=\"" + vec(d) + "\"/>";
 }
 
-std::string surface(const Surface& s) {
-    std::string out = " friction=\"" + num(s.mu) + " 0.005 0.0001\"";
-    if (s.stiffness_n_per_m)
-        out += " solref=\"" + num(-*s.stiffness_n_per_m) + " " + num(-*s.damping_ns_per_m) + "\"";
-    return out;
+std::string solref(const Surface& s) {
+    return s.stiffness_n_per_m ? num(-*s.stiffness_n_per_m) + " " + num(-*s.damping_ns_per_m)
+                               : std::string(kSolref);
 }
 
-// Collision classes. Floor: contype 1. Robot boxes and feet against the floor: conaffinity 1.
-// Self collision between neighbouring legs' femurs and tibias (legs 1 and 4, the middle legs,
-// against their neighbours): contype 2 on the middle legs, conaffinity 2 on the others.
-int selfType(int leg) {
-    return leg == 1 || leg == 4 ? 2 : 0;
-}
-int selfAffinity(int leg) {
-    return leg == 1 || leg == 4 ? 0 : 2;
-}
+// Contacts are listed pairs (collision="predefined"): MuJoCo then skips its broad phase, which
+// with 32 geoms was a fifth of a step. The floor meets the trunk, the feet and every link box;
+// the middle legs (1 and 4) meet their neighbours' femur and tibia boxes (the ODE engine's
+// self-collision check).
+struct Pair {
+    std::string geom1, geom2;
+    const Surface* surface; // nullptr: the default contact (leg against leg)
+};
 
 struct Writer {
     const SimModel& model;
     Setup setup;
     const ModelTerms& terms;
     std::ostringstream out;
+    std::vector<Pair> pairs;
 
-    void box(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& pos,
-             int contype, int conaffinity, const Surface* s) {
+    void box(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& pos) {
         out << "<geom name=\"" << name << "\" type=\"box\" size=\"" << vec(0.5 * size)
-            << "\" pos=\"" << vec(pos) << "\" contype=\"" << contype << "\" conaffinity=\""
-            << conaffinity << "\"" << (s ? surface(*s) : std::string()) << "/>\n";
+            << "\" pos=\"" << vec(pos) << "\"/>\n";
+    }
+    void floorBox(const std::string& name, const Eigen::Vector3d& size,
+                  const Eigen::Vector3d& pos) {
+        box(name, size, pos);
+        pairs.push_back({"floor", name, &terms.link});
     }
     void leg(int leg, const Eigen::Vector3d& origin);
+    void selfPairs(const LegMask& legs);
+    void contacts();
 };
+
+void Writer::selfPairs(const LegMask& legs) {
+    const int neighbours[4][2] = {{1, 0}, {1, 2}, {4, 3}, {4, 5}};
+    for (const auto& n : neighbours) {
+        if (!legs[n[0]] || !legs[n[1]])
+            continue;
+        for (int a = 1; a < 3; ++a)
+            for (int b = 1; b < 3; ++b)
+                pairs.push_back({selfGeomName(n[0], a), selfGeomName(n[1], b), nullptr});
+    }
+}
+
+void Writer::contacts() {
+    if (pairs.empty())
+        return;
+    out << "<contact>\n";
+    for (const Pair& p : pairs) {
+        const double mu = p.surface ? p.surface->mu : 1.0;
+        out << "<pair geom1=\"" << p.geom1 << "\" geom2=\"" << p.geom2
+            << "\" condim=\"3\" friction=\"" << num(mu) << " " << num(mu)
+            << " 0.005 0.0001 0.0001\" solref=\""
+            << (p.surface ? solref(*p.surface) : std::string(kSolref)) << "\" solimp=\"" << kSolimp
+            << "\"/>\n";
+    }
+    out << "</contact>\n";
+}
 
 void Writer::leg(int leg, const Eigen::Vector3d& origin) {
     const robot::RobotDescription& r = model.robot;
@@ -102,21 +132,25 @@ void Writer::leg(int leg, const Eigen::Vector3d& origin) {
             << num(kServoKv_nms + terms.jointDamping_nms) << "\"/>\n";
         const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
         if (part == 0 && floor)
-            box(floorGeomName(leg, part), size, zero, 0, 1, &terms.link);
-        if (part == 1)
-            box(selfGeomName(leg, part), size, zero, selfType(leg),
-                selfAffinity(leg) | (floor ? 1 : 0), &terms.link);
+            floorBox(floorGeomName(leg, part), size, zero);
+        if (part == 1) {
+            box(selfGeomName(leg, part), size, zero);
+            if (floor)
+                pairs.push_back({"floor", selfGeomName(leg, part), &terms.link});
+        }
         if (part == 2) {
-            box(selfGeomName(leg, part), size, zero, selfType(leg), selfAffinity(leg), nullptr);
+            box(selfGeomName(leg, part), size, zero);
             if (floor) {
                 // The tibia's box stops short of the tip, as in the ODE engine: only the foot
                 // touches the floor at the tip.
                 constexpr double kClearance_m = 0.02;
-                box(floorGeomName(leg, part), Eigen::Vector3d(lengths[part] - kClearance_m, s, s),
-                    Eigen::Vector3d(-0.5 * kClearance_m, 0, 0), 0, 1, &terms.link);
+                floorBox(floorGeomName(leg, part),
+                         Eigen::Vector3d(lengths[part] - kClearance_m, s, s),
+                         Eigen::Vector3d(-0.5 * kClearance_m, 0, 0));
                 out << "<geom name=\"" << footGeomName(leg) << "\" type=\"sphere\" size=\""
                     << num(kFootRadius_m) << "\" pos=\"" << num(0.5 * lengths[part])
-                    << " 0 0\" contype=\"0\" conaffinity=\"1\"" << surface(terms.foot) << "/>\n";
+                    << " 0 0\"/>\n";
+                pairs.push_back({"floor", footGeomName(leg), &terms.foot});
             }
         }
         parentRot = rot;
@@ -154,25 +188,23 @@ std::string mujocoXml(const SimModel& model, Setup setup, const LegMask& legs,
     const Eigen::Vector3d neutralFoot = robot::footPosition(r, 0, robot::LegAngles::Zero());
     const double height = floor ? -neutralFoot.z() + kFootRadius_m : r.standHeight_m;
     const Eigen::Vector3d origin(0, 0, height);
-    Writer w{model, setup, terms, {}};
+    Writer w{model, setup, terms, {}, {}};
     std::ostringstream& o = w.out;
     o << "<mujoco model=\"gaitstudio\">\n"
       << "<compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
       << "<option timestep=\"" << num(model.step_s())
       << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\" "
-      << "cone=\"pyramidal\" impratio=\"1\"/>\n"
-      << "<default><geom solref=\"" << kSolref << "\" solimp=\"" << kSolimp
-      << "\" priority=\"1\" condim=\"3\"/></default>\n"
+      << "cone=\"pyramidal\" impratio=\"1\" collision=\"predefined\"/>\n"
+      << "<default><geom contype=\"0\" conaffinity=\"0\"/></default>\n"
       << "<worldbody>\n";
     if (floor)
-        o << "<geom name=\"floor\" type=\"plane\" size=\"0 0 1\" priority=\"0\" contype=\"1\" "
-             "conaffinity=\"0\"/>\n";
+        o << "<geom name=\"floor\" type=\"plane\" size=\"0 0 1\"/>\n";
     o << "<body name=\"trunk\" pos=\"" << vec(origin) << "\">\n";
     if (floor)
         o << "<freejoint name=\"root\"/>\n";
     o << inertial(model.base.trunkMass_kg, r.trunkSize_m) << "\n";
     if (floor)
-        w.box(floorGeomName(-1, 0), r.trunkSize_m, Eigen::Vector3d::Zero(), 0, 1, &terms.link);
+        w.floorBox(floorGeomName(-1, 0), r.trunkSize_m, Eigen::Vector3d::Zero());
     for (size_t i = 0; i < terms.bodies.size(); ++i) {
         const AddedBody& b = terms.bodies[i];
         o << "<body name=\"" << addedBodyName(static_cast<int>(i)) << "\" pos=\"" << vec(b.offset_m)
@@ -187,7 +219,10 @@ std::string mujocoXml(const SimModel& model, Setup setup, const LegMask& legs,
             continue;
         o << "<motor name=\"a" << j << "\" joint=\"" << jointXmlName(j) << "\"/>\n";
     }
-    o << "</actuator>\n</mujoco>\n";
+    o << "</actuator>\n";
+    w.selfPairs(legs);
+    w.contacts();
+    o << "</mujoco>\n";
     return o.str();
 }
 
