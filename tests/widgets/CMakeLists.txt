@@ -19,6 +19,15 @@ if(TARGET gs_sim_mujoco)
                     TIMEOUT 300)
 endif()
 gs_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS gs_widgets TIMEOUT 900)
+# The workbench on MuJoCo: compare, the identification headline, "Until none". Not the
+# backlash refit (MuJoCo has no backlash) nor the bench data set (the bench's own ODE model).
+if(TARGET gs_sim_mujoco)
+    gs_add_test_run(test_reality_gap_mujoco PROGRAM test_reality_gap TIMEOUT 900
+                    ENV GS_TEST_ENGINE=mujoco
+                    ARGS compareShowsErrorsPerExperimentAndChannel
+                         headlineShowsTheErrorSeenBeforeFallingToTheNewOne
+                         diagnoseUntilNoneAdoptsTheFinalModel)
+endif()
 gs_add_test(test_experiment_replay SOURCES test_experiment_replay.cpp LIBS gs_widgets TIMEOUT 120)
 if(TARGET gs_sim_mujoco) # the simulated robot of the replay, on MuJoCo (the ghost is measured)
     gs_add_test_run(test_experiment_replay_mujoco PROGRAM test_experiment_replay TIMEOUT 120

@@ -1,6 +1,7 @@
 // The reality-gap workbench over the shared example data sets: open, compare (experiment list
 // with errors, heat map, measured vs simulated with worst windows), a broken data set refused,
 // and an effect added and re-identified while the error chart grows.
+#include "../common/engine_under_test.h"
 #include "ident/bench_log.h"
 #include "ident/diagnose.h"
 #include "ident/synthesize.h"
@@ -32,7 +33,7 @@ class TestRealityGap : public QObject {
     /// A small data set made by a model with a faster servo than the default one (k = 12):
     /// the default model replays it with a large error, the truth with the noise's.
     static sim::SimModel fastServo() {
-        sim::SimModel m = sim::defaultModel();
+        sim::SimModel m = test::modelUnderTest();
         m.base.servoGain_per_s = 12;
         return m;
     }
@@ -46,6 +47,7 @@ class TestRealityGap : public QObject {
 private slots:
     void compareShowsErrorsPerExperimentAndChannel() {
         RealityGapPanel panel;
+        panel.setModel(test::modelUnderTest()); // the engine under test
         panel.resize(1200, 700);
         panel.show();
         QSignalSpy compared(panel.runner(), &RealityGapRunner::compared);
@@ -129,6 +131,7 @@ private slots:
         QTemporaryDir dir;
         synthesize(dir.path(), {"exp1", "exp2"});
         RealityGapPanel panel;
+        panel.setModel(test::modelUnderTest()); // the engine under test
         panel.show();
         QSignalSpy compared(panel.runner(), &RealityGapRunner::compared);
         QSignalSpy identified(panel.runner(), &RealityGapRunner::identified);
@@ -226,7 +229,7 @@ private slots:
     /// model becomes the one in use (compared again, announced by modelDiagnosed).
     void diagnoseUntilNoneAdoptsTheFinalModel() {
         QTemporaryDir dir;
-        sim::SimModel truth = sim::defaultModel();
+        sim::SimModel truth = test::modelUnderTest();
         sim::setEffectEnabled(truth, "sensor_offset", true);
         sim::setEffectJoint(truth, "sensor_offset", robot::jointIndex(2, 2)); // leg3_tibia
         sim::setParameter(truth, "sensor_offset.offset_deg", -3.0);
@@ -237,6 +240,7 @@ private slots:
         ident::saveDataset(ident::synthesizeDataset(truth, o), dir.path().toStdString());
 
         RealityGapPanel panel;
+        panel.setModel(test::modelUnderTest()); // the engine under test
         panel.show();
         QVERIFY(panel.openDataset(dir.path(), nullptr, false));
         QVERIFY(panel.untilNoneBox()->isVisible());
