@@ -99,6 +99,10 @@ gs_add_test(test_interval_coverage SOURCES test_interval_coverage.cpp LIBS gs_id
             TIMEOUT 900 LABELS nosan ENV GS_COVERAGE_SETS=2)
 gs_add_test_run(test_interval_coverage_20 PROGRAM test_interval_coverage LABELS long
                 TIMEOUT 14400 ENV GS_COVERAGE_SETS=20 QTEST_FUNCTION_TIMEOUT=14400000)
+if(TARGET gs_sim_mujoco)
+    gs_add_test_run(test_interval_coverage_mujoco PROGRAM test_interval_coverage LABELS nosan
+                    TIMEOUT 900 ENV GS_COVERAGE_SETS=2 GS_TEST_ENGINE=mujoco)
+endif()
 # Table 1 (paper section 6.2): forward speeds before and after over repetitions.
 gs_add_test(test_table1 SOURCES test_table1.cpp LIBS gs_ident TIMEOUT 600)
 if(TARGET gs_sim_mujoco)

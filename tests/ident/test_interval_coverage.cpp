@@ -4,6 +4,7 @@
 // the data sets (17 of 20), and the servo's k must be flagged identifiable in at least half
 // (a fit that flags nothing would pass the coverage trivially).
 // GS_COVERAGE_SETS data sets (CI: 2; `ctest -L long -R coverage` runs 20).
+#include "../common/engine_under_test.h"
 #include "common/rng.h"
 #include "ident/identify.h"
 #include "ident/synthesize.h"
@@ -28,7 +29,7 @@ int envInt(const char* name, int fallback) {
 /// A random model: each base parameter uniform within ±30 % of its default (inside bounds).
 sim::SimModel randomTruth(uint64_t seed) {
     Rng rng(seed);
-    sim::SimModel m = sim::defaultModel();
+    sim::SimModel m = test::modelUnderTest();
     for (const std::string& name : sim::baseParameterNames()) {
         const sim::ParameterInfo& info = sim::parameterInfo(name);
         const double d = info.defaultValue;
@@ -61,7 +62,7 @@ private slots:
             o.maxEvaluations = envInt("GS_COVERAGE_EVALUATIONS", 12);
             o.refineIterations = envInt("GS_COVERAGE_REFINE", 3);
             o.seed = 1 + static_cast<uint64_t>(s);
-            const ident::IdentifyResult r = ident::identify(sim::defaultModel(), data, o);
+            const ident::IdentifyResult r = ident::identify(test::modelUnderTest(), data, o);
             QCOMPARE(r.parameters.size(), size_t(6)); // all six base parameters are fitted
             for (const ident::ParameterEstimate& p : r.parameters) {
                 const double t = sim::getParameter(truth, p.name);
