@@ -23,6 +23,7 @@ add_library(gs_ident STATIC
     noise_levels.cpp
     objective.cpp
     optimizers.cpp
+    search_scale.cpp
     identify.cpp
     table1.cpp
     interval_check.cpp

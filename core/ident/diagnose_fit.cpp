@@ -2,6 +2,7 @@
 #include "common/error.h"
 #include "ident/compare.h"
 #include "ident/optimizers.h"
+#include "ident/search_scale.h"
 
 #include <cmath>
 #include <functional>
@@ -88,10 +89,18 @@ Fit searchParameters(const sim::SimModel& start, const Dataset& data,
     const std::unique_ptr<Objective> objective =
         objectiveFor(start, data, names, list, threads, measure);
     const Objective& f = *objective;
-    // the compass search asks for its start's error again: the objective remembers it
-    const SearchResult s = searchCompass([&f](const std::vector<double>& u) { return f.error(u); },
-                                         bestStart(f, grid).first, 0.05, 0.005, maxEvaluations);
-    return {f.modelAt(s.best), s.bestError, f.residuals(s.best)};
+    const SearchScale scale(f.bounds());
+    const std::vector<double> u0 = bestStart(f, grid).first, w0 = scale.fromObjective(u0);
+    // the start exactly as the objective saw it (a log round trip may differ in the last bit),
+    // so that the compass search's first error is remembered, not replayed
+    const auto toObjective = [&](const std::vector<double>& w) {
+        return w == w0 ? u0 : scale.toObjective(w);
+    };
+    const SearchResult s =
+        searchCompass([&](const std::vector<double>& w) { return f.error(toObjective(w)); }, w0,
+                      0.05, 0.005, maxEvaluations);
+    const std::vector<double> u = toObjective(s.best);
+    return {f.modelAt(u), s.bestError, f.residuals(u)};
 }
 
 const sim::Effect& effectOf(const std::string& name) {

@@ -1,7 +1,9 @@
 // The compass search (ident/optimizers.h) on error functions whose minimum is known: a smooth
 // bowl, a bowl with a ripple finer than a finite-difference probe (the shape of a floor
-// experiment's error), a minimum outside the box, and its evaluation budget.
+// experiment's error), a minimum outside the box, and its evaluation budget; the log-scale
+// coordinates it walks in for parameters spanning a decade or more.
 #include "ident/optimizers.h"
+#include "ident/search_scale.h"
 
 #include <QTest>
 #include <cmath>
@@ -71,6 +73,38 @@ private slots:
             {0.5, 0.5, 0.5, 0.5}, 0.01, 1e-6, 25);
         QCOMPARE(calls, 25);
         QVERIFY(r.bestError < bowl({0.5, 0.5, 0.5, 0.5}, target));
+    }
+
+    void wideParametersAreSearchedOnALogScale() {
+        // a floor's stiffness (200 … 50000 N/m), a payload's y (−0.1 … 0.1 m), a trunk mass
+        // (0.5 … 2 kg): only the first spans a decade of positive values
+        const std::vector<ident::Bounds> bounds = {{200, 50000}, {-0.1, 0.1}, {0.5, 2}};
+        const ident::SearchScale scale(bounds);
+        QVERIFY(scale.logarithmic(0));
+        QVERIFY(!scale.logarithmic(1) && !scale.logarithmic(2));
+        const auto physical = [&](const std::vector<double>& u, size_t i) {
+            return bounds[i].lo + u[i] * (bounds[i].hi - bounds[i].lo);
+        };
+        const std::vector<double> u = {(1500.0 - 200) / 49800, 0.3, 0.6};
+        const std::vector<double> w = scale.fromObjective(u);
+        const std::vector<double> back = scale.toObjective(w);
+        for (size_t i = 0; i < u.size(); ++i)
+            QVERIFY(std::abs(back[i] - u[i]) < 1e-12);
+        QCOMPARE(w[1], u[1]);
+        QCOMPARE(w[2], u[2]);
+        // a step is a ratio: the search's first step (0.05) from 1500 N/m is x1.32 either way,
+        // its smallest (0.005) x1.028; on the linear scale it would be 1500 +- 2490 N/m
+        for (double step : {0.05, 0.005}) {
+            const double ratio = std::exp(step * std::log(250.0));
+            std::vector<double> up = w, down = w;
+            up[0] += step;
+            down[0] -= step;
+            QVERIFY(std::abs(physical(scale.toObjective(up), 0) / 1500 - ratio) < 1e-9);
+            QVERIFY(std::abs(1500 / physical(scale.toObjective(down), 0) - ratio) < 1e-9);
+        }
+        // the ends of the range stay the ends
+        QCOMPARE(scale.toObjective({0, 0, 0})[0], 0.0);
+        QCOMPARE(scale.toObjective({1, 0, 0})[0], 1.0);
     }
 };
 
