@@ -39,6 +39,12 @@ CliRun runCli(const QStringList& args, int timeout_ms = 60000) {
     return r;
 }
 
+/// `robot record` of the paper's exp1 (stand) and exp5 (floor) from the robot into `out`.
+CliRun recordExp1AndExp5(const RobotdProcess& robotd, const QString& out) {
+    return runCli({"robot", "record", "--experiments", "paper", "--only", "exp1,exp5", "--out", out,
+                   "--robot", robotd.tcpUrl(), "--json"});
+}
+
 const gs::ident::Experiment* exampleExperiment(const std::string& id) {
     static const gs::ident::Dataset example =
         gs::ident::loadDataset(GS_SHARED_DIR "/data/baseline-example");
@@ -56,8 +62,7 @@ private slots:
         QVERIFY2(robotd.start(), qPrintable(robotd.log()));
         QTemporaryDir tmp;
         const QString out = tmp.filePath("recorded");
-        const CliRun r = runCli({"robot", "record", "--experiments", "paper", "--only", "exp1,exp5",
-                                 "--out", out, "--robot", robotd.tcpUrl(), "--json"});
+        const CliRun r = recordExp1AndExp5(robotd, out);
         QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
         const QJsonObject result = QJsonDocument::fromJson(r.out.toUtf8()).object();
         qInfo("record: %s",
@@ -124,16 +129,13 @@ private slots:
     // the engine the robot runs (GS_TEST_ENGINE, default ODE) the error is small, on the other
     // engine it is the engine gap, several times larger.
     void recordingMatchesItsEngine() {
-        const QString engine = qEnvironmentVariable("GS_TEST_ENGINE").isEmpty()
-                                   ? "ode"
-                                   : qEnvironmentVariable("GS_TEST_ENGINE");
+        const QString engine = qEnvironmentVariable("GS_TEST_ENGINE", "ode");
         const QString other = engine == "ode" ? "mujoco" : "ode";
         RobotdProcess robotd;
         QVERIFY2(robotd.start(), qPrintable(robotd.log()));
         QTemporaryDir tmp;
         const QString out = tmp.filePath("recorded");
-        const CliRun r = runCli({"robot", "record", "--experiments", "paper", "--only", "exp1,exp5",
-                                 "--out", out, "--robot", robotd.tcpUrl(), "--json"});
+        const CliRun r = recordExp1AndExp5(robotd, out);
         QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
         auto total = [&](const QString& e, CliRun& run) {
             run = runCli({"compare", out, "--engine", e, "--json"});

@@ -52,8 +52,9 @@ std::string solref(const Surface& s) {
 // self-collision check).
 struct Pair {
     std::string geom1, geom2;
-    const Surface* surface; // nullptr: the default contact (leg against leg)
+    const Surface* surface;
 };
+const Surface kLegAgainstLeg; // the default contact: μ 1, kSolref
 
 struct Writer {
     const SimModel& model;
@@ -83,7 +84,7 @@ void Writer::selfPairs(const LegMask& legs) {
             continue;
         for (int a = 1; a < 3; ++a)
             for (int b = 1; b < 3; ++b)
-                pairs.push_back({selfGeomName(n[0], a), selfGeomName(n[1], b), nullptr});
+                pairs.push_back({selfGeomName(n[0], a), selfGeomName(n[1], b), &kLegAgainstLeg});
     }
 }
 
@@ -92,11 +93,10 @@ void Writer::contacts() {
         return;
     out << "<contact>\n";
     for (const Pair& p : pairs) {
-        const double mu = p.surface ? p.surface->mu : 1.0;
+        const double mu = p.surface->mu;
         out << "<pair geom1=\"" << p.geom1 << "\" geom2=\"" << p.geom2
             << "\" condim=\"3\" friction=\"" << num(mu) << " " << num(mu)
-            << " 0.005 0.0001 0.0001\" solref=\""
-            << (p.surface ? solref(*p.surface) : std::string(kSolref)) << "\" solimp=\"" << kSolimp
+            << " 0.005 0.0001 0.0001\" solref=\"" << solref(*p.surface) << "\" solimp=\"" << kSolimp
             << "\"/>\n";
     }
     out << "</contact>\n";
