@@ -8,6 +8,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(gs_widgets STATIC
     common/last_folder.cpp
     common/plot_export.cpp
+    common/chart_style.cpp
     view3d/orbit_camera.cpp
     view3d/robot_view.cpp
     view3d/robot_image_view.cpp
@@ -25,6 +26,7 @@ add_library(gs_widgets STATIC
     gait/gait_list_panel.cpp
     gait/gait_diagram_view.cpp
     evolution/fitness_chart.cpp
+    evolution/campaign_chart.cpp
     evolution/experiment_plan.cpp
     evolution/evolution_runner.cpp
     evolution/cross_engine_text.cpp

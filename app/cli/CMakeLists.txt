@@ -18,8 +18,10 @@ add_executable(gaitstudio-cli
     robot_recording.cpp
     # render ...: headless pictures and the renderer benchmark (core/render)
     cmd_render.cpp
-    # evolve --seeds/--stages/--summary: several runs in one call
+    # evolve --seeds/--stages/--summary: several runs in one call; fig14: their summary from
+    # the history files of runs made one call each
     evolve_runs.cpp
+    cmd_fig14.cpp
 )
 target_link_libraries(gaitstudio-cli PRIVATE gs_evaluation gs_evo gs_ident gs_safety CLI11::CLI11
                       Threads::Threads gs_link_recording gs_link_transport gs_dataset gs_gait

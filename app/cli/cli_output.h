@@ -45,6 +45,7 @@ bool interrupted();
 void addSimulateCommand(CLI::App& app, std::function<int()>& selected);
 void addBenchCommand(CLI::App& app, std::function<int()>& selected);
 void addEvolveCommand(CLI::App& app, std::function<int()>& selected);
+void addFig14Command(CLI::App& app, std::function<int()>& selected);
 void addIdentCommands(CLI::App& app, std::function<int()>& selected);
 void addRenderCommand(CLI::App& app, std::function<int()>& selected);
 void addRobotCommand(CLI::App& app, std::function<int()>& selected);

@@ -4,8 +4,10 @@
 #include "common/error.h"
 #include "engine_option.h"
 #include "evaluation/cross_engine.h"
+#include "evo/campaign_summary.h"
 #include "evo/evo_json.h"
 #include "evo/evolution.h"
+#include "evo/history_csv.h"
 #include "evo/sim_fitness.h"
 #include "evo/stage_run.h"
 #include "evo/stages.h"
@@ -71,16 +73,6 @@ struct RunOutput {
     uint64_t seed = 0;
     evo::EvolutionResult result;
 };
-
-std::string historyCsv(const evo::EvolutionResult& r) {
-    std::ostringstream s;
-    s.precision(9);
-    s << "iteration,evaluations,best,mean,population,best_speed_mps\n";
-    for (const auto& h : r.history)
-        s << h.iteration << "," << h.evaluations << "," << h.bestFitness << "," << h.meanFitness
-          << "," << h.populationSize << "," << h.bestSpeed_mps << "\n";
-    return s.str();
-}
 
 std::unique_ptr<evo::Evolution> makeRun(const EvolveArgs& a, const RunContext& ctx,
                                         const CoachGaits& coach, std::vector<std::string>& notes) {
@@ -264,7 +256,7 @@ RunOutput runOne(const EvolveArgs& args, const RunContext& ctx, const std::strin
     if (!a.out.empty())
         gait::saveGait(r.best, a.out);
     if (!a.history.empty())
-        writeFileAtomically(a.history, historyCsv(r));
+        writeFileAtomically(a.history, evo::historyCsv(r.history));
     RunOutput o;
     o.json = runJson(*run, r, a, ctx, coach, wall);
     o.human = runText(*run, r, wall) +
@@ -309,7 +301,7 @@ int runAll(const EvolveArgs& a, const RunContext& ctx) {
     c.several = true;
     Json runs = Json::array();
     std::string human;
-    std::vector<FinishedRun> finished;
+    std::vector<evo::StageHistory> finished;
     // per seed: the stages run so far and the coach's pick of each
     std::map<uint64_t, std::vector<std::pair<std::string, std::vector<gait::Gait>>>> learned;
     for (const std::string& stage : stages) {
@@ -323,14 +315,17 @@ int runAll(const EvolveArgs& a, const RunContext& ctx) {
             learned[seed].emplace_back(o.stage, evo::coachPick(o.result));
             runs.push_back(std::move(o.json));
             human += o.human + "\n";
-            finished.push_back({o.stage, o.seed, std::move(o.result)});
+            finished.push_back({o.stage, std::move(o.result.history)});
             if (interrupted())
                 break;
         }
     }
     Json out = {{"runs", runs}};
     if (!a.summary.empty()) {
-        writeFileAtomically(a.summary, summaryCsv(finished, a.summaryStep, a.summaryByIterations));
+        const evo::HistoryAxis axis =
+            a.summaryByIterations ? evo::HistoryAxis::Iterations : evo::HistoryAxis::Evaluations;
+        writeFileAtomically(a.summary, evo::campaignSummaryCsv(
+                                           evo::summarizeCampaign(finished, a.summaryStep, axis)));
         out["summary"] = a.summary;
         human += "summary over seeds written to " + a.summary + "\n";
     }
@@ -420,10 +415,7 @@ void addEvolveCommand(CLI::App& app, std::function<int()>& selected) {
     sub->add_option("--summary", a->summary,
                     "With --seeds/--stages: CSV of the mean best fitness over seeds per stage "
                     "and evaluation count (sd, min, max; the paper's Fig. 14)");
-    sub->add_option("--summary-step", a->summaryStep,
-                    "Evaluations (or iterations) between summary rows (0: a hundredth)");
-    sub->add_flag("--summary-by-iteration", a->summaryByIterations,
-                  "Summary rows per iteration instead of per evaluation count");
+    addSummaryRowOptions(sub, "--summary-", a->summaryStep, a->summaryByIterations);
     sub->add_flag("--mpi", a->mpi,
                   "Distribute the evaluations over MPI ranks (mpirun -n N ... --mpi); rank 0 "
                   "runs the EA, results as with threads");

@@ -1,12 +1,11 @@
 #include "evolve_runs.h"
 
 #include "common/error.h"
-#include "evo/seed_stats.h"
 #include "evo/stages.h"
 
 #include <algorithm>
 #include <filesystem>
-#include <map>
+#include <regex>
 #include <sstream>
 
 namespace gs::cli {
@@ -33,10 +32,8 @@ uint64_t parseSeed(const std::string& text, const std::string& option, const std
 }
 
 size_t stageIndex(const std::string& name, const std::string& option, const std::string& all) {
-    const auto& presets = evo::stagePresets();
-    for (size_t i = 0; i < presets.size(); ++i)
-        if (presets[i].name == name)
-            return i;
+    if (const std::optional<size_t> i = evo::stageIndex(name))
+        return *i;
     throwInputError("", option, "unknown stage (1..6, 6c) in", all);
 }
 
@@ -98,40 +95,27 @@ std::string perRunPath(const std::string& path, const std::string& stage, uint64
     return (p.parent_path() / name).string();
 }
 
-std::string summaryCsv(const std::vector<FinishedRun>& runs, int64_t step, bool byIterations) {
-    const evo::HistoryAxis axis =
-        byIterations ? evo::HistoryAxis::Iterations : evo::HistoryAxis::Evaluations;
-    int64_t last = 0;
-    for (const FinishedRun& r : runs)
-        if (!r.result.history.empty())
-            last =
-                std::max(last, static_cast<int64_t>(evo::historyX(r.result.history.back(), axis)));
-    if (step <= 0)
-        step = std::max<int64_t>(1, last / 100);
-    std::vector<std::string> stages; // in the order of the runs
-    for (const FinishedRun& r : runs)
-        if (std::find(stages.begin(), stages.end(), r.stage) == stages.end())
-            stages.push_back(r.stage);
+void addSummaryRowOptions(CLI::App* sub, const std::string& prefix, int64_t& step,
+                          bool& byIteration) {
+    sub->add_option(prefix + "step", step,
+                    "Evaluations (or iterations) between summary rows (0: a hundredth)");
+    sub->add_flag(prefix + "by-iteration", byIteration,
+                  "Summary rows per iteration instead of per evaluation count");
+}
 
-    std::ostringstream s;
-    s.precision(9);
-    s << "stage," << (byIterations ? "iteration" : "evaluations")
-      << ",runs,mean_best_fitness,sd_best_fitness,min_best_fitness,max_best_fitness,"
-         "mean_best_speed_mps\n";
-    for (const std::string& stage : stages) {
-        std::vector<const std::vector<evo::HistoryPoint>*> histories;
-        for (const FinishedRun& r : runs)
-            if (r.stage == stage)
-                histories.push_back(&r.result.history);
-        for (int64_t x = step; x - step < last; x += step) {
-            const evo::SeedStats st = evo::bestOverSeedsAt(histories, static_cast<double>(x), axis);
-            if (st.runs == 0)
-                continue;
-            s << stage << "," << x << "," << st.runs << "," << st.mean << "," << st.sd << ","
-              << st.min << "," << st.max << "," << st.meanSpeed_mps << "\n";
-        }
+std::optional<RunName> parseRunPath(const std::string& path) {
+    static const std::regex pattern(R"(.*-stage([0-9]+c?)-seed([0-9]{1,19}))");
+    std::smatch m;
+    const std::string stem = std::filesystem::path(path).stem().string();
+    if (!std::regex_match(stem, m, pattern))
+        return std::nullopt;
+    if (!evo::stageIndex(m[1].str()))
+        return std::nullopt;
+    try {
+        return RunName{m[1].str(), std::stoull(m[2].str())};
+    } catch (const std::exception&) {
+        return std::nullopt; // a seed beyond 64 bits
     }
-    return s.str();
 }
 
 } // namespace gs::cli

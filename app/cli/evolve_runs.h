@@ -1,9 +1,10 @@
 #pragma once
 // Several evolution runs in one call (gaitstudio-cli evolve --seeds 1-10 --stages 2-6): the
-// list syntax, the per-run file names and the summary over seeds (the paper's Fig. 14).
-#include "evo/result.h"
+// list syntax and the per-run file names (the summary over seeds: evo/campaign_summary.h).
+#include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,19 +19,17 @@ std::vector<std::string> parseStageList(const std::string& text, const std::stri
 /// "best.json" → "best-stage6-seed3.json" (an empty path stays empty).
 std::string perRunPath(const std::string& path, const std::string& stage, uint64_t seed);
 
-struct FinishedRun {
+/// The stage and seed perRunPath put into a file name: "h-stage6c-seed3.csv" → {"6c", 3}; none
+/// when the name does not end in -stageS-seedN (before its extension) or S is not a stage.
+struct RunName {
     std::string stage;
     uint64_t seed = 0;
-    evo::EvolutionResult result;
 };
+std::optional<RunName> parseRunPath(const std::string& path);
 
-/// The summary over seeds, per stage: for x = step, 2·step, … (evaluations, or iterations when
-/// byIterations) the best fitness so far of each run (its last history point at or before x;
-/// runs without one yet are left out; evo::bestOverSeedsAt) — mean, sample standard deviation,
-/// min and max, and the mean speed of those bests. Evaluations are new ones (cache misses). step 0:
-/// a hundredth of the largest x reached (at least 1). Columns:
-/// stage,evaluations|iteration,runs,mean_best_fitness,sd_best_fitness,
-/// min_best_fitness,max_best_fitness,mean_best_speed_mps.
-std::string summaryCsv(const std::vector<FinishedRun>& runs, int64_t step, bool byIterations);
+/// The summary's rows options, PREFIX + "step" and PREFIX + "by-iteration" (evolve: "--summary-",
+/// fig14: "--").
+void addSummaryRowOptions(CLI::App* sub, const std::string& prefix, int64_t& step,
+                          bool& byIteration);
 
 } // namespace gs::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     gs::cli::addBenchCommand(app, selected);
     gs::cli::addCheckGaitCommand(app, selected);
     gs::cli::addEvolveCommand(app, selected);
+    gs::cli::addFig14Command(app, selected);
     gs::cli::addIdentCommands(app, selected);
     gs::cli::addImportBenchCommand(app, selected);
     gs::cli::addRenderCommand(app, selected);

@@ -14,6 +14,8 @@ add_library(gaitstudio_app STATIC
     file_kind.cpp
     recent_list.cpp
     file_opener.cpp
+    campaign_window.cpp
+    chart_image.cpp
     help_windows.cpp
     engine_menu.cpp
     ${PROJECT_SOURCE_DIR}/resources/icons/icons.qrc

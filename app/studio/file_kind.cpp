@@ -1,6 +1,7 @@
 #include "file_kind.h"
 
 #include "common/json_util.h"
+#include "evo/campaign_summary.h"
 #include "gait/gait_file.h"
 
 #include <QDir>
@@ -11,7 +12,27 @@
 namespace gs::studio {
 
 namespace {
+
 constexpr qint64 kMaxSniff = 64 * 1024 * 1024; // a project with long histories is a few MB
+
+// A CSV file is a campaign summary when its first line is the summary's header.
+FileKindResult detectCsvKind(const QString& path, FileKindResult r) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        r.reason = QObject::tr("%1: cannot be read (%2)").arg(path, file.errorString());
+        return r;
+    }
+    const QByteArray first = file.readLine(4096).trimmed();
+    if (evo::isCampaignSummaryHeader(first.toStdString()))
+        r.kind = FileKind::CampaignSummary;
+    else
+        r.reason = QObject::tr("%1: a CSV file that is not a campaign summary (its first line "
+                               "is not the header gaitstudio-cli evolve --summary and fig14 "
+                               "write: stage,evaluations,runs,mean_best_fitness,...)")
+                       .arg(path);
+    return r;
+}
+
 } // namespace
 
 QString fileKindName(FileKind kind) {
@@ -26,6 +47,8 @@ QString fileKindName(FileKind kind) {
         return QObject::tr("model");
     case FileKind::Robot:
         return QObject::tr("robot");
+    case FileKind::CampaignSummary:
+        return QObject::tr("campaign summary");
     case FileKind::Unknown:
         break;
     }
@@ -59,9 +82,12 @@ FileKindResult detectFileKind(const QString& path) {
         r.kind = FileKind::Project;
         return r;
     }
+    if (info.suffix().compare("csv", Qt::CaseInsensitive) == 0)
+        return detectCsvKind(path, r);
     if (info.suffix().compare("json", Qt::CaseInsensitive) != 0) {
         r.reason = QObject::tr("%1: not a file Gait Studio opens (a .gaitstudio project, a gait, "
-                               "model or robot .json file, or a data-set folder)")
+                               "model or robot .json file, a data-set folder or a campaign "
+                               "summary .csv)")
                        .arg(path);
         return r;
     }

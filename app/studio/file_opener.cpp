@@ -1,5 +1,7 @@
 #include "file_opener.h"
 
+#include "campaign_window.h"
+#include "evo/campaign_summary.h"
 #include "project_actions.h"
 #include "project_document.h"
 #include "robot/robot.h"
@@ -59,6 +61,8 @@ bool FileOpener::open(const QString& path) {
     case FileKind::Model:
     case FileKind::Robot:
         return openModel(k.path);
+    case FileKind::CampaignSummary:
+        return openCampaignSummary(k.path);
     case FileKind::Unknown:
         break;
     }
@@ -106,6 +110,31 @@ bool FileOpener::openModel(const QString& path) {
     }
     models_.add(path);
     widgets::rememberFolder("model", path);
+    return true;
+}
+
+bool FileOpener::openCampaignSummary(const QString& path) {
+    evo::CampaignSummary summary;
+    try {
+        summary = evo::loadCampaignSummaryCsv(path.toStdString());
+    } catch (const std::exception& e) {
+        showError(tr("Cannot open campaign summary"), QString::fromStdString(e.what()));
+        return false;
+    }
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    CampaignWindow* shown = nullptr;
+    for (CampaignWindow* w : window_->findChildren<CampaignWindow*>())
+        if (w->path() == absolute)
+            shown = w;
+    if (!shown)
+        shown = new CampaignWindow(absolute, window_);
+    shown->setSummary(summary);
+    shown->show();
+    shown->raise();
+    shown->activateWindow();
+    widgets::rememberFolder("campaign", absolute);
+    emit message(
+        tr("Campaign summary %1: %2 stage(s)").arg(path).arg(int(summary.stages().size())));
     return true;
 }
 

@@ -1,9 +1,11 @@
 #pragma once
 // Opens a file where it belongs, whatever its kind (file_kind.h): a project replaces the open
 // one (asking to save first), a gait joins the gait list, a data set opens in the Reality gap
-// dock, a model or robot file becomes the project's model. Drops on the main window, the File
-// menu's "Open model or robot" and the recent lists all come here, so every path validates the
-// same way and shows the same messages. Remembers recent data sets and models.
+// dock, a model or robot file becomes the project's model, a campaign summary opens in its own
+// window with the campaign chart (campaign_window.h). Drops on the main window, the File menu's
+// "Open model or robot" and "Open campaign summary", the command line and the recent lists all
+// come here, so every path validates the same way and shows the same messages. Remembers
+// recent data sets and models.
 #include "file_kind.h"
 #include "recent_list.h"
 
@@ -34,6 +36,8 @@ public:
     /// A model file (gaitstudio-model) or a robot file (gaitstudio-robot, replaces the robot
     /// of the project's model).
     bool openModel(const QString& path);
+    /// A campaign summary CSV (evolve --summary, fig14) in its window, raised.
+    bool openCampaignSummary(const QString& path);
 
     QMenu* recentDatasetsMenu() const { return recentDatasets_; }
     QMenu* recentModelsMenu() const { return recentModels_; }

@@ -180,6 +180,13 @@ void MainWindow::buildMenus() {
             opener_->openModel(path);
     });
     file->addMenu(opener_->recentModelsMenu());
+    file->addAction(tr("Open &campaign summary\u2026"), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open campaign summary"), widgets::lastFolder("campaign"),
+            tr("Campaign summaries (gaitstudio-cli evolve --summary, fig14) (*.csv)"));
+        if (!path.isEmpty())
+            opener_->open(path);
+    });
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 

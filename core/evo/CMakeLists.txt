@@ -9,6 +9,10 @@ add_library(gs_evo STATIC
     evo_json.cpp
     checkpoint.cpp
     seed_stats.cpp
+    csv_rows.cpp
+    history_csv.cpp
+    campaign_summary.cpp
+    campaign_reading.cpp
 )
 target_include_directories(gs_evo PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(gs_evo PUBLIC gs_gait gs_common Threads::Threads)

@@ -48,6 +48,14 @@ const std::vector<StagePreset>& stagePresets() {
     return presets;
 }
 
+std::optional<size_t> stageIndex(const std::string& name) {
+    const std::vector<StagePreset>& presets = stagePresets();
+    for (size_t i = 0; i < presets.size(); ++i)
+        if (presets[i].name == name)
+            return i;
+    return std::nullopt;
+}
+
 const StagePreset& stagePreset(const std::string& name) {
     std::string known;
     for (const StagePreset& p : stagePresets()) {

@@ -19,6 +19,8 @@ struct StagePreset {
 
 /// All presets in stage order.
 const std::vector<StagePreset>& stagePresets();
+/// The place of a stage name among the presets; none for an unknown name.
+std::optional<size_t> stageIndex(const std::string& name);
 /// The preset of a stage name; throws gs::InputError listing the known names.
 const StagePreset& stagePreset(const std::string& name);
 /// Default configuration with the preset's stage, encoding and rules applied.

@@ -1,6 +1,7 @@
 #pragma once
 // Internal to gs_dataset: locale-independent number text and CSV lines, shared by the
 // reader, the writer and the recorder.
+#include "common/text.h"
 #include "robot/robot.h"
 
 #include <string>
@@ -11,8 +12,8 @@ namespace gs::ident::detail {
 
 enum class CellParse { Ok, Empty, NotANumber, NotFinite };
 
-/// `s` without leading and trailing spaces and tabs.
-std::string_view trimmed(std::string_view s);
+/// `s` without leading and trailing spaces and tabs (common/text.h).
+using gs::trimmed;
 
 /// Parses one CSV cell (surrounding spaces/tabs ignored): '.' decimal point, optional sign
 /// and exponent, nothing else; "nan"/"inf" are NotFinite, "" is Empty.

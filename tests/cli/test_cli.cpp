@@ -7,6 +7,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -14,13 +15,14 @@ namespace {
 using clitest::Run;
 
 using clitest::cli;
+using clitest::write;
 
-QString write(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
-    const QString path = dir.filePath(name);
+const char* kHistoryHeader = "iteration,evaluations,best,mean,population,best_speed_mps\n";
+
+QStringList csvLines(const QString& path) {
     QFile f(path);
-    f.open(QIODevice::WriteOnly);
-    f.write(text);
-    return path;
+    f.open(QIODevice::ReadOnly);
+    return QString::fromUtf8(f.readAll()).trimmed().split('\n');
 }
 
 const char* kGoodGait = R"({"format":"gaitstudio-gait","version":1,"name":"t","encoding":"discrete",
@@ -251,6 +253,107 @@ private slots:
         const QJsonArray plain = QJsonDocument::fromJson(off.out).object()["runs"].toArray();
         QVERIFY(plain[1].toObject()["coach_from_stage"].isNull());
         QCOMPARE(plain[1].toObject()["seed_gaits"].toInt(), 0);
+    }
+
+    /// fig14 summarises history files written one CLI call per run, the stage from the name.
+    void fig14SummaryFromHistoryFiles() {
+        const QString a = write(dir, "h-stage2-seed1.csv",
+                                QByteArray(kHistoryHeader) + "0,10,0.01,0,8,0.01\n"
+                                                             "5,20,0.05,0.02,8,0.051\n"
+                                                             "9,40,0.08,0.03,8,0.081\n");
+        const QString b = write(dir, "h-stage2-seed2.csv",
+                                QByteArray(kHistoryHeader) + "0,10,0.03,0,8,0.03\n"
+                                                             "6,30,0.06,0.02,8,0.06\n");
+        const QString c = write(dir, "h-stage4-seed1.csv",
+                                QByteArray(kHistoryHeader) + "0,10,0.05,0,8,0.05\n"
+                                                             "4,20,0.095,0.02,8,0.095\n");
+        const QString out = dir.filePath("fig14.csv");
+        // stage 4 first on the command line: the summary keeps the stages' order
+        const Run r = cli({"fig14", c, a, b, "--out", out, "--step", "10", "--json"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QStringList lines = csvLines(out);
+        QCOMPARE(lines.value(0), QString("stage,evaluations,runs,mean_best_fitness,"
+                                         "sd_best_fitness,min_best_fitness,max_best_fitness,"
+                                         "mean_best_speed_mps"));
+        QCOMPARE(
+            lines.mid(1),
+            (QStringList{"2,10,2,0.02,0.0141421356,0.01,0.03,0.02",
+                         "2,20,2,0.04,0.0141421356,0.03,0.05,0.0405",
+                         "2,30,2,0.055,0.00707106781,0.05,0.06,0.0555",
+                         "2,40,2,0.07,0.0141421356,0.06,0.08,0.0705",
+                         "4,10,1,0.05,0,0.05,0.05,0.05", "4,20,1,0.095,0,0.095,0.095,0.095",
+                         "4,30,1,0.095,0,0.095,0.095,0.095", "4,40,1,0.095,0,0.095,0.095,0.095"}));
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o["rows"].toInt(), 8);
+        const QJsonArray stages = o["stages"].toArray();
+        QCOMPARE(stages.size(), 2);
+        const QJsonObject two = stages[0].toObject();
+        QCOMPARE(two["stage"].toString(), QString("2"));
+        QCOMPARE(two["runs"].toInt(), 2);
+        QCOMPARE(two["final_best_mean"].toDouble(), 0.07);
+        QVERIFY(std::abs(two["final_best_sd"].toDouble() - 0.0141421356) < 1e-9);
+        QCOMPARE(two["evaluations_to_90pct_mean"].toDouble(), 35.0); // at 40 and at 30
+        QCOMPARE(two["paper_speed_mps"].toDouble(), 0.073);
+        QCOMPARE(stages[1].toObject()["evaluations_to_90pct_mean"].toDouble(), 20.0);
+        // --by-iteration: rows per iteration
+        const Run it = cli({"fig14", a, b, "--out", out, "--step", "5", "--by-iteration"});
+        QVERIFY2(it.code == 0, it.err.constData());
+        QVERIFY2(it.out.contains("stage 2: 2 runs"), it.out.constData());
+        QCOMPARE(csvLines(out).value(1), QString("2,5,2,0.04,0.0141421356,0.03,0.05,0.0405"));
+        QVERIFY(csvLines(out).value(0).startsWith("stage,iteration,runs"));
+    }
+
+    void fig14RefusesMalformedHistoryAndUnparsableName() {
+        const QString out = dir.filePath("never.csv");
+        const QString good =
+            write(dir, "g-stage6-seed1.csv", QByteArray(kHistoryHeader) + "0,10,0.05,0,8,0.05\n");
+        const QString bad = write(dir, "b-stage6-seed2.csv",
+                                  QByteArray(kHistoryHeader) + "0,10,0.05,0,8,0.05\n"
+                                                               "3,14,0.0x6,0,8,0.06\n");
+        expectBadInput({"fig14", good, bad, "--out", out},
+                       {"b-stage6-seed2.csv", "line 3", "best", "0.0x6"});
+        const QString noStage =
+            write(dir, "history-seed3.csv", QByteArray(kHistoryHeader) + "0,10,0.05,0,8,0.05\n");
+        expectBadInput({"fig14", good, noStage, "--out", out},
+                       {"history-seed3.csv", "stageS-seedN", "--stage"});
+        const QString stage9 = write(dir, "h-stage9-seed1.csv", kHistoryHeader);
+        expectBadInput({"fig14", stage9, "--out", out}, {"h-stage9-seed1.csv", "stage"});
+        expectBadInput({"fig14", good, "--out", out, "--stage", "9"}, {"--stage", "9"});
+        expectBadInput({"fig14", good, good, "--out", out}, {"g-stage6-seed1.csv", "twice"});
+        QVERIFY(!QFile::exists(out));
+        // --stage names the stage of files whose names do not
+        const Run forced = cli({"fig14", noStage, "--out", out, "--stage", "6c", "--json"});
+        QVERIFY2(forced.code == 0, forced.err.constData());
+        QCOMPARE(csvLines(out).value(1).section(',', 0, 0), QString("6c"));
+    }
+
+    /// The runs of one evolve call, summarised again from their history files: the summary
+    /// evolve --summary writes (to the 9 digits the history files keep).
+    void fig14MatchesEvolveSummary() {
+        const QString h = dir.filePath("campaign/h.csv"), s = dir.filePath("campaign/s.csv");
+        QDir(dir.path()).mkpath("campaign");
+        const Run e = cli({"evolve", "--stages", "3-4", "--seeds", "1-2", "--max-population", "8",
+                           "--max-evaluations", "20", "--time", "0.4", "--threads", "1",
+                           "--history", h, "--summary", s, "--summary-step", "5"});
+        QVERIFY2(e.code == 0, e.err.constData());
+        const QStringList files = QDir(dir.filePath("campaign")).entryList({"h-stage*"});
+        QCOMPARE(files.size(), 4);
+        QStringList args = {"fig14", "--out", dir.filePath("campaign/f.csv"), "--step", "5"};
+        for (const QString& f : files)
+            args << dir.filePath("campaign/" + f);
+        const Run f = cli(args);
+        QVERIFY2(f.code == 0, f.err.constData());
+        const QStringList want = csvLines(s), got = csvLines(dir.filePath("campaign/f.csv"));
+        QCOMPARE(got.size(), want.size());
+        QCOMPARE(got[0], want[0]);
+        for (int i = 1; i < want.size(); ++i) {
+            const QStringList w = want[i].split(','), g = got[i].split(',');
+            QCOMPARE(g.mid(0, 3), w.mid(0, 3)); // stage, evaluations, runs
+            for (int c = 3; c < w.size(); ++c)
+                QVERIFY2(std::abs(g[c].toDouble() - w[c].toDouble()) <=
+                             1e-8 * std::max(1.0, std::abs(w[c].toDouble())),
+                         qPrintable(got[i] + " vs " + want[i]));
+        }
     }
 };
 

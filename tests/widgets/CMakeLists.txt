@@ -38,6 +38,9 @@ gs_add_test(test_bench_workbench SOURCES test_bench_workbench.cpp LIBS gs_widget
 # recent lists and Help windows.
 gs_add_test(test_plot_export SOURCES test_plot_export.cpp LIBS gs_widgets TIMEOUT 180)
 gs_add_test(test_studio_files SOURCES test_studio_files.cpp LIBS gaitstudio_app TIMEOUT 300)
+# A campaign's summary over seeds as the paper's Fig. 14: the chart's lines, bands, legend and
+# PNG export.
+gs_add_test(test_campaign_chart SOURCES test_campaign_chart.cpp LIBS gs_widgets TIMEOUT 60)
 # The Robot panel against gaitstudio-robotd (started by the test on a free loopback port).
 if(TARGET gaitstudio-robotd)
     gs_add_test(test_robot_panel SOURCES test_robot_panel.cpp ../link/robotd_process.cpp
@@ -74,6 +77,14 @@ else()
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;GAITSTUDIO_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
 endif()
 set_tests_properties(test_robot_view_gl PROPERTIES LABELS xvfb TIMEOUT 120)
+
+# gaitstudio's command line: --chart (a campaign summary to a PNG) and a summary as the file
+# argument, run as a user runs them (QImage reads the PNGs).
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+gs_add_test(test_studio_command_line SOURCES test_studio_command_line.cpp LIBS Qt6::Gui TIMEOUT 300)
+target_compile_definitions(test_studio_command_line PRIVATE
+    GS_STUDIO_PATH="$<TARGET_FILE:gaitstudio>")
+add_dependencies(test_studio_command_line gaitstudio)
 
 # The whole main window rendered offscreen from the command line.
 add_test(NAME gaitstudio_screenshot

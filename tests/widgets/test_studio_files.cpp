@@ -1,8 +1,10 @@
 // The studio's conveniences on the real main window (offscreen): files dropped on the window
-// open where they belong (gait, project, data-set folder and its dataset.json, model, robot)
-// with the menus' validation, a bad file and an unknown kind get a message; recent data sets
+// open where they belong (gait, project, data-set folder and its dataset.json, model, robot,
+// campaign summary) with the menus' validation, a bad file and an unknown kind get a message;
+// recent data sets
 // and models; the Help window (golden image), the shortcuts list, "What's this" on the
 // workbench's tables and the About box's library versions.
+#include "campaign_window.h"
 #include "common/resources.h"
 #include "file_kind.h"
 #include "file_opener.h"
@@ -15,8 +17,11 @@
 #include "sim/model.h"
 #include "widget_test_util.h"
 #include "widgets/common/last_folder.h"
+#include "widgets/evolution/campaign_chart.h"
 #include "widgets/reality_gap/reality_gap_panel.h"
 #include "widgets/view3d/robot_view_panel.h"
+
+#include <qcustomplot.h>
 
 #include <QDialog>
 #include <QDropEvent>
@@ -33,6 +38,11 @@
 
 using namespace gs;
 using namespace gs::studio;
+
+namespace {
+const char* kSummaryHeader = "stage,evaluations,runs,mean_best_fitness,sd_best_fitness,"
+                             "min_best_fitness,max_best_fitness,mean_best_speed_mps\n";
+} // namespace
 
 class TestStudioFiles : public QObject {
     Q_OBJECT
@@ -117,6 +127,60 @@ private slots:
         QCOMPARE(QDir(json.path), QDir(ds));
         QCOMPARE(detectFileKind(ds + "/exp1.csv").kind, FileKind::Unknown);
         QCOMPARE(detectFileKind(dir_.path()).kind, FileKind::Unknown); // a folder, no dataset.json
+        // a CSV by its header: a campaign summary (either axis), not a run's history
+        write(dir_.filePath("fig14.csv"),
+              QByteArray(kSummaryHeader) + "2,50,3,0.1,0,0.1,0.1,0.1\n");
+        QCOMPARE(detectFileKind(dir_.filePath("fig14.csv")).kind, FileKind::CampaignSummary);
+        QByteArray byIteration = kSummaryHeader;
+        byIteration.replace("stage,evaluations,", "stage,iteration,");
+        write(dir_.filePath("by-iteration.CSV"), byIteration);
+        QCOMPARE(detectFileKind(dir_.filePath("by-iteration.CSV")).kind, FileKind::CampaignSummary);
+        write(dir_.filePath("h-stage2-seed1.csv"),
+              "iteration,evaluations,best,mean,population,best_speed_mps\n0,4,0.1,0,4,0.1\n");
+        const FileKindResult history = detectFileKind(dir_.filePath("h-stage2-seed1.csv"));
+        QCOMPARE(history.kind, FileKind::Unknown);
+        QVERIFY2(history.reason.contains("h-stage2-seed1.csv") &&
+                     history.reason.contains("not a campaign summary"),
+                 qPrintable(history.reason));
+        QCOMPARE(fileKindName(FileKind::CampaignSummary), QString("campaign summary"));
+    }
+
+    void droppedCampaignSummaryOpensItsChart() {
+        const QString path = dir_.filePath("campaign-fig14.csv");
+        write(path, QByteArray(kSummaryHeader) + "2,50,10,0.02,0.01,0.01,0.04,0.02\n"
+                                                 "2,100,10,0.05,0.01,0.03,0.07,0.05\n"
+                                                 "4,50,10,0.06,0.02,0.03,0.09,0.06\n");
+        QVERIFY(drop({path}));
+        const auto windows = [this] { return window_->findChildren<CampaignWindow*>(); };
+        QCOMPARE(windows().size(), 1);
+        CampaignWindow* shown = windows().front();
+        QVERIFY(shown->isVisible());
+        QVERIFY2(shown->windowTitle().contains("campaign-fig14.csv"),
+                 qPrintable(shown->windowTitle()));
+        QCOMPARE(shown->chart()->stageCount(), 2);
+        QCOMPARE(shown->chart()->meanGraph(0)->name(), QString("stage 2 (10 seeds)"));
+        // the same file again: the same window, reloaded
+        write(path, QByteArray(kSummaryHeader) + "6,50,3,0.02,0.01,0.01,0.04,0.02\n");
+        QVERIFY(window_->fileOpener()->open(path));
+        QCOMPARE(windows().size(), 1);
+        QCOMPARE(shown->chart()->stageCount(), 1);
+        // a malformed summary: the reader's message names the file, line and cell
+        const QString bad = dir_.filePath("bad-fig14.csv");
+        write(bad, QByteArray(kSummaryHeader) + "2,50,10,0.02,0.01,0.01,0.04,0.02\n"
+                                                "2,100,ten,0.05,0.01,0.03,0.07,0.05\n");
+        QVERIFY(drop({bad}));
+        const QString error = window_->fileOpener()->lastError();
+        QVERIFY2(error.contains("bad-fig14.csv") && error.contains("line 3") &&
+                     error.contains("runs") && error.contains("ten"),
+                 qPrintable(error));
+        QCOMPARE(windows().size(), 1);
+        // File ▸ Open campaign summary… is there
+        bool inMenu = false;
+        for (QAction* a : window_->findChildren<QAction*>())
+            inMenu = inMenu || a->text().contains("campaign summary");
+        QVERIFY(inMenu);
+        shown->close();
+        QTest::qWait(10);
     }
 
     void droppedGaitJoinsTheGaitList() {

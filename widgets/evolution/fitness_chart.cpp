@@ -1,5 +1,6 @@
 #include "widgets/evolution/fitness_chart.h"
 #include "evo/seed_stats.h"
+#include "widgets/common/chart_style.h"
 #include "widgets/common/font_util.h"
 
 #include <qcustomplot.h>
@@ -13,27 +14,6 @@
 #include <cmath>
 
 namespace gs::widgets {
-
-namespace {
-
-QColor runColour(int i) {
-    static const QColor colours[] = {
-        QColor(31, 119, 180),  QColor(214, 39, 40), QColor(44, 160, 44),   QColor(255, 127, 14),
-        QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(23, 190, 207)};
-    return colours[i % 8];
-}
-
-void styleAxis(QCPAxis* axis) {
-    axis->setBasePen(QPen(QColor(120, 120, 120)));
-    axis->setTickPen(QPen(QColor(120, 120, 120)));
-    axis->setSubTickPen(QPen(QColor(160, 160, 160)));
-    axis->grid()->setPen(QPen(QColor(225, 225, 225), 1, Qt::SolidLine));
-    axis->grid()->setSubGridVisible(false);
-    axis->setLabelColor(QColor(60, 60, 60));
-    axis->setTickLabelColor(QColor(80, 80, 80));
-}
-
-} // namespace
 
 MeanBand meanOverRuns(const std::vector<std::vector<evo::HistoryPoint>>& runs, int samples) {
     MeanBand band;
@@ -169,7 +149,7 @@ FitnessChart::FitnessChart(QWidget* parent)
 int FitnessChart::addRun(const QString& label) {
     Run run;
     run.label = label;
-    const QColor c = runColour(int(runs_.size()));
+    const QColor c = seriesColour(int(runs_.size()));
     auto graph = [this](QCPAxisRect* r) {
         return plot_->addGraph(r->axis(QCPAxis::atBottom), r->axis(QCPAxis::atLeft));
     };

@@ -1,0 +1,16 @@
+#pragma once
+// Text helpers the CSV readers share (core/ident's data sets, core/evo's campaign files).
+#include <string_view>
+
+namespace gs {
+
+/// `s` without leading and trailing spaces and tabs.
+inline std::string_view trimmed(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+        s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
+        s.remove_suffix(1);
+    return s;
+}
+
+} // namespace gs
