@@ -13,12 +13,17 @@ stages from scratch), with the paper's fitness (eq. 5) and stop criterion (no be
   - evaluations to reach 90 % of the run's final best (paper, Fig. 14),
   - stage 6: new evaluations until the hand tripod's speed (same model), coach on vs off,
   - for stage 6: strict tripod, feasible, >= 5 % faster than the hand tripod, and the speed
-    change when re-simulated at half the integration step.
+    change when re-simulated at half the integration step; with --model (the paper's
+    section 7) the seeds at >= 0.13 m/s and at >= 1.4 x the hand tripod on the same model,
+  - the paper's Fig. 14 over the seeds (`gaitstudio-cli fig14`, coach-X/fig14.csv), drawn
+    with the studio's chart when --studio names the studio binary (fig14-coach-X.png),
+  - with --engine mujoco, every best gait walked on ODE as well (ode_speed_mps, ode_feasible).
 
   packaging/bench/paper_stages.py --cli build/release/app/cli/gaitstudio-cli \\
       --stages 1-6,6c --seeds 1-10 --max-population 500 --coach both --out runs/
 Exit code 1 when --check is given and a criterion fails. The 10-seed campaign is hours of
-CPU (ctest -L long does not run it; run it by hand, niced).
+CPU on ODE and about an hour on 2 cores with --engine mujoco (ctest -L long does not run it;
+run it by hand). A campaign resumes: a seed whose JSON is in --out is not run again.
 """
 import argparse
 import concurrent.futures
@@ -139,6 +144,11 @@ def left_right(gait):
     return strict, statistics.mean(shares)
 
 
+def simulate_cmd(args, gait, engine):
+    cmd = [args.cli, "simulate", gait, "--engine", engine, "--json"]
+    return cmd + (["--model", args.model] if args.model else [])
+
+
 def evolve_seed(args, stages, seed, coach):
     """One CLI call: the stages of one seed in order (the coach chains them when on)."""
     out = os.path.join(args.out, f"coach-{coach}")
@@ -153,6 +163,7 @@ def evolve_seed(args, stages, seed, coach):
            "--out", os.path.join(out, "best.json"), "--json"]
     if args.model:
         cmd += ["--model", args.model]
+    cmd += ["--engine", args.engine]
     if coach == "off":
         cmd.append("--no-coach")
     runs = run_json(cmd)["runs"]
@@ -164,15 +175,18 @@ def evolve_seed(args, stages, seed, coach):
         r["family"] = gait_family(r["gait"])
         if r["stage"] == "5":
             r["left_right_strict"], r["left_right_opposition"] = left_right(r["gait"])
+        best = os.path.join(out, f"best-{tag}.json")
+        if args.engine != "ode":  # the same gait walked by the paper's engine
+            ode = run_json(simulate_cmd(args, best, "ode"))
+            r["ode_speed_mps"], r["ode_feasible"] = ode["speed_mps"], ode["feasible"]
         if r["stage"] == "6":
-            best = os.path.join(out, f"best-{tag}.json")
-            sim = [args.cli, "simulate", best, "--solver", "half-step", "--json"]
-            if args.model:
-                sim += ["--model", args.model]
+            sim = simulate_cmd(args, best, args.engine) + ["--solver", "half-step"]
             r["half_step_speed_mps"] = run_json(sim)["speed_mps"]
             r["evaluations_to_hand"] = evaluations_to(rows, args.hand)
+        on_ode = (f", on ODE {r['ode_speed_mps']:.4f} m/s feasible {r['ode_feasible']}"
+                  if "ode_speed_mps" in r else "")
         print(f"coach {coach} {tag}: {r['best_speed_mps']:.4f} m/s ({r['family']}), feasible "
-              f"{r['feasible']}, {r['evaluations_used']} new evaluations, "
+              f"{r['feasible']}{on_ode}, {r['evaluations_used']} new evaluations, "
               f"{r['feasible_share']:.0%} of the final population feasible, "
               f"{r['stop_reason']}, {r['wall_s']:.0f} s", flush=True)
     json.dump(runs, open(done_path, "w"), indent=1)
@@ -186,7 +200,7 @@ def mean_sd(values):
     return statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0
 
 
-def summarise(stages, runs, hand):
+def summarise(stages, runs, hand, identified):
     table = {}
     print("stage  best    mean +- sd        paper  fastest feasible  new evals  feasible "
           "share  family")
@@ -211,6 +225,11 @@ def summarise(stages, runs, hand):
                 [r.get("left_right_opposition") for r in rs])[0]
         if stage == "6":
             row["evaluations_to_hand"] = [r.get("evaluations_to_hand") for r in rs]
+            strict = [r for r in rs if r["family"] == "strict tripod"]
+            row["strict_at_013"] = sum(r["best_speed_mps"] >= 0.13 for r in strict)
+            row["strict_at_140pct_hand"] = sum(r["best_speed_mps"] >= 1.4 * hand for r in strict)
+            row["feasible_strict_at_013"] = sum(
+                r["best_speed_mps"] >= 0.13 and r["feasible"] for r in strict)
         table[stage] = row
         feas_text = f"{row['best_feasible_mps']:.4f}" if row["best_feasible_mps"] else "  none"
         print(f"{stage:>5}  {row['best_mps']:.4f}  {mean:.4f} +- {sd:.4f}  "
@@ -222,11 +241,24 @@ def summarise(stages, runs, hand):
               f"{table['5']['left_right_strict']} of {table['5']['runs']} seeds; mean "
               f"left/right opposition {table['5']['left_right_opposition']:.2f} "
               f"(1 = opposite support in every step, 0.5 = unrelated)")
+    if "6" in table and identified:
+        t = table["6"]
+        print(f"stage 6: strict tripods at >= 0.13 m/s in {t['strict_at_013']} of {t['runs']} "
+              f"seeds ({t['feasible_strict_at_013']} of them feasible), at >= 1.4 x the hand "
+              f"tripod ({1.4 * hand:.4f} m/s) in {t['strict_at_140pct_hand']}")
     return table
 
 
-def check(table, hand, seeds):
+def check(table, hand, seeds, identified):
+    """The issue's criteria; on an identified model (--model, the paper's section 7) stage 6 is
+    judged by the section's figures instead of simulation 6's speed."""
     ok = True
+    if identified and "6" in table:
+        t = table["6"]
+        met = t["strict_at_013"] >= 0.7 * t["runs"] and t["strict_at_140pct_hand"] >= 0.7 * t["runs"]
+        print(f"section 7: >= 0.13 m/s and >= 1.4 x the hand tripod in 7 of 10 seeds -> "
+              f"{'pass' if met else 'FAIL'}")
+        return met
     for stage in ("3", "4", "5", "6"):
         if stage in table:
             best, paper = table[stage]["best_mps"], PAPER_SPEED[stage]
@@ -234,11 +266,39 @@ def check(table, hand, seeds):
             print(f"stage {stage}: best {best:.4f} vs paper {paper:.3f} "
                   f"({best / paper - 1:+.0%}) -> {'pass' if within else 'FAIL'}")
             ok = ok and within
+    if all(st in table for st in ("3", "4", "5", "6")):
+        best = {st: table[st]["best_mps"] for st in ("3", "5", "4", "6")}
+        ordered = best["3"] < best["5"] < best["4"] < best["6"]
+        print("order 3 < 5 < 4 < 6 (paper 0.080 < 0.086 < 0.093 < 0.098): "
+              + " < ".join(f"{v:.4f}" for v in best.values())
+              + f" -> {'pass' if ordered else 'differs'}")
     if "4" in table:
         ok = ok and table["4"]["best_mps"] >= 0.08
     if "5" in table:
         ok = ok and table["5"]["left_right_strict"] >= table["5"]["runs"] / 2
     return ok
+
+
+def fig14(args, coach, stages, seeds):
+    """The paper's Fig. 14 over the seeds (`gaitstudio-cli fig14`), drawn by the studio's chart
+    when --studio is given; prints the evaluations each stage needed to reach 90 % of a run's
+    final best (the paper: stages 4-6 faster than stage 2)."""
+    out = os.path.join(args.out, f"coach-{coach}")
+    files = [os.path.join(out, f"history-stage{st}-seed{sd}.csv") for st in stages for sd in seeds]
+    files = [f for f in files if os.path.exists(f)]
+    csv_path = os.path.join(out, "fig14.csv")
+    reading = run_json([args.cli, "fig14", *files, "--out", csv_path, "--json"])
+    to90 = {r["stage"]: r["evaluations_to_90pct_mean"] for r in reading["stages"]}
+    print(f"\ncoach {coach}, Fig. 14 ({csv_path}): mean new evaluations to 90 % of the final best: "
+          + ", ".join(f"stage {st} {to90[st]:.0f}" for st in stages if st in to90))
+    if "2" in to90:
+        faster = [st for st in ("4", "5", "6") if st in to90 and to90[st] < to90["2"]]
+        print(f"  stages 4-6 faster than stage 2: {', '.join(faster) or 'none'}")
+    if args.studio:
+        png = os.path.join(args.out, f"fig14-coach-{coach}.png")
+        subprocess.run([args.studio, "--chart", png, "--size", "1200x700", csv_path], check=True)
+        print(f"  drawn: {png}")
+    return reading
 
 
 def main():
@@ -253,6 +313,10 @@ def main():
     ap.add_argument("--max-evaluations", default="10000", help="safety cap of new evaluations")
     ap.add_argument("--fitness", default="paper", choices=["paper", "feasible"])
     ap.add_argument("--model", default="", help="model file (section 7: the identified model)")
+    ap.add_argument("--engine", default="ode", choices=["ode", "mujoco"],
+                    help="physics engine; with mujoco every best gait is also walked on ODE")
+    ap.add_argument("--studio", default="",
+                    help="the studio binary: draw Fig. 14 with its chart (gaitstudio --chart)")
     ap.add_argument("--threads", default="1")
     ap.add_argument("--jobs", type=int, default=1, help="seeds run at once")
     ap.add_argument("--out", default="paper-stages")
@@ -262,10 +326,7 @@ def main():
     stages, seeds = parse_stages(args.stages), parse_seeds(args.seeds)
     coaches = ["on", "off"] if args.coach == "both" else [args.coach]
 
-    hand_cmd = [args.cli, "simulate", HAND_TRIPOD, "--json"]
-    if args.model:
-        hand_cmd += ["--model", args.model]
-    args.hand = run_json(hand_cmd)["speed_mps"]
+    args.hand = run_json(simulate_cmd(args, HAND_TRIPOD, args.engine))["speed_mps"]
     jobs = [(seed, coach) for coach in coaches for seed in seeds]
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
@@ -278,13 +339,20 @@ def main():
     for coach in coaches:
         print(f"\ncoach {coach}:")
         runs = [r for (seed, c), rs in results.items() if c == coach for r in rs]
-        table = summarise(stages, runs, args.hand)
+        table = summarise(stages, runs, args.hand, bool(args.model))
         summary["coach"][coach] = table
-        ok = check(table, args.hand, seeds) and ok
+        ok = check(table, args.hand, seeds, bool(args.model)) and ok
     if len(coaches) == 2 and all("6" in summary["coach"][c] for c in coaches):
         to_hand = {c: summary["coach"][c]["6"]["evaluations_to_hand"] for c in coaches}
         print(f"\nstage 6, new evaluations to the hand tripod's speed: coach on {to_hand['on']}, "
               f"off {to_hand['off']} (None: not reached)")
+        for c in coaches:
+            reached = [v for v in to_hand[c] if v is not None]
+            mean = f"{statistics.mean(reached):.0f}" if reached else "-"
+            print(f"  coach {c}: reached in {len(reached)} of {len(to_hand[c])} seeds, "
+                  f"mean {mean} new evaluations over those")
+    for coach in coaches:
+        summary["coach"][coach]["fig14"] = fig14(args, coach, stages, seeds)
     json.dump(summary, open(os.path.join(args.out, "summary.json"), "w"), indent=1)
     return 0 if ok or not args.check else 1
 
