@@ -13,4 +13,9 @@ inline std::string_view trimmed(std::string_view s) {
     return s;
 }
 
+/// `s` without a leading UTF-8 byte order mark.
+inline std::string_view withoutByteOrderMark(std::string_view s) {
+    return s.substr(0, 3) == "\xEF\xBB\xBF" ? s.substr(3) : s;
+}
+
 } // namespace gs

@@ -1,6 +1,5 @@
 #include "evo/campaign_reading.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace gs::evo {
@@ -32,10 +31,8 @@ std::optional<double> xToReachFraction(const std::vector<HistoryPoint>& history,
 std::vector<StageReading> readCampaign(const std::vector<StageHistory>& runs, double fraction,
                                        HistoryAxis axis) {
     std::vector<StageReading> out;
-    for (const StageHistory& r : runs)
-        if (std::none_of(out.begin(), out.end(),
-                         [&](const StageReading& s) { return s.stage == r.stage; }))
-            out.push_back({r.stage, 0, {}, {}, {}});
+    for (const std::string& stage : stagesOf(runs))
+        out.push_back({stage, 0, {}, {}, {}});
     for (StageReading& reading : out) {
         std::vector<double> best, speed, x;
         for (const StageHistory& r : runs) {

@@ -2,6 +2,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/text.h"
 #include "evo/csv_rows.h"
 #include "evo/stages.h"
 
@@ -18,9 +19,9 @@ namespace {
 HistoryAxis axisOf(std::string_view text) {
     const std::string iterations =
         detail::joinedHeader(campaignSummaryHeader(HistoryAxis::Iterations));
-    const size_t start = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
-    return text.substr(start, iterations.size()) == iterations ? HistoryAxis::Iterations
-                                                               : HistoryAxis::Evaluations;
+    return withoutByteOrderMark(text).substr(0, iterations.size()) == iterations
+               ? HistoryAxis::Iterations
+               : HistoryAxis::Evaluations;
 }
 
 SummaryRow readRow(const detail::CsvRow& row, const std::vector<std::string>& names,
@@ -74,6 +75,14 @@ std::vector<SummaryRow> CampaignSummary::rowsOf(const std::string& stage) const 
     return out;
 }
 
+std::vector<std::string> stagesOf(const std::vector<StageHistory>& runs) {
+    std::vector<std::string> out;
+    for (const StageHistory& r : runs)
+        if (std::find(out.begin(), out.end(), r.stage) == out.end())
+            out.push_back(r.stage);
+    return out;
+}
+
 CampaignSummary summarizeCampaign(const std::vector<StageHistory>& runs, int64_t step,
                                   HistoryAxis axis) {
     int64_t last = 0;
@@ -82,14 +91,9 @@ CampaignSummary summarizeCampaign(const std::vector<StageHistory>& runs, int64_t
             last = std::max(last, static_cast<int64_t>(historyX(r.history.back(), axis)));
     if (step <= 0)
         step = std::max<int64_t>(1, last / 100);
-    std::vector<std::string> stages; // in the order of the runs
-    for (const StageHistory& r : runs)
-        if (std::find(stages.begin(), stages.end(), r.stage) == stages.end())
-            stages.push_back(r.stage);
-
     CampaignSummary out;
     out.axis = axis;
-    for (const std::string& stage : stages) {
+    for (const std::string& stage : stagesOf(runs)) {
         std::vector<const std::vector<HistoryPoint>*> histories;
         for (const StageHistory& r : runs)
             if (r.stage == stage)
@@ -144,8 +148,7 @@ CampaignSummary loadCampaignSummaryCsv(const std::string& path) {
 }
 
 bool isCampaignSummaryHeader(std::string_view firstLine) {
-    if (firstLine.substr(0, 3) == "\xEF\xBB\xBF")
-        firstLine.remove_prefix(3);
+    firstLine = withoutByteOrderMark(firstLine);
     while (!firstLine.empty() && (firstLine.back() == '\r' || firstLine.back() == ' '))
         firstLine.remove_suffix(1);
     for (HistoryAxis axis : {HistoryAxis::Evaluations, HistoryAxis::Iterations})

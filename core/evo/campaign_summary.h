@@ -21,6 +21,9 @@ struct StageHistory {
     std::vector<HistoryPoint> history;
 };
 
+/// The stages of `runs` in the order they first appear.
+std::vector<std::string> stagesOf(const std::vector<StageHistory>& runs);
+
 struct SummaryRow {
     std::string stage;
     int64_t x = 0; // new evaluations or iterations (CampaignSummary::axis)

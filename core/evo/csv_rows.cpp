@@ -41,8 +41,7 @@ std::string csvWhere(const CsvRow& row, const std::string& column) {
 
 std::vector<CsvRow> readCsvRows(std::string_view text, const std::string& source,
                                 const std::vector<std::string>& header, const std::string& what) {
-    if (text.substr(0, 3) == "\xEF\xBB\xBF")
-        text.remove_prefix(3);
+    text = withoutByteOrderMark(text);
     std::vector<CsvRow> rows;
     int number = 0;
     size_t pos = 0;

@@ -210,9 +210,7 @@ ExperimentTable parseExperimentCsv(const std::string& textIn, const std::string&
         if (warnings)
             warnings->push_back(message);
     };
-    std::string_view text(textIn);
-    if (text.substr(0, 3) == "\xEF\xBB\xBF") // UTF-8 byte order mark
-        text.remove_prefix(3);
+    const std::string_view text = withoutByteOrderMark(textIn);
     const std::vector<Line> lines = meaningfulLines(text);
     if (lines.empty())
         throwInputError(source, "", "no header line: the file is empty or holds only comments");
