@@ -1,5 +1,6 @@
 add_library(gs_common STATIC
     error.cpp
+    csv_lines.cpp
     atomic_file.cpp
     io_fault.cpp
     secret_file.cpp

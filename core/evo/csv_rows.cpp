@@ -1,5 +1,6 @@
 #include "evo/csv_rows.h"
 
+#include "common/csv_lines.h"
 #include "common/error.h"
 #include "common/text.h"
 
@@ -9,18 +10,6 @@
 namespace gs::evo::detail {
 
 namespace {
-
-std::vector<std::string> splitCells(std::string_view line) {
-    std::vector<std::string> cells;
-    size_t start = 0;
-    while (true) {
-        const size_t comma = line.find(',', start);
-        cells.emplace_back(trimmed(line.substr(start, comma - start)));
-        if (comma == std::string_view::npos)
-            return cells;
-        start = comma + 1;
-    }
-}
 
 std::string shortened(const std::string& s) {
     return s.size() > 60 ? s.substr(0, 57) + "..." : s;
@@ -43,19 +32,8 @@ std::vector<CsvRow> readCsvRows(std::string_view text, const std::string& source
                                 const std::vector<std::string>& header, const std::string& what) {
     text = withoutByteOrderMark(text);
     std::vector<CsvRow> rows;
-    int number = 0;
-    size_t pos = 0;
-    while (pos < text.size()) {
-        const size_t nl = text.find('\n', pos);
-        std::string_view line = text.substr(pos, nl == std::string_view::npos ? nl : nl - pos);
-        pos = nl == std::string_view::npos ? text.size() : nl + 1;
-        ++number;
-        if (!line.empty() && line.back() == '\r')
-            line.remove_suffix(1);
-        if (trimmed(line).empty())
-            continue;
-        rows.push_back({number, splitCells(line)});
-    }
+    for (const CsvLine& line : meaningfulCsvLines(text, CsvComments::None))
+        rows.push_back({line.number, splitCsvCells(line.text)});
     if (rows.empty())
         throwInputError(source, "",
                         "empty file: expected " + what + " with the header " +

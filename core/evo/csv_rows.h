@@ -11,7 +11,7 @@ namespace gs::evo::detail {
 
 struct CsvRow {
     int line = 0;                   // 1-based
-    std::vector<std::string> cells; // split at commas, spaces and tabs trimmed
+    std::vector<std::string> cells; // common/csv_lines.h splitCsvCells
 };
 
 /// The non-blank lines of `text` ('\n' or "\r\n"; a UTF-8 byte order mark dropped), split into

@@ -1,5 +1,6 @@
 // Reading one experiment CSV (spec "Experiment CSV"). Every error names the file, the true
 // line number (comment and blank lines count), the column and the offending cell.
+#include "common/csv_lines.h"
 #include "common/error.h"
 #include "ident/dataset.h"
 #include "ident/dataset_text.h"
@@ -13,44 +14,6 @@
 namespace gs::ident {
 
 namespace {
-
-using detail::trimmed;
-
-struct Line {
-    std::string_view text; // without the line break (and a '\r' before it)
-    int number = 0;        // 1-based, counting every physical line
-    bool endsWithNewline = false;
-};
-
-/// Splits at commas. A cell may be double-quoted (a spreadsheet's habit): commas inside the
-/// quotes belong to the cell, "" stands for one quote, the quotes are removed. Cells are
-/// trimmed of spaces and tabs.
-std::vector<std::string> splitCells(std::string_view line) {
-    std::vector<std::string> cells;
-    std::string cell;
-    bool inQuotes = false;
-    for (size_t i = 0; i < line.size(); ++i) {
-        const char ch = line[i];
-        if (inQuotes) {
-            if (ch != '"')
-                cell += ch;
-            else if (i + 1 < line.size() && line[i + 1] == '"')
-                cell += line[++i];
-            else
-                inQuotes = false;
-        } else if (ch == ',') {
-            cells.emplace_back(trimmed(cell));
-            cell.clear();
-        } else if (ch == '"' && trimmed(cell).empty()) {
-            inQuotes = true;
-            cell.clear();
-        } else {
-            cell += ch;
-        }
-    }
-    cells.emplace_back(trimmed(cell));
-    return cells;
-}
 
 std::string where(int line, const std::string& column) {
     return "line " + std::to_string(line) + ", column " + column;
@@ -78,28 +41,6 @@ int refIndexOf(const std::string& name) {
 }
 
 using Warn = std::function<void(const std::string&)>;
-
-// The meaningful lines (header and rows) of the text: blank lines and comments dropped.
-std::vector<Line> meaningfulLines(std::string_view text) {
-    std::vector<Line> lines;
-    size_t pos = 0;
-    int number = 0;
-    while (pos < text.size()) {
-        size_t nl = text.find('\n', pos);
-        Line line;
-        line.number = ++number;
-        line.endsWithNewline = nl != std::string_view::npos;
-        line.text = text.substr(pos, line.endsWithNewline ? nl - pos : std::string_view::npos);
-        if (!line.text.empty() && line.text.back() == '\r')
-            line.text.remove_suffix(1);
-        pos = line.endsWithNewline ? nl + 1 : text.size();
-        std::string_view t = trimmed(line.text);
-        if (t.empty() || t.front() == '#')
-            continue;
-        lines.push_back(line);
-    }
-    return lines;
-}
 
 // The header: each column's role (time, reference, measured or ignored), the table's kept
 // columns; `seen` maps each name to its column.
@@ -211,11 +152,11 @@ ExperimentTable parseExperimentCsv(const std::string& textIn, const std::string&
             warnings->push_back(message);
     };
     const std::string_view text = withoutByteOrderMark(textIn);
-    const std::vector<Line> lines = meaningfulLines(text);
+    const std::vector<CsvLine> lines = meaningfulCsvLines(text, CsvComments::HashLines);
     if (lines.empty())
         throwInputError(source, "", "no header line: the file is empty or holds only comments");
 
-    const std::vector<std::string> header = splitCells(lines.front().text);
+    const std::vector<std::string> header = splitCsvCells(lines.front().text);
     const int headerNo = lines.front().number;
     ExperimentTable table;
     std::map<std::string, size_t> seen;
@@ -223,8 +164,8 @@ ExperimentTable parseExperimentCsv(const std::string& textIn, const std::string&
 
     int previousLine = 0;
     for (size_t r = 1; r < lines.size(); ++r) {
-        const Line& line = lines[r];
-        const std::vector<std::string> cells = splitCells(line.text);
+        const CsvLine& line = lines[r];
+        const std::vector<std::string> cells = splitCsvCells(line.text);
         if (cells.size() < header.size() && tolerateTruncatedLastLine && r + 1 == lines.size() &&
             !line.endsWithNewline) {
             warn(formatInputError(source, "line " + std::to_string(line.number),
