@@ -65,6 +65,7 @@ int runSimulate(const SimulateArgs& a) {
         {"yaw_deg", r.yaw_deg},
         {"speed_mps", r.speed_mps},
         {"fell", r.fell},
+        {"trunk_contact_s", r.trunkContact_s},
         {"min_support_legs", r.minSupportLegs},
         {"grid_min_support_legs", r.gridMinSupportLegs},
         {"max_torque_nm", r.maxTorque_nm},

@@ -43,8 +43,12 @@ public:
         ++stepsInControl_;
         for (int leg = 0; leg < robot::kLegs; ++leg)
             contactSteps_[leg] += s.foot_world_m[leg].z() < limits_.groundClearance_m;
-        if (floor_ && hasFallen(s, limits_))
+        if (floor_ && s.trunkTouchesFloor)
+            r.trunkContact_s += h_;
+        if (floor_ && !r.fell && hasFallen(s, limits_)) {
             r.fell = true;
+            r.fellAt_s = static_cast<double>(r.steps) * h_;
+        }
         minUpright_ = std::min(minUpright_, s.trunkRot(2, 2));
         for (int j = 0; j < robot::kJoints; ++j) {
             const double tau = std::abs(s.torque_nm[j]);
@@ -140,6 +144,18 @@ void marginWarnings(const RunOptions& opt, bool floor, RunResult& r) {
                              " deg; distance and speed are measured along the start heading");
 }
 
+/// A trunk that brushes the floor for a few milliseconds and one that lies on it are both a
+/// fall; the reason tells them apart.
+std::string fallReason(const RunResult& r, const FeasibilityLimits& l) {
+    const std::string tilt = std::to_string(static_cast<int>(l.maxTilt_deg)) + " deg";
+    const std::string at = "the robot fell at " + formatted(r.fellAt_s) + " s: ";
+    if (r.trunkContact_s <= 0)
+        return at + "the trunk tilted past " + tilt;
+    return at + "the trunk touched the floor (" + formatted(r.trunkContact_s) +
+           " s of contact in all)" +
+           (r.maxTilt_deg > l.maxTilt_deg ? " and tilted past " + tilt : std::string());
+}
+
 void judge(Simulator& sim, const RunOptions& opt, bool floor, RunResult& r) {
     if (!floor)
         r.minSupportLegs = 0;
@@ -155,8 +171,7 @@ void judge(Simulator& sim, const RunOptions& opt, bool floor, RunResult& r) {
     if (r.blewUp)
         reason("the simulation became unstable (non-finite or absurd state)");
     if (r.fell)
-        reason("the robot fell (trunk touched the floor or tilted past " +
-               std::to_string(static_cast<int>(opt.limits.maxTilt_deg)) + " deg)");
+        reason(fallReason(r, opt.limits));
     if (r.selfCollision)
         reason("legs collided with each other");
     if (r.torqueSaturatedLong) {

@@ -57,6 +57,8 @@ struct RunResult {
     double speed_mps = 0; // distance / duration (paper: F = y(Ts)/Ts)
     double yaw_deg = 0;
     bool fell = false;
+    double fellAt_s = -1;      // when the trunk first touched the floor or tilted too far
+    double trunkContact_s = 0; // how long the trunk touched the floor in all
     bool blewUp = false;
     bool selfCollision = false;
     bool torqueSaturatedLong = false;

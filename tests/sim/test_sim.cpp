@@ -245,6 +245,12 @@ private slots:
         QVERIFY(r.fell);
         QVERIFY(!r.feasible);
         QVERIFY(!r.reasons.empty());
+        // it lies on the floor from the moment it drops to the end, and the reason says so
+        QVERIFY2(r.fellAt_s > 0 && r.fellAt_s < 1.0, qPrintable(QString::number(r.fellAt_s)));
+        QVERIFY2(std::abs(r.trunkContact_s - (o.duration_s - r.fellAt_s)) < 0.2,
+                 qPrintable(QString::number(r.trunkContact_s)));
+        QVERIFY2(r.reasons.front().find("the trunk touched the floor") != std::string::npos,
+                 r.reasons.front().c_str());
     }
 
     void backlashDelaysTheLink() {
