@@ -276,6 +276,14 @@ int runIdentify(const IdentifyArgs& a) {
               << "\n";
     }
     Json out = ident::identifyToJson(r);
+    if (interrupted() && static_cast<int>(runs.size()) < a.repetitions) {
+        const std::string warning = "interrupted: Table 1 averages the " +
+                                    std::to_string(runs.size()) + " of " +
+                                    std::to_string(a.repetitions) + " repetitions that completed";
+        out["cancelled"] = true;
+        out["warnings"].push_back(warning);
+        h << "warning: " << warning << "\n";
+    }
     out["table1"] = ident::table1ToJson(table);
     Json perRun = Json::array();
     for (size_t k = 0; k < runs.size(); ++k) {

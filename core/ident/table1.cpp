@@ -113,8 +113,16 @@ std::vector<IdentifyResult> identifyRepeated(const sim::SimModel& start, const D
         runs.push_back(identify(start, data, o));
         if (seeds)
             seeds->push_back(o.seed);
-        if (runs.back().cancelled)
+        if (runs.back().cancelled) {
+            // A run cut short would pull the table's means towards its unfinished fit; it is
+            // kept only when it is the only one there is.
+            if (runs.size() > 1) {
+                runs.pop_back();
+                if (seeds)
+                    seeds->pop_back();
+            }
             break;
+        }
     }
     return runs;
 }

@@ -44,7 +44,8 @@ struct Table1 {
 Table1 paperTable1(const std::vector<IdentifyResult>& runs, const std::vector<uint64_t>& seeds);
 
 /// `repetitions` identification runs with seeds options.seed, options.seed + 1, ...
-/// (each with the options' budget); stops early if one is cancelled.
+/// (each with the options' budget); stops at a cancelled run and leaves it out unless it is
+/// the first, so a Table 1 averages only the repetitions that completed.
 std::vector<IdentifyResult> identifyRepeated(const sim::SimModel& start, const Dataset& data,
                                              const IdentifyOptions& options, int repetitions,
                                              std::vector<uint64_t>* seeds);

@@ -112,6 +112,36 @@ private slots:
         const std::string text = ident::table1Text(t);
         QVERIFY(text.find("ver1*") != std::string::npos);
     }
+
+    // A repetition stopped by the user is left out of the table; the completed ones stay.
+    void aRepetitionCutShortIsLeftOut() {
+        sim::SimModel truth = test::modelUnderTest();
+        truth.base.servoGain_per_s = 12;
+        ident::SynthesizeOptions so;
+        so.only = {"exp5"};
+        const ident::Dataset data = ident::synthesizeDataset(truth, so);
+        ident::IdentifyOptions o;
+        o.optimizer = ident::Optimizer::EA;
+        o.parameters = {"k"};
+        o.maxEvaluations = 3;
+        o.refineIterations = 1;
+        o.seed = 7;
+        int lastDone = -1;
+        bool secondRunStarted = false;
+        o.progress = [&](const Progress& p) {
+            if (p.done < lastDone)
+                secondRunStarted = true; // the evaluation count starts again
+            lastDone = p.done;
+            return !secondRunStarted;
+        };
+        std::vector<uint64_t> seeds;
+        const auto runs = ident::identifyRepeated(test::modelUnderTest(), data, o, 3, &seeds);
+        QVERIFY(secondRunStarted);
+        QCOMPARE(runs.size(), size_t(1));
+        QCOMPARE(seeds, (std::vector<uint64_t>{7}));
+        QVERIFY(!runs[0].cancelled);
+        QCOMPARE(ident::paperTable1(runs, seeds).repetitions, 1);
+    }
 };
 
 QTEST_MAIN(TestTable1)
