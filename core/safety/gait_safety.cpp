@@ -28,7 +28,6 @@ struct RunWatch {
     double unstableSince_s = -1;
     std::array<double, robot::kJoints> peakTorque_nm{};
     std::array<double, robot::kJoints> peakTorqueAt_s{};
-    double fellAt_s = -1;
     double collisionAt_s = -1;
 
     void sample(const sim::Simulator& sim, const sim::FeasibilityLimits& limits, double period) {
@@ -54,8 +53,6 @@ struct RunWatch {
                 peakTorque_nm[j] = std::abs(s.torque_nm[j]);
                 peakTorqueAt_s[j] = t;
             }
-        if (fellAt_s < 0 && sim::hasFallen(s, limits))
-            fellAt_s = t;
         if (collisionAt_s < 0 && sim.selfCollision())
             collisionAt_s = t;
     }
@@ -84,11 +81,8 @@ void judgeRun(const sim::RunResult& run, const RunWatch& watch, const sim::SimMo
                                    "the simulation became unstable (non-finite or absurd state): "
                                    "the gait cannot be judged"));
     if (run.fell)
-        out.push_back(robotFinding(Severity::Error, checks::kFall, watch.fellAt_s, tp, NAN,
-                                   o.limits.maxTilt_deg, "deg",
-                                   "the robot falls at t = " + fixed(watch.fellAt_s, 2) +
-                                       " s (trunk touched the floor or tilted past " +
-                                       fixed(o.limits.maxTilt_deg, 0) + " deg)"));
+        out.push_back(robotFinding(Severity::Error, checks::kFall, run.fellAt_s, tp, NAN,
+                                   o.limits.maxTilt_deg, "deg", sim::fallReason(run, o.limits)));
     if (run.selfCollision)
         out.push_back(robotFinding(
             Severity::Error, checks::kSelfCollision, watch.collisionAt_s, tp, NAN, NAN, "",

@@ -144,18 +144,6 @@ void marginWarnings(const RunOptions& opt, bool floor, RunResult& r) {
                              " deg; distance and speed are measured along the start heading");
 }
 
-/// A trunk that brushes the floor for a few milliseconds and one that lies on it are both a
-/// fall; the reason tells them apart.
-std::string fallReason(const RunResult& r, const FeasibilityLimits& l) {
-    const std::string tilt = std::to_string(static_cast<int>(l.maxTilt_deg)) + " deg";
-    const std::string at = "the robot fell at " + formatted(r.fellAt_s) + " s: ";
-    if (r.trunkContact_s <= 0)
-        return at + "the trunk tilted past " + tilt;
-    return at + "the trunk touched the floor (" + formatted(r.trunkContact_s) +
-           " s of contact in all)" +
-           (r.maxTilt_deg > l.maxTilt_deg ? " and tilted past " + tilt : std::string());
-}
-
 void judge(Simulator& sim, const RunOptions& opt, bool floor, RunResult& r) {
     if (!floor)
         r.minSupportLegs = 0;
@@ -205,6 +193,18 @@ Progress runProgress(long steps, long totalSteps) {
 }
 
 } // namespace
+
+// A trunk that brushes the floor for a few milliseconds and one that lies on it are both a
+// fall; the reason tells them apart.
+std::string fallReason(const RunResult& r, const FeasibilityLimits& l) {
+    const std::string tilt = std::to_string(static_cast<int>(l.maxTilt_deg)) + " deg";
+    const std::string at = "the robot fell at " + formatted(r.fellAt_s) + " s: ";
+    if (r.trunkContact_s <= 0)
+        return at + "the trunk tilted past " + tilt;
+    return at + "the trunk touched the floor (" + formatted(r.trunkContact_s) +
+           " s of contact in all)" +
+           (r.maxTilt_deg > l.maxTilt_deg ? " and tilted past " + tilt : std::string());
+}
 
 RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const RunOptions& opt) {
     if (!std::isfinite(opt.duration_s) || opt.duration_s <= 0)

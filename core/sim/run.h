@@ -87,4 +87,8 @@ struct RunResult {
 /// (key "duration") when options.duration_s is not a positive number.
 RunResult runSchedule(Simulator& sim, const ReferenceSchedule& schedule, const RunOptions& options);
 
+/// Why a run that fell is infeasible, with when and how: trunk contact (for how long in all) or
+/// a tilt past limits.maxTilt_deg.
+std::string fallReason(const RunResult& run, const FeasibilityLimits& limits);
+
 } // namespace gs::sim

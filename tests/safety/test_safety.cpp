@@ -2,6 +2,7 @@
 // fast for the servo and a gait that tips the robot over each fail with the finding that says so.
 #include "../common/engine_under_test.h"
 #include "common/resources.h"
+#include "evaluation/gait_evaluator.h"
 #include "gait/gait_file.h"
 #include "safety/gait_safety.h"
 #include "safety/support_polygon.h"
@@ -117,6 +118,11 @@ private slots:
         const auto fall = findingsOf(r, safety::checks::kFall);
         QVERIFY2(fall.size() == 1, qPrintable(describe(r)));
         QVERIFY(fall[0].time_s > 0 && fall[0].step >= 0);
+        // the same time and words as the simulation's own verdict
+        const sim::RunResult run = evaluation::GaitEvaluator(model).evaluate(g, o.duration_s);
+        QCOMPARE(fall[0].time_s, run.fellAt_s);
+        QCOMPARE(fall[0].message, sim::fallReason(run, o.limits));
+        QVERIFY2(fall[0].message.find("the robot fell at") == 0, fall[0].message.c_str());
         QVERIFY(findingsOf(r, safety::checks::kJointRange).empty());
         QVERIFY(findingsOf(r, safety::checks::kJointSpeed).empty());
         QVERIFY2(r.minStabilityMargin_m < 0, qPrintable(describe(r)));
