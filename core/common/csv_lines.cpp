@@ -52,4 +52,14 @@ std::vector<std::string> splitCsvCells(std::string_view line) {
     return cells;
 }
 
+std::string csvPlace(int line, const std::string& column) {
+    return "line " + std::to_string(line) + ", column " + column;
+}
+
+std::string shortenedCell(std::string_view cell) {
+    if (cell.size() > 60)
+        return std::string(cell.substr(0, 57)) + "...";
+    return std::string(cell);
+}
+
 } // namespace gs

@@ -29,4 +29,11 @@ std::vector<CsvLine> meaningfulCsvLines(std::string_view text, CsvComments comme
 /// trimmed of spaces and tabs.
 std::vector<std::string> splitCsvCells(std::string_view line);
 
+/// "line N, column C": where an error message points in a CSV file (`column` is the column's
+/// name from the header, or its 1-based number where the header has none).
+std::string csvPlace(int line, const std::string& column);
+
+/// A cell as an error message quotes it: cut to 60 characters.
+std::string shortenedCell(std::string_view cell);
+
 } // namespace gs

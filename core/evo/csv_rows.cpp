@@ -9,14 +9,6 @@
 
 namespace gs::evo::detail {
 
-namespace {
-
-std::string shortened(const std::string& s) {
-    return s.size() > 60 ? s.substr(0, 57) + "..." : s;
-}
-
-} // namespace
-
 std::string joinedHeader(const std::vector<std::string>& header) {
     std::string out;
     for (const std::string& name : header)
@@ -25,7 +17,7 @@ std::string joinedHeader(const std::vector<std::string>& header) {
 }
 
 std::string csvWhere(const CsvRow& row, const std::string& column) {
-    return "line " + std::to_string(row.line) + ", column " + column;
+    return csvPlace(row.line, column);
 }
 
 std::vector<CsvRow> readCsvRows(std::string_view text, const std::string& source,
@@ -41,7 +33,7 @@ std::vector<CsvRow> readCsvRows(std::string_view text, const std::string& source
     if (rows.front().cells != header)
         throwInputError(source, "line " + std::to_string(rows.front().line),
                         "not " + what + ": the header must be " + joinedHeader(header),
-                        shortened(joinedHeader(rows.front().cells)));
+                        shortenedCell(joinedHeader(rows.front().cells)));
     for (size_t r = 1; r < rows.size(); ++r) {
         const CsvRow& row = rows[r];
         if (row.cells.size() != header.size())
@@ -51,7 +43,7 @@ std::vector<CsvRow> readCsvRows(std::string_view text, const std::string& source
                                 (row.cells.size() > header.size()
                                      ? " (a decimal comma? '.' is the decimal point)"
                                      : ""),
-                            shortened(joinedHeader(row.cells)));
+                            shortenedCell(joinedHeader(row.cells)));
     }
     rows.erase(rows.begin());
     return rows;
@@ -67,7 +59,7 @@ T parsed(const CsvRow& row, size_t column, const std::vector<std::string>& heade
     T value{};
     const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
     if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size())
-        throwInputError(source, csvWhere(row, header[column]), what, shortened(cell));
+        throwInputError(source, csvWhere(row, header[column]), what, shortenedCell(cell));
     return value;
 }
 

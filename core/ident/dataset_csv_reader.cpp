@@ -15,16 +15,6 @@ namespace gs::ident {
 
 namespace {
 
-std::string where(int line, const std::string& column) {
-    return "line " + std::to_string(line) + ", column " + column;
-}
-
-std::string shortened(std::string_view s) {
-    if (s.size() > 60)
-        return std::string(s.substr(0, 57)) + "...";
-    return std::string(s);
-}
-
 enum class Role { Time, Ref, Measured, Ignored };
 
 struct ColumnRole {
@@ -50,15 +40,15 @@ std::vector<ColumnRole> readHeader(const std::vector<std::string>& header, int h
     if (header.size() == 1 && header[0].find(';') != std::string::npos)
         throwInputError(source, "line " + std::to_string(headerNo),
                         "the header is separated by ';': the format separates cells with ','",
-                        shortened(header[0]));
+                        shortenedCell(header[0]));
     std::vector<ColumnRole> roles(header.size());
     for (size_t c = 0; c < header.size(); ++c) {
         const std::string& name = header[c];
         if (name.empty())
-            throwInputError(source, where(headerNo, std::to_string(c + 1)), "empty column name");
+            throwInputError(source, csvPlace(headerNo, std::to_string(c + 1)), "empty column name");
         auto [it, fresh] = seen.emplace(name, c);
         if (!fresh)
-            throwInputError(source, where(headerNo, name),
+            throwInputError(source, csvPlace(headerNo, name),
                             "duplicate column (also column " + std::to_string(it->second + 1) + ")",
                             name);
         if (name == "t") {
@@ -68,7 +58,7 @@ std::vector<ColumnRole> readHeader(const std::vector<std::string>& header, int h
         } else if (isKnownMeasuredColumn(name)) {
             roles[c] = {Role::Measured, -1, &table.measured[name]};
         } else {
-            warn(formatInputError(source, where(headerNo, name),
+            warn(formatInputError(source, csvPlace(headerNo, name),
                                   "unknown column, ignored (measured columns are q<L>_<J>, "
                                   "foot<L>_x|y|z, trunk_x|y|z, trunk_roll|pitch|yaw, acc_x|y, "
                                   "gyro_x|y|z, servo_* of the bench setup)"));
@@ -77,10 +67,10 @@ std::vector<ColumnRole> readHeader(const std::vector<std::string>& header, int h
         table.columns.push_back(name);
     }
     if (!seen.count("t"))
-        throwInputError(source, where(headerNo, "t"), "required column missing from the header");
+        throwInputError(source, csvPlace(headerNo, "t"), "required column missing from the header");
     for (int j = 0; j < robot::kJoints; ++j)
         if (!seen.count(refColumnName(j)))
-            throwInputError(source, where(headerNo, refColumnName(j)),
+            throwInputError(source, csvPlace(headerNo, refColumnName(j)),
                             "required column missing from the header (all 18 ref<L>_<J> are "
                             "required)");
     return roles;
@@ -95,37 +85,37 @@ double readCell(const std::string& cell, const ColumnRole& role, int lineNo,
         return value;
     case detail::CellParse::Empty:
         if (role.role != Role::Measured)
-            throwInputError(source, where(lineNo, column),
+            throwInputError(source, csvPlace(lineNo, column),
                             "empty cell: t and the 18 ref columns need a value in every row");
         return std::numeric_limits<double>::quiet_NaN();
     case detail::CellParse::NotFinite:
-        throwInputError(source, where(lineNo, column),
+        throwInputError(source, csvPlace(lineNo, column),
                         role.role == Role::Measured
                             ? "not a finite number (leave the cell empty for \"not measured "
                               "here\")"
                             : "not a finite number",
-                        shortened(cell));
+                        shortenedCell(cell));
     case detail::CellParse::NotANumber:
         break;
     }
-    throwInputError(source, where(lineNo, column),
+    throwInputError(source, csvPlace(lineNo, column),
                     "not a number ('.' is the decimal point, no thousands separators)",
-                    shortened(cell));
+                    shortenedCell(cell));
 }
 
 void checkCellCount(const std::vector<std::string>& cells, const std::vector<std::string>& header,
                     int lineNo, int headerNo, const std::string& source) {
     if (cells.size() < header.size())
-        throwInputError(source, where(lineNo, header[cells.size()]),
+        throwInputError(source, csvPlace(lineNo, header[cells.size()]),
                         "missing cell: the row has " + std::to_string(cells.size()) +
                             " cells, the header (line " + std::to_string(headerNo) + ") has " +
                             std::to_string(header.size()));
     if (cells.size() > header.size())
-        throwInputError(source, where(lineNo, std::to_string(header.size() + 1)),
+        throwInputError(source, csvPlace(lineNo, std::to_string(header.size() + 1)),
                         "extra cell: the header (line " + std::to_string(headerNo) + ") has " +
                             std::to_string(header.size()) +
                             " columns (a decimal comma? '.' is the decimal point)",
-                        shortened(cells[header.size()]));
+                        shortenedCell(cells[header.size()]));
 }
 
 void warnAboutEmptyTable(const ExperimentTable& table, int headerNo, const std::string& source,
@@ -189,10 +179,10 @@ ExperimentTable parseExperimentCsv(const std::string& textIn, const std::string&
                 role.values->push_back(value);
         }
         if (!table.t_s.empty() && !(t > table.t_s.back()))
-            throwInputError(source, where(line.number, "t"),
+            throwInputError(source, csvPlace(line.number, "t"),
                             "t must be strictly increasing: line " + std::to_string(previousLine) +
                                 " has t = " + detail::formatValue(table.t_s.back()),
-                            shortened(cells[seen.at("t")]));
+                            shortenedCell(cells[seen.at("t")]));
         table.t_s.push_back(t);
         table.refs_deg.push_back(refs);
         previousLine = line.number;
