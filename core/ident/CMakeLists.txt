@@ -23,7 +23,6 @@ add_library(gs_ident STATIC
     noise_levels.cpp
     objective.cpp
     optimizers.cpp
-    compass_search.cpp
     search_scale.cpp
     identify.cpp
     table1.cpp

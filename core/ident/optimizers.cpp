@@ -352,6 +352,37 @@ void estimateCovariance(ceres::Problem& problem, RefineResult& out) {
 
 } // namespace
 
+SearchResult searchCompass(const ErrorFunction& error, const std::vector<double>& start,
+                           double step, double minStep, int maxEvaluations) {
+    SearchResult out;
+    out.best = start;
+    out.bestError = error(start);
+    int used = 1;
+    while (step >= minStep && used < maxEvaluations) {
+        bool moved = false;
+        for (size_t i = 0; i < start.size() && used < maxEvaluations; ++i) {
+            for (double sign : {1.0, -1.0}) {
+                std::vector<double> v = out.best;
+                v[i] = std::clamp(v[i] + sign * step, 0.0, 1.0);
+                if (v[i] == out.best[i] || used >= maxEvaluations)
+                    continue;
+                const double e = error(v);
+                ++used;
+                if (e < out.bestError) {
+                    out.best = std::move(v);
+                    out.bestError = e;
+                    moved = true;
+                    break;
+                }
+            }
+        }
+        out.history.push_back(out.bestError);
+        if (!moved)
+            step /= 2;
+    }
+    return out;
+}
+
 RefineResult refineLM(const Objective& f, const std::vector<double>& start, int maxIterations,
                       const ProgressCallback& progress, bool computeCovariance,
                       JacobianUpdate jacobian) {

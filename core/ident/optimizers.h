@@ -31,9 +31,7 @@ SearchResult searchCMAES(const Objective& f, const std::vector<double>& start, i
                          uint64_t seed, const ProgressCallback& progress);
 
 /// Compass (pattern) search of [0, 1]^p from `start`: each coordinate is tried at ±step; a move
-/// that lowers the error is kept. When none does, the sweep's own probes give the slope, and
-/// steps down it (doubled while they help) are tried before the step halves: that follows a
-/// narrow valley which runs across the axes (compass_search.cpp). It needs no derivatives,
+/// that lowers the error is kept, and when none does the step halves. It needs no derivatives,
 /// so it walks the rough error of floor experiments (contacts make it jagged on the scale of
 /// the finite-difference probes), where Levenberg-Marquardt stalls. Stops after
 /// `maxEvaluations` errors (the start's included) or when the step falls below `minStep`.

@@ -48,20 +48,6 @@ private slots:
         QVERIFY2(std::abs(r.best[1] - 0.3) < 0.03, qPrintable(QString::number(r.best[1])));
     }
 
-    void followsAValleyAcrossTheAxes() {
-        // a valley along the diagonal, steep across it: from (0.3, 0.3) every axis step of
-        // 0.005 or more climbs its wall (1000 s^2 against 1.2 s), so axis steps alone never
-        // leave the start; the minimum is at (0.6, 0.6)
-        const auto valley = [](const std::vector<double>& u) {
-            const double across = u[0] - u[1], along = u[0] + u[1] - 1.2;
-            return 1000 * across * across + along * along;
-        };
-        const ident::SearchResult r = ident::searchCompass(valley, {0.3, 0.3}, 0.05, 0.005, 60);
-        QVERIFY2(std::abs(r.best[0] - 0.6) < 0.03 && std::abs(r.best[1] - 0.6) < 0.03,
-                 qPrintable(QString("%1, %2").arg(r.best[0]).arg(r.best[1])));
-        QVERIFY(r.bestError < 0.01 * valley({0.3, 0.3}));
-    }
-
     void staysInTheBox() {
         const std::vector<double> target = {1.3, -0.4};
         const ident::SearchResult r = ident::searchCompass(
