@@ -15,6 +15,21 @@
 
 using namespace gs;
 
+namespace {
+
+/// Repetitions cheap but real: the EA's random points differ by seed, one refinement step each.
+ident::IdentifyOptions cheapRepetitions() {
+    ident::IdentifyOptions o;
+    o.optimizer = ident::Optimizer::EA;
+    o.parameters = {"k"};
+    o.maxEvaluations = 3;
+    o.refineIterations = 1;
+    o.seed = 7;
+    return o;
+}
+
+} // namespace
+
 class TestTable1 : public QObject {
     Q_OBJECT
 
@@ -64,13 +79,7 @@ private slots:
         ident::SynthesizeOptions so;
         so.only = {"exp5", "ver1"};
         const ident::Dataset data = ident::synthesizeDataset(truth, so);
-        ident::IdentifyOptions o;
-        // Cheap but real: the EA's random points differ by seed, one refinement step each.
-        o.optimizer = ident::Optimizer::EA;
-        o.parameters = {"k"};
-        o.maxEvaluations = 3;
-        o.refineIterations = 1;
-        o.seed = 7;
+        const ident::IdentifyOptions o = cheapRepetitions();
         std::vector<uint64_t> seeds;
         const auto runs = ident::identifyRepeated(test::modelUnderTest(), data, o, 2, &seeds);
         QCOMPARE(runs.size(), size_t(2));
@@ -120,12 +129,7 @@ private slots:
         ident::SynthesizeOptions so;
         so.only = {"exp5"};
         const ident::Dataset data = ident::synthesizeDataset(truth, so);
-        ident::IdentifyOptions o;
-        o.optimizer = ident::Optimizer::EA;
-        o.parameters = {"k"};
-        o.maxEvaluations = 3;
-        o.refineIterations = 1;
-        o.seed = 7;
+        ident::IdentifyOptions o = cheapRepetitions();
         int lastDone = -1;
         bool secondRunStarted = false;
         o.progress = [&](const Progress& p) {
