@@ -27,6 +27,7 @@ add_library(gs_ident STATIC
     identify.cpp
     table1.cpp
     interval_check.cpp
+    profile_check.cpp
     residual_stats.cpp
     paper_search.cpp
     diagnose.cpp

@@ -166,25 +166,22 @@ BaseParameters baseParametersOf(const sim::SimModel& current) {
 }
 
 /// 1. Re-identifies the current model: servo and stand-seen effects on the stand, trunk mass
-///    and floor effects on the floor.
-sim::SimModel reidentify(const Run& run, const sim::SimModel& current,
-                         const BaseParameters& params) {
-    sim::SimModel base = current;
+///    and floor effects on the floor (with the profiles of the compass-searched ones).
+Fit reidentify(const Run& run, const sim::SimModel& current, const BaseParameters& params) {
+    Fit base{current, 0, {}, {}};
     if (!run.lists.stand.empty())
-        base = fitParameters(base, run.data, params.stand, run.lists.stand, run.threads,
-                             run.opt.refineIterations, {})
-                   .model;
+        base.model = fitParameters(base.model, run.data, params.stand, run.lists.stand, run.threads,
+                                   run.opt.refineIterations, {})
+                         .model;
     if (run.lists.floor.empty() || run.cancelled)
         return base;
     const Grid trunk = trunkMassGrid(run.floorMeasure().kind);
     if (params.floor.size() == 1)
-        return fitParameters(base, run.data, params.floor, run.lists.floor, run.threads, 2, trunk,
-                             run.floorMeasure())
-            .model;
-    return searchParameters(base, run.data, params.floor, run.lists.floor, run.threads,
+        return fitParameters(base.model, run.data, params.floor, run.lists.floor, run.threads, 2,
+                             trunk, run.floorMeasure());
+    return searchParameters(base.model, run.data, params.floor, run.lists.floor, run.threads,
                             kFloorSearchEvaluations * static_cast<int>(params.floor.size()), trunk,
-                            run.floorMeasure())
-        .model;
+                            run.floorMeasure());
 }
 
 /// The base model's figures the candidates are compared with.
@@ -326,7 +323,9 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     report(stageAt("re-identifying the base model", 0.02));
     const BaseParameters params = baseParametersOf(current);
     const std::vector<std::string>& servo = params.stand;
-    out.baseModel = reidentify(run, current, params);
+    Fit reidentified = reidentify(run, current, params);
+    out.baseModel = std::move(reidentified.model);
+    out.baseProfile = std::move(reidentified.profile);
     const BaseFigures figures = baseFigures(run, candidates, servo, out);
 
     report(stageAt("comparing the base model with the data", 0.1));
@@ -365,6 +364,8 @@ DiagnoseResult diagnose(const sim::SimModel& current, const Dataset& data,
     out.verdict =
         !out.ranking.empty() && out.ranking[0].significant ? out.ranking[0].effect : "none";
     out.explanation = verdictExplanation(out, baseCompare, data);
+    if (const std::string text = undeterminedText(out.baseProfile); !text.empty())
+        out.explanation += (out.explanation.empty() ? "" : " ") + text;
     report(stageAt("done", 1.0));
     out.wall_s = elapsed();
     return out;
@@ -395,9 +396,16 @@ Json diagnoseToJson(const DiagnoseResult& r) {
     for (const auto& w : r.evidence)
         evidence.push_back(w.activity);
     const Json base = sim::freeParameterValues(r.baseModel);
-    return {{"verdict", r.verdict},    {"base_error", r.baseError}, {"base_heldout", r.baseHeldout},
-            {"base_parameters", base}, {"ranking", ranking},        {"explanation", r.explanation},
-            {"evidence", evidence},    {"warnings", r.warnings},    {"wall_s", r.wall_s},
+    return {{"verdict", r.verdict},
+            {"base_error", r.baseError},
+            {"base_heldout", r.baseHeldout},
+            {"base_parameters", base},
+            {"base_profile", profilesToJson(r.baseProfile)},
+            {"ranking", ranking},
+            {"explanation", r.explanation},
+            {"evidence", evidence},
+            {"warnings", r.warnings},
+            {"wall_s", r.wall_s},
             {"cancelled", r.cancelled}};
 }
 

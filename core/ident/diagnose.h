@@ -9,6 +9,7 @@
 #include "ident/compare.h"
 #include "ident/objective.h"
 #include "ident/optimizers.h"
+#include "ident/profile_check.h"
 
 #include <map>
 
@@ -80,6 +81,9 @@ struct DiagnoseResult {
     double baseError = 0; // eq. 8 of the re-identified base model on the fit experiments
     double baseHeldout = 0;
     sim::SimModel baseModel;
+    /// Whether the data pin down the base model's compass-searched floor parameters (empty when
+    /// the floor needs no such search: only the trunk mass, fitted by Levenberg-Marquardt).
+    std::vector<ParameterProfile> baseProfile;
     std::vector<CandidateResult> ranking; // best first
     std::string explanation;
     std::vector<WorstWindow> evidence; // the base model's worst windows

@@ -80,7 +80,7 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
             u = r.best;
         }
     }
-    return {f.modelAt(u), best, f.residuals(u)}; // u is most often still remembered
+    return {f.modelAt(u), best, f.residuals(u), {}}; // u is most often still remembered
 }
 
 Fit searchParameters(const sim::SimModel& start, const Dataset& data,
@@ -96,11 +96,30 @@ Fit searchParameters(const sim::SimModel& start, const Dataset& data,
     const auto toObjective = [&](const std::vector<double>& w) {
         return w == w0 ? u0 : scale.toObjective(w);
     };
-    const SearchResult s =
-        searchCompass([&](const std::vector<double>& w) { return f.error(toObjective(w)); }, w0,
-                      0.05, 0.005, maxEvaluations);
+    const ErrorFunction errorAt = [&](const std::vector<double>& w) {
+        return f.error(toObjective(w));
+    };
+    const SearchResult s = searchCompass(errorAt, w0, 0.05, 0.005, maxEvaluations);
     const std::vector<double> u = toObjective(s.best);
-    return {f.modelAt(u), s.bestError, f.residuals(u)};
+    Fit out{f.modelAt(u), s.bestError, f.residuals(u), {}};
+    const std::vector<CoordinateProfile> coordinates =
+        profileCoordinates(errorAt, s.best, s.bestError);
+    for (size_t i = 0; i < coordinates.size(); ++i) {
+        const auto physical = [&](double wi) {
+            std::vector<double> w = s.best;
+            w[i] = wi;
+            return f.physical(i, toObjective(w)[i]);
+        };
+        const CoordinateProfile& c = coordinates[i];
+        ParameterProfile p{f.names()[i],   f.physical(i, u[i]), s.bestError, physical(c.lo),
+                           physical(c.hi), c.determined(),      {},          {}};
+        for (const auto& probe : c.probes)
+            p.probes.push_back({physical(probe.at), probe.error});
+        for (size_t j : c.tradesWith)
+            p.tradesWith.push_back(f.names()[j]);
+        out.profile.push_back(std::move(p));
+    }
+    return out;
 }
 
 const sim::Effect& effectOf(const std::string& name) {

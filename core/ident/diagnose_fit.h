@@ -4,6 +4,7 @@
 // experiment lists and the cross-validation. What each effect needs (its setups, channels,
 // start grid) comes from the effect library (sim/effects/registry.h). Internal to gs_ident.
 #include "ident/objective.h"
+#include "ident/profile_check.h"
 #include "ident/residual_stats.h"
 #include "sim/effects/registry.h"
 
@@ -25,6 +26,8 @@ struct Fit {
     sim::SimModel model;
     double error = 0;
     std::vector<double> residuals; // at the fitted point, in the fit's measure
+    /// searchParameters only: whether the data pin each parameter down (profile_check.h)
+    std::vector<ParameterProfile> profile;
 };
 
 /// Start points of a fit: values of its first parameters (the rest stay where they are).
@@ -56,7 +59,7 @@ Fit fitParameters(const sim::SimModel& start, const Dataset& data,
 
 /// A fit on a rough error (floor experiments): the grid, then a compass search of at most
 /// `maxEvaluations` errors (optimizers.h), for parameters Levenberg-Marquardt's probes cannot
-/// see through.
+/// see through; then each parameter's profile (at most 6 more errors per parameter).
 Fit searchParameters(const sim::SimModel& start, const Dataset& data,
                      const std::vector<std::string>& names, const ExperimentList& list, int threads,
                      int maxEvaluations, const Grid& grid, const Measure& measure);

@@ -52,6 +52,7 @@ DiagnoseLoopResult diagnoseLoop(const sim::SimModel& start, const Dataset& data,
             s.added = "none";
             s.heldoutBefore = s.heldoutAfter = s.diagnosis.baseHeldout;
             out.model = s.diagnosis.baseModel; // every named effect, re-identified together
+            out.profile = s.diagnosis.baseProfile;
             out.steps.push_back(std::move(s));
             out.endedAtNone = true;
             break;
@@ -86,6 +87,7 @@ Json diagnoseLoopToJson(const DiagnoseLoopResult& r) {
     return {{"steps", steps},
             {"named", r.named},
             {"final_parameters", sim::freeParameterValues(r.model)},
+            {"final_profile", profilesToJson(r.profile)},
             {"ended_at_none", r.endedAtNone},
             {"cancelled", r.cancelled},
             {"wall_s", r.wall_s}};

@@ -32,6 +32,9 @@ struct DiagnoseLoopResult {
     /// The start model with every named effect, fitted: at `none` re-identified all together
     /// (that diagnosis's base model), else the last winner's fit.
     sim::SimModel model;
+    /// Whether the data pin down the model's compass-searched floor parameters: at `none`
+    /// that diagnosis's base profile; empty otherwise.
+    std::vector<ParameterProfile> profile;
     bool endedAtNone = false;
     bool cancelled = false;
     double wall_s = 0;
@@ -41,7 +44,7 @@ DiagnoseLoopResult diagnoseLoop(const sim::SimModel& start, const Dataset& data,
                                 const DiagnoseLoopOptions& options = {});
 
 /// steps[] (step, added, joint, parameters, heldout_before/after, measure, the diagnosis),
-/// named, ended_at_none, cancelled, wall_s.
+/// named, final_parameters, final_profile, ended_at_none, cancelled, wall_s.
 Json diagnoseLoopToJson(const DiagnoseLoopResult& result);
 
 } // namespace gs::ident

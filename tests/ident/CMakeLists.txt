@@ -18,6 +18,7 @@ gs_add_test_run(test_replay_shared PROGRAM test_replay NEEDS_SHARED
                 ARGS standardExperimentsMatchTheSharedData baselineReplaysWithinNoise)
 gs_add_test(test_objective SOURCES test_objective.cpp LIBS gs_ident)
 gs_add_test(test_compass_search SOURCES test_compass_search.cpp LIBS gs_ident)
+gs_add_test(test_profile_check SOURCES test_profile_check.cpp LIBS gs_ident)
 # The engine-independent replay and scoring tests again on the MuJoCo engine, when it is built
 # (the shared baseline was made by an ODE simulator: test_replay_shared stays on ODE).
 if(TARGET gs_sim_mujoco)

@@ -120,12 +120,24 @@ inline bool onStartGrid(const sim::Effect& e, double value) {
     return false;
 }
 
+/// The profile of parameter `name` in `profile` (ident/profile_check.h), or nullptr.
+inline const ident::ParameterProfile* profileOf(const std::vector<ident::ParameterProfile>& profile,
+                                                const std::string& name) {
+    for (const auto& p : profile)
+        if (p.name == name)
+            return &p;
+    return nullptr;
+}
+
 /// A named hidden effect's fitted `values` against the truth: each parameter's relative error
-/// appended to `errors`, those left on a start-grid point to `onGrid`. Returns the log's line.
+/// appended to `errors`, those left on a start-grid point to `onGrid`. A parameter whose
+/// profile (the final model's, when the diagnosis searched it) says the data leave it
+/// undetermined is marked so, with the values that fit as well. Returns the log's line.
 inline std::string parameterErrors(const sim::SimModel& truth,
                                    const std::map<std::string, double>& values,
                                    const std::string& effect, std::vector<double>& errors,
-                                   std::vector<std::string>& onGrid) {
+                                   std::vector<std::string>& onGrid,
+                                   const std::vector<ident::ParameterProfile>& profile = {}) {
     const sim::Effect& e = *sim::effectNamed(effect);
     std::ostringstream out;
     out.precision(4);
@@ -136,10 +148,20 @@ inline std::string parameterErrors(const sim::SimModel& truth,
             continue;
         double t = sim::getParameter(truth, name), v = it->second;
         out << " " << name << "=" << v;
+        const ident::ParameterProfile* pr = profileOf(profile, name);
+        const bool undetermined = pr && !pr->determined;
+        std::ostringstream allowed;
+        if (undetermined) {
+            allowed.precision(4);
+            allowed << "UNDETERMINED by the data: " << pr->lo << " … " << pr->hi << " fit as well";
+        }
         if (onStartGrid(e, v)) {
-            onGrid.push_back(name + " = " + std::to_string(v) + " (seed of " + effect + ")");
+            onGrid.push_back(name + " = " + std::to_string(v) + " (seed of " + effect + ")" +
+                             (undetermined ? "; " + allowed.str() : ""));
             out << " ON A START POINT";
         }
+        if (undetermined)
+            out << " " << allowed.str();
         out << " (truth " << t;
         // The data fix a payload's mass together with the trunk's (the fit trades one for the
         // other): what is scored is their sum.
@@ -166,9 +188,13 @@ inline std::string parameterErrors(const sim::SimModel& truth,
 inline std::string parameterSummary(const std::vector<double>& errors,
                                     const std::vector<std::string>& onGrid) {
     std::ostringstream s;
+    const auto undetermined = std::count_if(onGrid.begin(), onGrid.end(), [](const auto& g) {
+        return g.find("UNDETERMINED") != std::string::npos;
+    });
     s << errors.size() << " estimates, median " << 100 * median(errors) << " %, largest "
       << 100 * (errors.empty() ? 0 : *std::max_element(errors.begin(), errors.end()))
-      << " %; on a start-grid point: " << onGrid.size();
+      << " %; on a start-grid point: " << onGrid.size() << " (the data leave " << undetermined
+      << " of them undetermined)";
     for (const auto& g : onGrid)
         s << "\n  " << g;
     return s.str();

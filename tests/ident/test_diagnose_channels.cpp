@@ -11,6 +11,7 @@
 #include "sim/parameters.h"
 
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 
 using namespace gs;
@@ -76,6 +77,42 @@ private slots:
         QVERIFY2(std::abs(y - 0.08) < 0.015, qPrintable(QString::number(y)));
         QVERIFY2(std::abs(total - 1.41) < 0.1, qPrintable(QString::number(total)));
         QCOMPARE(QString::fromStdString(r.verdict), QString("none"));
+
+        // The compass-searched parameters' profiles: each at the model's value, inside its
+        // interval; the trunk's and the payload's mass trade off (the floor sees their sum).
+        const std::vector<std::string> searched = {"trunk_mass", "payload.mass_kg", "payload.x_m",
+                                                   "payload.y_m"};
+        QCOMPARE(r.baseProfile.size(), searched.size());
+        for (size_t i = 0; i < searched.size(); ++i) {
+            const ident::ParameterProfile& p = r.baseProfile[i];
+            std::string trades;
+            for (const auto& other : p.tradesWith)
+                trades += " " + other;
+            qInfo("%s = %.4g: %s, %.4g … %.4g, %zu probes; trades off with:%s", p.name.c_str(),
+                  p.value, p.determined ? "determined" : "UNDETERMINED", p.lo, p.hi,
+                  p.probes.size(), trades.c_str());
+            QCOMPARE(QString::fromStdString(p.name), QString::fromStdString(searched[i]));
+            QCOMPARE(p.value, sim::getParameter(r.baseModel, p.name));
+            QVERIFY(p.lo <= p.value && p.value <= p.hi);
+            QVERIFY(!p.probes.empty());
+            // inside the interval the probes fit within the tolerance, outside they do not
+            const double limit = p.fitError * (1 + ident::kProfileTolerance);
+            for (const auto& q : p.probes)
+                QVERIFY2((q.at >= p.lo && q.at <= p.hi) == (q.error <= limit),
+                         qPrintable(QString("%1 at %2: %3 for a fit of %4")
+                                        .arg(QString::fromStdString(p.name))
+                                        .arg(q.at)
+                                        .arg(q.error)
+                                        .arg(p.fitError)));
+        }
+        const auto trades = [&](size_t i, const std::string& other) {
+            const auto& t = r.baseProfile[i].tradesWith;
+            return std::find(t.begin(), t.end(), other) != t.end();
+        };
+        QVERIFY(trades(0, "payload.mass_kg") && trades(1, "trunk_mass"));
+        QVERIFY(!r.baseProfile[0].determined && !r.baseProfile[1].determined);
+        QVERIFY(r.explanation.find("trades off with") != std::string::npos);
+        QCOMPARE(ident::diagnoseToJson(r)["base_profile"].size(), searched.size());
     }
 
     void sensorOffsetIsNamedOnItsOwnChannelAndTheLoopCloses() {

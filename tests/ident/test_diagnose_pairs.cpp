@@ -102,7 +102,19 @@ private slots:
                 std::string estimates;
                 for (const std::string& e : {first, second})
                     if (contains(r.named, e))
-                        estimates += test::parameterErrors(truth, final_, e, paramErrors, onGrid);
+                        estimates +=
+                            test::parameterErrors(truth, final_, e, paramErrors, onGrid, r.profile);
+                std::ostringstream profiles; // the final model's searched parameters
+                for (const ident::ParameterProfile& p : r.profile) {
+                    profiles << "\n  profile " << p.name << " = " << p.value << " ("
+                             << (p.determined ? "determined" : "UNDETERMINED") << ", " << p.lo
+                             << " … " << p.hi << " within 1 % of " << p.fitError << "):";
+                    for (const auto& q : p.probes)
+                        profiles << " " << q.at << " → " << q.error;
+                    for (const auto& other : p.tradesWith)
+                        profiles << "; trades off with " << other;
+                }
+                estimates += profiles.str();
                 std::string named;
                 for (const auto& n : r.named)
                     named += (named.empty() ? "" : " → ") + n;

@@ -1,0 +1,164 @@
+#include "ident/profile_check.h"
+#include "ident/dataset_text.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace gs::ident {
+
+namespace {
+
+/// "2600", "0.0451": three significant figures, no exponent where the value is plain.
+std::string threeFigures(double x) {
+    if (x == 0 || !std::isfinite(x))
+        return detail::formatValue(x);
+    const double scale = std::pow(10.0, 2 - std::floor(std::log10(std::abs(x))));
+    return detail::formatValue(std::round(x * scale) / scale);
+}
+
+/// The error of coordinate i's probe at `at`, NaN if it was not taken.
+double probeAt(const CoordinateProfile& c, double at) {
+    for (const auto& p : c.probes)
+        if (p.at == at)
+            return p.error;
+    return std::nan("");
+}
+
+/// The curvature matrix of the error at `best` between the coordinates each determined by its
+/// own probes, from the first-offset probes (diagonal) and one error per pair (off-diagonal),
+/// and its flat directions: where moving by the first offset raises the error by less than the
+/// tolerance. Each coordinate that takes a real part (|v_i| > 0.3) in a flat direction trades
+/// off with the others there. (A coordinate flat on its own is undetermined already, and left
+/// out: it would mix into every flat direction.)
+void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, double bestError,
+                   double tolerance, std::vector<CoordinateProfile>& out) {
+    std::vector<size_t> closed;
+    for (size_t i = 0; i < out.size(); ++i)
+        if (out[i].closedBelow && out[i].closedAbove)
+            closed.push_back(i);
+    const size_t n = closed.size();
+    if (n < 2)
+        return;
+    const double h = kProfileOffsets.front();
+    std::vector<double> side(n), along(n); // the side probed for the pairs, and its error
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(static_cast<long>(n), static_cast<long>(n));
+    for (size_t a = 0; a < n; ++a) {
+        const size_t i = closed[a];
+        const double up = probeAt(out[i], best[i] + h), down = probeAt(out[i], best[i] - h);
+        side[a] = !std::isnan(up) ? 1.0 : -1.0;
+        along[a] = side[a] > 0 ? up : down;
+        if (std::isnan(along[a])) // the fit at the box's end on both sides: nothing to trade
+            return;
+        const auto aa = static_cast<long>(a);
+        H(aa, aa) = !std::isnan(up) && !std::isnan(down) ? (up + down - 2 * bestError) / (h * h)
+                                                         : 2 * (along[a] - bestError) / (h * h);
+    }
+    for (size_t a = 0; a < n; ++a)
+        for (size_t b = a + 1; b < n; ++b) {
+            std::vector<double> v = best;
+            v[closed[a]] += side[a] * h;
+            v[closed[b]] += side[b] * h;
+            const double both = error(v);
+            const double hab =
+                (both - along[a] - along[b] + bestError) / (side[a] * side[b] * h * h);
+            H(static_cast<long>(a), static_cast<long>(b)) = hab;
+            H(static_cast<long>(b), static_cast<long>(a)) = hab;
+        }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(H);
+    const double flat = 2 * tolerance * std::abs(bestError) / (h * h); // ½ λ h² ≤ tol · E
+    for (long k = 0; k < static_cast<long>(n); ++k) {
+        if (eigen.eigenvalues()(k) > flat)
+            continue;
+        std::vector<size_t> part;
+        for (size_t a = 0; a < n; ++a)
+            if (std::abs(eigen.eigenvectors()(static_cast<long>(a), k)) > 0.3)
+                part.push_back(closed[a]);
+        for (size_t i : part)
+            for (size_t j : part)
+                if (i != j && std::find(out[i].tradesWith.begin(), out[i].tradesWith.end(), j) ==
+                                  out[i].tradesWith.end())
+                    out[i].tradesWith.push_back(j);
+    }
+    for (auto& c : out)
+        std::sort(c.tradesWith.begin(), c.tradesWith.end());
+}
+
+} // namespace
+
+std::vector<CoordinateProfile> profileCoordinates(const ErrorFunction& error,
+                                                  const std::vector<double>& best, double bestError,
+                                                  double tolerance) {
+    const double limit = bestError + tolerance * std::abs(bestError);
+    std::vector<CoordinateProfile> out(best.size());
+    for (size_t i = 0; i < best.size(); ++i) {
+        CoordinateProfile& c = out[i];
+        c.lo = c.hi = best[i];
+        for (double sign : {-1.0, 1.0}) {
+            const double end = sign < 0 ? 0.0 : 1.0;
+            bool closed = best[i] == end;
+            for (size_t k = 0; k < kProfileOffsets.size() && !closed; ++k) {
+                std::vector<double> v = best;
+                v[i] = std::clamp(best[i] + sign * kProfileOffsets[k], 0.0, 1.0);
+                const double e = error(v);
+                c.probes.push_back({v[i], e});
+                if (e > limit)
+                    closed = true;
+                else
+                    (sign < 0 ? c.lo : c.hi) = v[i];
+                if (v[i] == end)
+                    break; // the box ends here: the data allow its end, or they rose before it
+            }
+            (sign < 0 ? c.closedBelow : c.closedAbove) = closed;
+        }
+        std::sort(c.probes.begin(), c.probes.end(),
+                  [](const auto& a, const auto& b) { return a.at < b.at; });
+    }
+    findTradeOffs(error, best, bestError, tolerance, out);
+    return out;
+}
+
+Json profilesToJson(const std::vector<ParameterProfile>& profiles) {
+    Json out = Json::array();
+    for (const ParameterProfile& p : profiles) {
+        Json probes = Json::array();
+        for (const auto& q : p.probes)
+            probes.push_back({q.at, q.error});
+        out.push_back({{"parameter", p.name},
+                       {"value", p.value},
+                       {"fit_error", p.fitError},
+                       {"determined", p.determined},
+                       {"interval", {p.lo, p.hi}},
+                       {"probes", probes},
+                       {"trades_with", p.tradesWith}});
+    }
+    return out;
+}
+
+std::string undeterminedText(const std::vector<ParameterProfile>& profiles) {
+    std::ostringstream s;
+    int n = 0;
+    for (const ParameterProfile& p : profiles) {
+        if (p.determined)
+            continue;
+        s << (n++ ? "; " : "The data do not pin down ") << p.name << " (";
+        if (p.tradesWith.empty()) {
+            s << "every value from " << threeFigures(p.lo) << " to " << threeFigures(p.hi)
+              << " fits within " << 100 * kProfileTolerance << " % of the fit's error";
+        } else {
+            s << "it trades off with";
+            for (size_t k = 0; k < p.tradesWith.size(); ++k)
+                s << (k ? ", " : " ") << p.tradesWith[k];
+            s << ": moved together they fit within " << 100 * kProfileTolerance
+              << " % of the fit's error";
+        }
+        s << "; the model keeps " << threeFigures(p.value) << ")";
+    }
+    if (n)
+        s << ". Read such a value as a choice, not an estimate.";
+    return s.str();
+}
+
+} // namespace gs::ident

@@ -1,0 +1,126 @@
+// The profile probes of a compass-searched fit (ident/profile_check.h) on error functions whose
+// shape is known: a parameter the error does not see is undetermined, with the probed interval;
+// one it does see is determined after one probe per side; a fit at the end of the box, a
+// one-sided valley, and the box's end within the probes' reach.
+#include "ident/profile_check.h"
+
+#include <QTest>
+
+using namespace gs;
+
+class TestProfileCheck : public QObject {
+    Q_OBJECT
+private slots:
+    void aParameterTheErrorDoesNotSeeIsUndetermined() {
+        int calls = 0;
+        const auto error = [&](const std::vector<double>& u) {
+            ++calls;
+            return 1 + 10 * (u[0] - 0.5) * (u[0] - 0.5); // u[1] changes nothing
+        };
+        const auto p = ident::profileCoordinates(error, {0.5, 0.4}, 1.0);
+        QCOMPARE(p.size(), size_t(2));
+        QVERIFY(p[0].determined());
+        QCOMPARE(p[0].lo, 0.5); // a probe at ±0.05 already fits 2.5 % worse
+        QCOMPARE(p[0].hi, 0.5);
+        QCOMPARE(p[0].probes.size(), size_t(2));
+        QVERIFY(!p[1].determined());
+        QVERIFY(std::abs(p[1].lo - 0.1) < 1e-12); // as far as the probes reach: ±0.3
+        QVERIFY(std::abs(p[1].hi - 0.7) < 1e-12);
+        QCOMPARE(p[1].probes.size(), size_t(6));
+        QCOMPARE(calls, 8); // no pair: u[1] alone is undetermined already
+        QVERIFY(p[0].tradesWith.empty() && p[1].tradesWith.empty());
+        for (size_t k = 1; k < p[1].probes.size(); ++k) // sorted by where they were taken
+            QVERIFY(p[1].probes[k - 1].at < p[1].probes[k].at);
+    }
+
+    void parametersThatTradeOffAreUndetermined() {
+        // a valley along u0 + u1 = 1: each alone fits 2.5 % worse at ±0.05, together they fit
+        // as well (a payload's mass against the trunk's)
+        const auto valley = [](const std::vector<double>& u) {
+            return 1 + 10 * (u[0] + u[1] - 1) * (u[0] + u[1] - 1);
+        };
+        const auto p = ident::profileCoordinates(valley, {0.5, 0.5, 0.3}, 1.0);
+        QVERIFY(p[0].closedBelow && p[0].closedAbove && p[1].closedBelow && p[1].closedAbove);
+        QVERIFY(!p[0].determined() && !p[1].determined());
+        QCOMPARE(p[0].tradesWith, std::vector<size_t>{1});
+        QCOMPARE(p[1].tradesWith, std::vector<size_t>{0});
+        QVERIFY(p[2].tradesWith.empty()); // flat alone: undetermined by its own probes
+        QVERIFY(!p[2].determined() && p[2].lo < 0.3 && p[2].hi > 0.3);
+
+        const auto bowl = [](const std::vector<double>& u) {
+            return 1 + 10 * (u[0] - 0.5) * (u[0] - 0.5) + 10 * (u[1] - 0.5) * (u[1] - 0.5);
+        };
+        for (const auto& c : ident::profileCoordinates(bowl, {0.5, 0.5}, 1.0))
+            QVERIFY(c.determined());
+    }
+
+    void aShallowValleyGivesItsWidth() {
+        // within 1 % of the minimum for |u - 0.5| < 0.1: the probes at ±0.05 fit, those at
+        // ±0.15 do not
+        const auto error = [](const std::vector<double>& u) {
+            return 1 + (u[0] - 0.5) * (u[0] - 0.5);
+        };
+        const auto p = ident::profileCoordinates(error, {0.5}, 1.0);
+        QVERIFY(p[0].determined());
+        QVERIFY(std::abs(p[0].lo - 0.45) < 1e-12);
+        QVERIFY(std::abs(p[0].hi - 0.55) < 1e-12);
+    }
+
+    void aFitAtTheEndOfTheBoxIsClosedThere() {
+        const auto error = [](const std::vector<double>& u) { return 1 + u[0]; };
+        const auto p = ident::profileCoordinates(error, {0.0}, 1.0);
+        QVERIFY(p[0].closedBelow && p[0].closedAbove);
+        QCOMPARE(p[0].probes.size(), size_t(1)); // nothing to probe below 0
+    }
+
+    void aOneSidedValleyIsUndetermined() {
+        // the error rises above 0.5 and not at all below: the data give a bound, no estimate
+        const auto error = [](const std::vector<double>& u) {
+            return 1 + std::max(0.0, u[0] - 0.5);
+        };
+        const auto p = ident::profileCoordinates(error, {0.5}, 1.0);
+        QVERIFY(!p[0].closedBelow);
+        QVERIFY(p[0].closedAbove);
+        QVERIFY(!p[0].determined());
+        QVERIFY(std::abs(p[0].lo - 0.2) < 1e-12);
+        QCOMPARE(p[0].hi, 0.5);
+    }
+
+    void theProbesStopAtTheBox() {
+        const auto error = [](const std::vector<double>& u) {
+            for (double x : u)
+                if (x < 0 || x > 1)
+                    qFatal("asked outside [0, 1]: %f", x);
+            return 2.0;
+        };
+        const auto p = ident::profileCoordinates(error, {0.9}, 2.0);
+        QVERIFY(!p[0].determined());
+        QCOMPARE(p[0].hi, 1.0); // 0.95, then the box's end: no third probe above
+        QVERIFY(std::abs(p[0].lo - 0.6) < 1e-12);
+        QCOMPARE(p[0].probes.size(), size_t(5));
+    }
+
+    void theTextNamesWhatTheDataLeaveOpen() {
+        std::vector<ident::ParameterProfile> profiles = {
+            {"trunk_mass", 0.8, 3.1, 0.78, 0.82, true, {}, {}},
+            {"soft_floor.stiffness_n_per_m", 1500, 3.1, 700, 2600, false, {}, {}}};
+        const std::string text = ident::undeterminedText(profiles);
+        QVERIFY2(text.find("soft_floor.stiffness_n_per_m") != std::string::npos, text.c_str());
+        QVERIFY2(text.find("700 to 2600") != std::string::npos, text.c_str());
+        QVERIFY2(text.find("trunk_mass") == std::string::npos, text.c_str());
+        profiles.push_back({"payload.mass_kg", 0.4, 3.1, 0.4, 0.4, false, {}, {"trunk_mass"}});
+        const std::string traded = ident::undeterminedText(profiles);
+        QVERIFY2(traded.find("payload.mass_kg (it trades off with trunk_mass") != std::string::npos,
+                 traded.c_str());
+        profiles.pop_back();
+        profiles.pop_back();
+        QCOMPARE(ident::undeterminedText(profiles), std::string());
+        const Json j = ident::profilesToJson(profiles);
+        QCOMPARE(j[0]["parameter"].get<std::string>(), std::string("trunk_mass"));
+        QCOMPARE(j[0]["determined"].get<bool>(), true);
+        QCOMPARE(j[0]["interval"][1].get<double>(), 0.82);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestProfileCheck)
+#include "test_profile_check.moc"
