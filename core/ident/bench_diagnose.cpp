@@ -3,10 +3,12 @@
 #include "common/error.h"
 #include "common/units.h"
 #include "ident/bench_diagnose_terms.h"
+#include "sim/effects/servo_friction.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace gs::ident {
@@ -45,21 +47,64 @@ bool significant(double candidate, double current, const BenchDiagnoseOptions& o
     return candidate < current * (1 - o.minRelativeGain) && current - candidate >= o.minGain_rad;
 }
 
+/// The parameters refitted beside a candidate's own: the servo law's and, for a friction law,
+/// the Coulomb and viscous friction already in the model, which took up what of the missing
+/// law they could when the model was identified without it (held at those values, a load
+/// friction's fit stays near its start). Not the other friction terms' (the Stribeck curve's,
+/// a drive asymmetry's): in the nine dimensions and more that would make, a candidate's short
+/// fit gets less far than without them.
+std::vector<std::string> candidateBase(const Term& t, const sim::BenchModel& model) {
+    std::vector<std::string> out = bench::servoLawParameters(model);
+    const sim::Effect& base = sim::coulombViscousEffect();
+    if (t.effect && t.effect != &base && bench::presentTerms(model).count(base.name()))
+        for (const auto& p : bench::termParameters(*bench::findTerm(base.name())))
+            out.push_back(p);
+    return out;
+}
+
+/// `model` with the term added at the point of its start grid where the fit experiments'
+/// error is lowest (one replay of them per point): a friction law's size is not known
+/// beforehand, and a candidate's short Nelder-Mead fit does not travel from a load friction of
+/// 0.02 to one of 0.6.
+sim::BenchModel withTermAtBestStart(const Term& t, const sim::BenchModel& model,
+                                    const Dataset& data, const BenchDiagnoseOptions& o) {
+    sim::BenchModel best = model;
+    bench::addTerm(t, best);
+    const sim::StartGrid grid = t.effect ? t.effect->startGrid(false) : sim::StartGrid{};
+    if (grid.size() < 2)
+        return best;
+    std::vector<std::string> fitIds, heldOutIds;
+    benchSplit(data, fitIds, heldOutIds, o.holdOut);
+    const Dataset fitData = data.subset(fitIds);
+    double bestError = compareBench(best, fitData, o.threads).angleMae_rad;
+    for (size_t k = 1; k < grid.size(); ++k) {
+        sim::BenchModel m = model;
+        bench::addTerm(t, m);
+        sim::EffectSettings& settings = sim::benchEffectSettings(m, t.name);
+        for (size_t i = 0; i < grid[k].size() && i < settings.values.size(); ++i)
+            settings.values[i] = grid[k][i];
+        const double e = compareBench(m, fitData, o.threads).angleMae_rad;
+        if (e < bestError) {
+            bestError = e;
+            best = std::move(m);
+        }
+    }
+    return best;
+}
+
 BenchCandidateResult tryTerm(const Term& t, const sim::BenchModel& model, const Dataset& data,
                              const BenchDiagnoseOptions& o, sim::BenchModel& fitted) {
-    sim::BenchModel m = model;
-    bench::addTerm(t, m);
-    const std::vector<std::string> law = bench::servoLawParameters(m);
-    std::vector<std::string> params = law;
-    for (const auto& p : bench::termParameters(t))
-        params.push_back(p);
+    sim::BenchModel m = withTermAtBestStart(t, model, data, o);
+    const std::vector<std::string> own = bench::termParameters(t);
+    std::vector<std::string> params = candidateBase(t, model);
+    params.insert(params.end(), own.begin(), own.end());
     const BenchFitResult r = fit(m, data, params, o.candidateEvaluations, o);
     fitted = r.model;
     BenchCandidateResult c;
     c.name = t.name;
     c.physics = t.physics;
     for (const auto& p : r.parameters)
-        if (std::find(law.begin(), law.end(), p.name) == law.end())
+        if (std::find(own.begin(), own.end(), p.name) != own.end())
             c.parameters.push_back(p);
     c.fit_rad = r.fitAfter_rad;
     c.heldOut_rad = r.heldOutAfter_rad;
@@ -140,9 +185,14 @@ std::string explain(const BenchCandidateResult& c, const BenchDiagnoseStep& s) {
     out << c.physics;
     if (!c.parameters.empty()) {
         out << " (";
-        for (size_t i = 0; i < c.parameters.size(); ++i)
-            out << (i ? ", " : "") << c.parameters[i].name << " = " << c.parameters[i].value << " "
-                << c.parameters[i].unit;
+        for (size_t i = 0; i < c.parameters.size(); ++i) {
+            // the value the model keeps: the re-identification's, where it has the parameter
+            const auto refit =
+                std::find_if(s.parameters.begin(), s.parameters.end(),
+                             [&](const auto& p) { return p.name == c.parameters[i].name; });
+            const BenchFitParameter& p = refit != s.parameters.end() ? *refit : c.parameters[i];
+            out << (i ? ", " : "") << p.name << " = " << p.value << " " << p.unit;
+        }
         out << ")";
     }
     const double gain = 100 * (1 - s.heldOutAfter_rad / s.heldOutBefore_rad);
@@ -193,6 +243,26 @@ struct LoopProgress {
     }
 };
 
+/// The significant candidate with the fewest parameters whose held-out error is within
+/// minRelativeGain of the best's moves to the front: a law that nests another (drive_asymmetry
+/// holds load_friction as μm = μe) fits at least as well with its extra parameters, and a gain
+/// the loop would not call significant does not pay for them.
+void preferSimplerTie(std::vector<std::pair<BenchCandidateResult, sim::BenchModel>>& ranked,
+                      const BenchDiagnoseOptions& o) {
+    if (ranked.empty() || !ranked.front().first.significant)
+        return;
+    const double best = ranked.front().first.heldOut_rad;
+    size_t pick = 0;
+    for (size_t k = 1; k < ranked.size(); ++k) {
+        const BenchCandidateResult& c = ranked[k].first;
+        if (c.significant && c.heldOut_rad <= best * (1 + o.minRelativeGain) &&
+            c.parameters.size() < ranked[pick].first.parameters.size())
+            pick = k;
+    }
+    std::rotate(ranked.begin(), ranked.begin() + static_cast<long>(pick),
+                ranked.begin() + static_cast<long>(pick) + 1);
+}
+
 /// One step: every addable candidate fitted and ranked; the winner added and re-identified.
 /// Returns false when the progress callback cancelled (the model left as it was).
 bool runStep(sim::BenchModel& model, double& heldOut, double& fitError, const Dataset& data,
@@ -224,6 +294,9 @@ bool runStep(sim::BenchModel& model, double& heldOut, double& fitError, const Da
     std::stable_sort(tried.begin(), tried.end(), [](const auto& a, const auto& b) {
         return a.first.heldOut_rad < b.first.heldOut_rad;
     });
+    const std::optional<BenchCandidateResult> lowest =
+        tried.empty() ? std::nullopt : std::optional(tried.front().first);
+    preferSimplerTie(tried, o);
     for (const auto& [c, m] : tried)
         step.ranking.push_back(c);
     if (tried.empty() || !tried.front().first.significant) {
@@ -250,6 +323,14 @@ bool runStep(sim::BenchModel& model, double& heldOut, double& fitError, const Da
     step.fitAfter_rad = keepRefit ? refit.fitAfter_rad : winner.fit_rad;
     step.window = evidence(model, next, held, o);
     step.explanation = explain(winner, step);
+    if (lowest && lowest->name != winner.name) {
+        std::ostringstream tie;
+        tie << " " << lowest->name << " fits the held-out logs within "
+            << std::lround(100 * o.minRelativeGain) << " % as well (" << lowest->heldOut_rad
+            << " rad) with " << lowest->parameters.size() - winner.parameters.size()
+            << " more parameters: the simpler law is named.";
+        step.explanation += tie.str();
+    }
     model = next;
     heldOut = step.heldOutAfter_rad;
     fitError = step.fitAfter_rad;

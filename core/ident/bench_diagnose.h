@@ -53,8 +53,10 @@ struct BenchCandidateResult {
 };
 
 struct BenchDiagnoseStep {
-    std::string added;                         // the winner, or "none"
-    std::vector<BenchCandidateResult> ranking; // best held-out error first
+    std::string added; // the winner, or "none"
+    /// Best held-out error first, except that a significant candidate with fewer parameters
+    /// within minRelativeGain of the best goes before it (the simpler law is named).
+    std::vector<BenchCandidateResult> ranking;
     std::vector<BenchFitParameter> parameters; // of the re-identified model (all of them)
     double heldOutBefore_rad = 0, heldOutAfter_rad = 0;
     double fitBefore_rad = 0, fitAfter_rad = 0;

@@ -10,6 +10,7 @@
 #include <QTest>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 using namespace gs;
 using namespace gs::ident;
@@ -59,8 +60,8 @@ private slots:
         const Dataset data = synthesized(truth);
         BenchDiagnoseOptions o;
         o.threads = 2;
-        o.candidateEvaluations = 60;
-        o.refitEvaluations = 150;
+        o.candidateEvaluations = 100; // the defaults: a friction law is fitted in six dimensions
+        o.refitEvaluations = 400;
         o.maxSteps = 3;
         std::vector<Progress> seen;
         o.progress = [&](const Progress& p) {
@@ -68,6 +69,13 @@ private slots:
             return true;
         };
         const BenchDiagnoseResult r = diagnoseBench(sim::loadDefaultBenchModel(), data, o);
+        for (const auto& s : r.steps) {
+            qInfo("step: %s, held-out %.6f -> %.6f rad", s.added.c_str(), s.heldOutBefore_rad,
+                  s.heldOutAfter_rad);
+            for (const auto& c : s.ranking)
+                qInfo("  %s %.6f rad (fit %.6f)%s", c.name.c_str(), c.heldOut_rad, c.fit_rad,
+                      c.significant ? ", significant" : "");
+        }
         QVERIFY(!r.cancelled);
         QCOMPARE(r.heldOutIds.size(), size_t(2));
         QVERIFY(seen.size() >= 2 * first_ranking_floor);
@@ -80,6 +88,7 @@ private slots:
                 }) >= 1);
         QVERIFY(r.steps.size() >= 2);
         const BenchDiagnoseStep& first = r.steps.front();
+        qInfo("%s", first.explanation.c_str());
         QCOMPARE(first.added, std::string("load_friction"));
         QVERIFY2(first.heldOutAfter_rad < 0.5 * first.heldOutBefore_rad,
                  std::to_string(first.heldOutAfter_rad).c_str());
@@ -91,12 +100,22 @@ private slots:
         QCOMPARE(first.window.experiment.substr(0, 1), std::string("s"));
         QVERIFY(first.window.after_rad < first.window.before_rad);
         QVERIFY(first.explanation.find(first.window.experiment) != std::string::npos);
+        std::ostringstream quoted; // the value the model keeps, not the candidate fit's
+        quoted.precision(4);
+        quoted << "load_friction.load_friction_base = " << mu << " ";
+        QVERIFY2(first.explanation.find(quoted.str()) != std::string::npos,
+                 first.explanation.c_str());
         QCOMPARE(r.steps.back().added, std::string("none"));
         for (const auto& s : r.steps)
             QVERIFY(s.heldOutAfter_rad <= s.heldOutBefore_rad);
         // every candidate is ranked in the one measure, best first
-        for (size_t i = 1; i < first.ranking.size(); ++i)
+        // (the front may be a simpler law within 5 % of the best: bench_diagnose.h)
+        for (size_t i = 2; i < first.ranking.size(); ++i)
             QVERIFY(first.ranking[i - 1].heldOut_rad <= first.ranking[i].heldOut_rad);
+        const auto& [front, next] = std::pair(first.ranking[0], first.ranking[1]);
+        QVERIFY(front.heldOut_rad <= next.heldOut_rad ||
+                (front.heldOut_rad <= 1.05 * next.heldOut_rad &&
+                 front.parameters.size() < next.parameters.size()));
         QVERIFY(first.ranking.size() >= 6);
     }
 

@@ -140,7 +140,7 @@ const Effect& loadFrictionEffect() {
                  "heavy loads: holding the pendulum up, the 150 mm arm",
                  {{"load_friction_base", "1", "friction per N m of gearbox torque", 0.0, 1.0, 0.05,
                    0.05, 0.15}}),
-        loadFriction, {{0.02}, {0.1}});
+        loadFriction, {{0.02}, {0.1}, {0.4}});
     return e;
 }
 
@@ -152,7 +152,7 @@ const Effect& loadStribeckEffect() {
                  "holds under load: the pendulum held up, then moved",
                  {{"load_friction_stribeck", "1", "friction per N m of gearbox torque, at rest",
                    0.0, 1.0, 0.05, 0.05, 0.15}}),
-        loadStribeck, {{0.02}, {0.1}});
+        loadStribeck, {{0.02}, {0.1}, {0.4}});
     return e;
 }
 
