@@ -325,10 +325,13 @@ bool runStep(sim::BenchModel& model, double& heldOut, double& fitError, const Da
     step.explanation = explain(winner, step);
     if (lowest && lowest->name != winner.name) {
         std::ostringstream tie;
-        tie << " " << lowest->name << " fits the held-out logs within "
-            << std::lround(100 * o.minRelativeGain) << " % as well (" << lowest->heldOut_rad
+        tie.precision(4);
+        tie << " " << lowest->name << " fits the held-out logs "
+            << std::lround(1000 * (1 - lowest->heldOut_rad / winner.heldOut_rad)) / 10.0
+            << " % better (" << lowest->heldOut_rad << " against " << winner.heldOut_rad
             << " rad) with " << lowest->parameters.size() - winner.parameters.size()
-            << " more parameters: the simpler law is named.";
+            << " more parameters, less than the " << std::lround(100 * o.minRelativeGain)
+            << " % a candidate must gain: the simpler law is named.";
         step.explanation += tie.str();
     }
     model = next;
