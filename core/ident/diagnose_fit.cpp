@@ -100,19 +100,24 @@ Fit searchParameters(const sim::SimModel& start, const Dataset& data,
         return f.error(toObjective(w));
     };
     const SearchResult s = searchCompass(errorAt, w0, 0.05, 0.005, maxEvaluations);
-    const std::vector<double> u = toObjective(s.best);
-    Fit out{f.modelAt(u), s.bestError, f.residuals(u), {}};
-    const std::vector<CoordinateProfile> coordinates =
-        profileCoordinates(errorAt, s.best, s.bestError);
-    for (size_t i = 0; i < coordinates.size(); ++i) {
+    const SettledProfile settled = profileAndSettle(errorAt, s.best, s.bestError);
+    const std::vector<double> u = toObjective(settled.best);
+    Fit out{f.modelAt(u), settled.bestError, f.residuals(u), {}};
+    for (size_t i = 0; i < settled.coordinates.size(); ++i) {
         const auto physical = [&](double wi) {
-            std::vector<double> w = s.best;
+            std::vector<double> w = settled.best;
             w[i] = wi;
             return f.physical(i, toObjective(w)[i]);
         };
-        const CoordinateProfile& c = coordinates[i];
-        ParameterProfile p{f.names()[i],   f.physical(i, u[i]), s.bestError, physical(c.lo),
-                           physical(c.hi), c.determined(),      {},          {}};
+        const CoordinateProfile& c = settled.coordinates[i];
+        ParameterProfile p{f.names()[i],
+                           f.physical(i, u[i]),
+                           settled.bestError,
+                           physical(c.lo),
+                           physical(c.hi),
+                           c.determined(),
+                           {},
+                           {}};
         for (const auto& probe : c.probes)
             p.probes.push_back({physical(probe.at), probe.error});
         for (size_t j : c.tradesWith)

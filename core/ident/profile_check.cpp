@@ -120,6 +120,28 @@ std::vector<CoordinateProfile> profileCoordinates(const ErrorFunction& error,
     return out;
 }
 
+SettledProfile profileAndSettle(const ErrorFunction& error, const std::vector<double>& best,
+                                double bestError, double tolerance) {
+    SettledProfile out{best, bestError, false,
+                       profileCoordinates(error, best, bestError, tolerance)};
+    std::vector<double> lowest = best;
+    double lowestError = bestError;
+    for (size_t i = 0; i < out.coordinates.size(); ++i)
+        for (const auto& probe : out.coordinates[i].probes)
+            if (probe.error < lowestError) {
+                lowest = best;
+                lowest[i] = probe.at;
+                lowestError = probe.error;
+            }
+    if (lowestError < bestError) {
+        out.best = lowest;
+        out.bestError = lowestError;
+        out.moved = true;
+        out.coordinates = profileCoordinates(error, lowest, lowestError, tolerance);
+    }
+    return out;
+}
+
 Json profilesToJson(const std::vector<ParameterProfile>& profiles) {
     Json out = Json::array();
     for (const ParameterProfile& p : profiles) {

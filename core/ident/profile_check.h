@@ -46,6 +46,18 @@ std::vector<CoordinateProfile> profileCoordinates(const ErrorFunction& error,
                                                   const std::vector<double>& best, double bestError,
                                                   double tolerance = kProfileTolerance);
 
+/// profileCoordinates() at `best`; should a probe fit better than `best` (a search that ran out
+/// of budget on a slope stops short of its minimum), the fit moves to the lowest probe and is
+/// profiled there, once.
+struct SettledProfile {
+    std::vector<double> best;
+    double bestError = 0;
+    bool moved = false; // a probe fitted better: `best` is that probe
+    std::vector<CoordinateProfile> coordinates;
+};
+SettledProfile profileAndSettle(const ErrorFunction& error, const std::vector<double>& best,
+                                double bestError, double tolerance = kProfileTolerance);
+
 /// A fitted parameter's profile in physical units.
 struct ParameterProfile {
     std::string name;

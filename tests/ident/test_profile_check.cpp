@@ -54,6 +54,28 @@ private slots:
             QVERIFY(c.determined());
     }
 
+    void aFitThatStoppedShortMovesToItsBetterProbe() {
+        // a search that ran out of budget at 0.5 on the way to 0.62: the probes at 0.55 and 0.65
+        // fit better, the fit moves to the lower (once) and is profiled there
+        const auto slope = [](const std::vector<double>& u) {
+            return 1 + 10 * (u[0] - 0.62) * (u[0] - 0.62) + 10 * (u[1] - 0.3) * (u[1] - 0.3);
+        };
+        const std::vector<double> stopped = {0.5, 0.3};
+        const auto s = ident::profileAndSettle(slope, stopped, slope(stopped));
+        QVERIFY(s.moved);
+        QVERIFY(std::abs(s.best[0] - 0.65) < 1e-12);
+        QCOMPARE(s.best[1], 0.3);
+        QCOMPARE(s.bestError, slope(s.best));
+        QVERIFY(s.coordinates[0].determined() && s.coordinates[1].determined());
+        for (const auto& probe : s.coordinates[1].probes) // profiled at the new point
+            QVERIFY(std::abs(probe.at - 0.3) > 0.04);
+        // a fit at its minimum stays
+        const std::vector<double> minimum = {0.62, 0.3};
+        const auto m = ident::profileAndSettle(slope, minimum, slope(minimum));
+        QVERIFY(!m.moved);
+        QCOMPARE(m.best, minimum);
+    }
+
     void aShallowValleyGivesItsWidth() {
         // within 1 % of the minimum for |u - 0.5| < 0.1: the probes at ±0.05 fit, those at
         // ±0.15 do not
