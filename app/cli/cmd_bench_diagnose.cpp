@@ -70,6 +70,7 @@ int runDiagnoseBench(const BenchDiagnoseArgs& a, const ident::Dataset& data) {
     o.candidates = splitCommas(a.candidates);
     o.candidateEvaluations = a.candidateEvaluations;
     o.refitEvaluations = a.refitEvaluations;
+    o.refineEvaluations = a.refineEvaluations;
     o.maxSteps = a.loop ? 8 : 1;
     if (!a.holdOut.empty())
         o.holdOut = ident::parseBenchHoldOut(a.holdOut);

@@ -11,7 +11,7 @@ struct BenchDiagnoseArgs {
     int threads = 0;
     bool json = false;
     bool loop = false; // off: one step (the ranking), on: until `none`
-    int candidateEvaluations = 100, refitEvaluations = 400;
+    int candidateEvaluations = 100, refitEvaluations = 400, refineEvaluations = 300;
     std::string holdOut; // empty: the default split (ident/bench_identify.h)
 };
 

@@ -306,7 +306,7 @@ struct DiagnoseArgs : CommonArgs {
     std::string candidates, out, holdOut;
     bool loop = false;
     int maxSteps = 4;
-    int candidateEvaluations = 100, refitEvaluations = 400;
+    int candidateEvaluations = 100, refitEvaluations = 400, refineEvaluations = 300;
     std::string channels = "all";
     bool mpi = false;
     double mpiTimeout_s = 3600;
@@ -317,7 +317,8 @@ int runDiagnose(const DiagnoseArgs& a) {
     if (ident::isBenchDataset(data)) {
         requireOdeForBench(a.engine);
         return runDiagnoseBench({a.modelPath, a.out, a.candidates, a.threads, a.json, a.loop,
-                                 a.candidateEvaluations, a.refitEvaluations, a.holdOut},
+                                 a.candidateEvaluations, a.refitEvaluations, a.refineEvaluations,
+                                 a.holdOut},
                                 data);
     }
     requireBenchForHoldOut(a.holdOut);
@@ -519,6 +520,9 @@ void addIdentCommands(CLI::App& app, std::function<int()>& selected) {
         ->check(CLI::Range(1, 12));
     diag->add_option("--candidate-evaluations", d->candidateEvaluations,
                      "Bench data: Nelder-Mead evaluations per candidate fit (default 100)");
+    diag->add_option("--refine-evaluations", d->refineEvaluations,
+                     "Bench data: evaluations that fit the three best candidates on (default "
+                     "300; 0: rank by the first fits)");
     diag->add_option("--refit-evaluations", d->refitEvaluations,
                      "Bench data: evaluations of each re-identification (default 400)");
     diag->add_option(

@@ -55,10 +55,17 @@ bool significant(double candidate, double current, const BenchDiagnoseOptions& o
 /// fit gets less far than without them.
 std::vector<std::string> candidateBase(const Term& t, const sim::BenchModel& model) {
     std::vector<std::string> out = bench::servoLawParameters(model);
-    const sim::Effect& base = sim::coulombViscousEffect();
-    if (t.effect && t.effect != &base && bench::presentTerms(model).count(base.name()))
-        for (const auto& p : bench::termParameters(*bench::findTerm(base.name())))
-            out.push_back(p);
+    const std::set<std::string> present = bench::presentTerms(model);
+    const auto add = [&](const sim::Effect& e) {
+        if (t.effect && t.effect != &e && present.count(e.name()))
+            for (const auto& p : bench::termParameters(*bench::findTerm(e.name())))
+                out.push_back(p);
+    };
+    add(sim::coulombViscousEffect());
+    // A load Stribeck term is the Stribeck curve times the load: the curve's extra friction
+    // at rest took up what it could of the missing term.
+    if (t.effect == &sim::loadStribeckEffect())
+        add(sim::stribeckEffect());
     return out;
 }
 
@@ -67,38 +74,46 @@ std::vector<std::string> candidateBase(const Term& t, const sim::BenchModel& mod
 /// beforehand, and a candidate's short Nelder-Mead fit does not travel from a load friction of
 /// 0.02 to one of 0.6.
 sim::BenchModel withTermAtBestStart(const Term& t, const sim::BenchModel& model,
-                                    const Dataset& data, const BenchDiagnoseOptions& o) {
+                                    const Dataset& fitData, const BenchDiagnoseOptions& o) {
     sim::BenchModel best = model;
     bench::addTerm(t, best);
     const sim::StartGrid grid = t.effect ? t.effect->startGrid(false) : sim::StartGrid{};
     if (grid.size() < 2)
         return best;
-    std::vector<std::string> fitIds, heldOutIds;
-    benchSplit(data, fitIds, heldOutIds, o.holdOut);
-    const Dataset fitData = data.subset(fitIds);
     double bestError = compareBench(best, fitData, o.threads).angleMae_rad;
-    for (size_t k = 1; k < grid.size(); ++k) {
-        sim::BenchModel m = model;
-        bench::addTerm(t, m);
-        sim::EffectSettings& settings = sim::benchEffectSettings(m, t.name);
-        for (size_t i = 0; i < grid[k].size() && i < settings.values.size(); ++i)
-            settings.values[i] = grid[k][i];
-        const double e = compareBench(m, fitData, o.threads).angleMae_rad;
-        if (e < bestError) {
-            bestError = e;
-            best = std::move(m);
+    // A load Stribeck term is also tried with the Stribeck curve's own rest friction at 0:
+    // identified without the term, that rest friction took its place, and beside it any
+    // load Stribeck term only adds friction.
+    const sim::Effect& curve = sim::stribeckEffect();
+    const bool handOver =
+        t.effect == &sim::loadStribeckEffect() && bench::presentTerms(model).count(curve.name());
+    for (int zeroCurve = 0; zeroCurve <= (handOver ? 1 : 0); ++zeroCurve)
+        for (size_t k = zeroCurve ? 0 : 1; k < grid.size(); ++k) {
+            sim::BenchModel m = model;
+            bench::addTerm(t, m);
+            sim::EffectSettings& settings = sim::benchEffectSettings(m, t.name);
+            for (size_t i = 0; i < grid[k].size() && i < settings.values.size(); ++i)
+                settings.values[i] = grid[k][i];
+            if (zeroCurve)
+                sim::benchEffectSettings(m, curve.name()).values[0] = 0;
+            const double e = compareBench(m, fitData, o.threads).angleMae_rad;
+            if (e < bestError) {
+                bestError = e;
+                best = std::move(m);
+            }
         }
-    }
     return best;
 }
 
-BenchCandidateResult tryTerm(const Term& t, const sim::BenchModel& model, const Dataset& data,
-                             const BenchDiagnoseOptions& o, sim::BenchModel& fitted) {
-    sim::BenchModel m = withTermAtBestStart(t, model, data, o);
+/// Fits `start` (the model with term t) with t's parameters and candidateBase's.
+BenchCandidateResult fitCandidate(const Term& t, const sim::BenchModel& model,
+                                  const sim::BenchModel& start, const Dataset& data,
+                                  int evaluations, const BenchDiagnoseOptions& o,
+                                  sim::BenchModel& fitted) {
     const std::vector<std::string> own = bench::termParameters(t);
     std::vector<std::string> params = candidateBase(t, model);
     params.insert(params.end(), own.begin(), own.end());
-    const BenchFitResult r = fit(m, data, params, o.candidateEvaluations, o);
+    const BenchFitResult r = fit(start, data, params, evaluations, o);
     fitted = r.model;
     BenchCandidateResult c;
     c.name = t.name;
@@ -109,6 +124,13 @@ BenchCandidateResult tryTerm(const Term& t, const sim::BenchModel& model, const 
     c.fit_rad = r.fitAfter_rad;
     c.heldOut_rad = r.heldOutAfter_rad;
     return c;
+}
+
+BenchCandidateResult tryTerm(const Term& t, const sim::BenchModel& model, const Dataset& data,
+                             const Dataset& fitData, const BenchDiagnoseOptions& o,
+                             sim::BenchModel& fitted) {
+    return fitCandidate(t, model, withTermAtBestStart(t, model, fitData, o), data,
+                        o.candidateEvaluations, o, fitted);
 }
 
 /// Absolute angle error per row [rad] of one replay.
@@ -263,11 +285,36 @@ void preferSimplerTie(std::vector<std::pair<BenchCandidateResult, sim::BenchMode
                 ranked.begin() + static_cast<long>(pick) + 1);
 }
 
+/// The second round: the best o.refineCandidates of `tried` (sorted) that gain
+/// o.minRelativeGain fitted on from where their short fit stopped. False: cancelled.
+bool refine(std::vector<std::pair<BenchCandidateResult, sim::BenchModel>>& tried,
+            const sim::BenchModel& model, double heldOut, const Dataset& data,
+            const BenchDiagnoseOptions& o, LoopProgress& progress, double within) {
+    if (o.refineEvaluations <= 0)
+        return true;
+    const size_t n = std::min(tried.size(), static_cast<size_t>(std::max(0, o.refineCandidates)));
+    for (size_t k = 0; k < n; ++k) {
+        auto& [c, fitted] = tried[k];
+        if (c.heldOut_rad >= heldOut * (1 - o.minRelativeGain))
+            break;
+        if (!progress.next("refining " + c.name, within, heldOut))
+            return false;
+        const Term& t = *bench::findTerm(c.name);
+        sim::BenchModel refined;
+        BenchCandidateResult r =
+            fitCandidate(t, model, fitted, data, o.refineEvaluations, o, refined);
+        r.significant = significant(r.heldOut_rad, heldOut, o);
+        c = std::move(r);
+        fitted = std::move(refined);
+    }
+    return true;
+}
+
 /// One step: every addable candidate fitted and ranked; the winner added and re-identified.
 /// Returns false when the progress callback cancelled (the model left as it was).
 bool runStep(sim::BenchModel& model, double& heldOut, double& fitError, const Dataset& data,
-             const Dataset& held, const BenchDiagnoseOptions& o, LoopProgress& progress,
-             BenchDiagnoseStep& step) {
+             const Dataset& fitData, const Dataset& held, const BenchDiagnoseOptions& o,
+             LoopProgress& progress, BenchDiagnoseStep& step) {
     const auto t0 = std::chrono::steady_clock::now();
     step.heldOutBefore_rad = step.heldOutAfter_rad = heldOut;
     step.fitBefore_rad = step.fitAfter_rad = fitError;
@@ -287,13 +334,19 @@ bool runStep(sim::BenchModel& model, double& heldOut, double& fitError, const Da
         if (!progress.next("candidate " + t.name, within, heldOut))
             return false;
         sim::BenchModel fitted;
-        BenchCandidateResult c = tryTerm(t, model, data, o, fitted);
+        BenchCandidateResult c = tryTerm(t, model, data, fitData, o, fitted);
         c.significant = significant(c.heldOut_rad, heldOut, o);
         tried.push_back({c, fitted});
     }
-    std::stable_sort(tried.begin(), tried.end(), [](const auto& a, const auto& b) {
+    const auto byHeldOut = [](const auto& a, const auto& b) {
         return a.first.heldOut_rad < b.first.heldOut_rad;
-    });
+    };
+    std::stable_sort(tried.begin(), tried.end(), byHeldOut);
+    // between the last candidate's share of the step and the re-identification's
+    if (!refine(tried, model, heldOut, data, o, progress,
+                (terms.size() - 0.5) / (terms.size() + 1.0)))
+        return false;
+    std::stable_sort(tried.begin(), tried.end(), byHeldOut);
     const std::optional<BenchCandidateResult> lowest =
         tried.empty() ? std::nullopt : std::optional(tried.front().first);
     preferSimplerTie(tried, o);
@@ -367,13 +420,13 @@ BenchDiagnoseResult diagnoseBench(const sim::BenchModel& start, const Dataset& d
     }
     r.startFit = fit(start, data, modelParameters(start), o.refitEvaluations, o);
     r.start = r.startFit.model;
-    const Dataset held = data.subset(r.heldOutIds);
+    const Dataset held = data.subset(r.heldOutIds), fitData = data.subset(r.fitIds);
     sim::BenchModel model = r.start;
     double heldOut = r.startFit.heldOutAfter_rad, fitError = r.startFit.fitAfter_rad;
     for (int k = 0; k < o.maxSteps; ++k) {
         progress.step = k;
         BenchDiagnoseStep step;
-        if (!runStep(model, heldOut, fitError, data, held, o, progress, step)) {
+        if (!runStep(model, heldOut, fitError, data, fitData, held, o, progress, step)) {
             r.cancelled = true;
             break;
         }

@@ -20,6 +20,12 @@ struct BenchDiagnoseOptions {
     int threads = 0;
     int candidateEvaluations = 100; // Nelder-Mead budget of each candidate's fit
     int refitEvaluations = 400;     // the re-identification of the model with the winner
+    /// The best refineCandidates candidates of the short fits that gain minRelativeGain are
+    /// fitted on, from where they stopped, with this budget, and ranked again: a law with a
+    /// Stribeck curve (three parameters beside the servo law's and the Coulomb and viscous
+    /// friction's) is not fitted in 100 evaluations. 0: no second round.
+    int refineEvaluations = 300;
+    int refineCandidates = 3;
     /// Significant: the winner's held-out error is below the current one by at least this
     /// fraction of it and by at least minGain_rad (the encoder's step is 0.0015 rad).
     double minRelativeGain = 0.05;

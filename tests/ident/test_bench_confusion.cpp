@@ -22,8 +22,9 @@
 // within 20 % and nothing is flagged. Environment: GS_BENCH_CONFUSION_SEEDS (default 3),
 // GS_BENCH_CONFUSION_EFFECTS (comma list of row labels, default every row),
 // GS_BENCH_CONFUSION_SMALL (1: the heavy set-up and three trajectories only),
-// GS_BENCH_CONFUSION_CANDIDATE_EVALUATIONS, GS_BENCH_CONFUSION_REFIT_EVALUATIONS (the loop's
-// fit budgets, default 100 and 400 as the CLI's).
+// GS_BENCH_CONFUSION_CANDIDATE_EVALUATIONS, GS_BENCH_CONFUSION_REFINE_EVALUATIONS,
+// GS_BENCH_CONFUSION_REFIT_EVALUATIONS (the loop's fit budgets, default 100, 300 and 400 as
+// the CLI's).
 #ifndef Q_MOC_RUN // moc cannot parse <numbers>, which these headers include
 #include "../common/env_options.h"
 #include "bench_synth_support.h"
@@ -134,6 +135,7 @@ struct Case {
     double heldOutStart = 0, heldOutFinal = 0, wall_s = 0;
     double heldOutTruth = 0;  // the truth itself on the held-out logs: the noise floor
     double heldOutHidden = 0; // the hidden law's candidate in the first ranking (0: not tried)
+    std::string firstRanking; // its first three, with their held-out errors
 };
 
 bool same(double a, double b) {
@@ -150,10 +152,17 @@ Case runCase(const Row& row, uint64_t seed, const ident::test::BenchSynthSpec& s
     c.label = row.label;
     c.hidden = row.hidden;
     c.heldOutTruth = compareBench(truth, data.subset(r.heldOutIds), o.threads).angleMae_rad;
-    if (!r.steps.empty())
-        for (const auto& x : r.steps.front().ranking)
+    if (!r.steps.empty()) {
+        std::ostringstream first;
+        first.precision(4);
+        for (const auto& x : r.steps.front().ranking) {
             if (x.name == row.hidden)
                 c.heldOutHidden = x.heldOut_rad;
+            if (&x - r.steps.front().ranking.data() < 3)
+                first << (first.tellp() > 0 ? ", " : "") << x.name << " " << x.heldOut_rad;
+        }
+        c.firstRanking = first.str();
+    }
     c.named = r.steps.empty() ? "" : r.steps.front().added;
     for (const auto& s : r.steps)
         c.sequence += (c.sequence.empty() ? "" : " > ") + s.added;
@@ -284,6 +293,7 @@ private slots:
         o.threads = 2;
         o.candidateEvaluations = envInt("GS_BENCH_CONFUSION_CANDIDATE_EVALUATIONS", 100);
         o.refitEvaluations = envInt("GS_BENCH_CONFUSION_REFIT_EVALUATIONS", 400);
+        o.refineEvaluations = envInt("GS_BENCH_CONFUSION_REFINE_EVALUATIONS", 300);
         o.maxSteps = 4;
         std::vector<Case> cases;
         for (const std::string& name : wanted) {
@@ -297,7 +307,7 @@ private slots:
                 line << "  " << c.label << " seed " << seed << ": " << c.sequence << "  held-out "
                      << c.heldOutStart << " -> " << c.heldOutFinal << " rad (truth "
                      << c.heldOutTruth << ", the hidden law's candidate " << c.heldOutHidden
-                     << "), " << c.wall_s << " s";
+                     << "), " << c.wall_s << " s; first ranking " << c.firstRanking;
                 for (double e : c.errors)
                     line << "  err " << percent(e);
                 for (const auto& f : c.flags)

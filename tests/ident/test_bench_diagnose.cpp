@@ -119,6 +119,52 @@ private slots:
         QVERIFY(first.ranking.size() >= 6);
     }
 
+    /// A Stribeck curve (three parameters beside the servo law's and the Coulomb and viscous
+    /// friction's) is not fitted in the first round's 100 evaluations; the second round fits
+    /// the best candidates on, and the curve is named with its size.
+    void aStribeckCurveIsNamedAfterTheSecondRound() {
+        sim::BenchModel truth = sim::loadDefaultBenchModel();
+        sim::EffectSettings& curve = sim::benchEffectSettings(truth, "stribeck");
+        curve.enabled = true;
+        curve.values = {0.25, 0.075, 1.3};
+        const Dataset data = synthesized(truth);
+        BenchDiagnoseOptions o;
+        o.threads = 2;
+        o.maxSteps = 1;
+        // These logs are short and noise-free: the curve moves the angle by under the encoder's
+        // step, which the loop's absolute significance is about.
+        o.minGain_rad = 1e-4;
+        std::vector<std::string> stages;
+        o.progress = [&](const Progress& p) {
+            stages.push_back(p.stage);
+            return true;
+        };
+        const BenchDiagnoseResult refined = diagnoseBench(sim::loadDefaultBenchModel(), data, o);
+        o.refineEvaluations = 0;
+        const BenchDiagnoseResult first = diagnoseBench(sim::loadDefaultBenchModel(), data, o);
+        const auto heldOutOf = [](const BenchDiagnoseStep& s, const std::string& name) {
+            for (const auto& c : s.ranking)
+                if (c.name == name)
+                    return c.heldOut_rad;
+            return std::nan("");
+        };
+        const BenchDiagnoseStep& step = refined.steps.front();
+        const double once = heldOutOf(first.steps.front(), "stribeck");
+        const double twice = heldOutOf(step, "stribeck");
+        qInfo("stribeck candidate held out: %.6f rad after the first round, %.6f after the "
+              "second; named %s (start %.6f rad)",
+              once, twice, step.added.c_str(), step.heldOutBefore_rad);
+        QVERIFY(std::find(stages.begin(), stages.end(), "refining stribeck") != stages.end());
+        QVERIFY2(twice < once, std::to_string(twice).c_str());
+        QCOMPARE(step.added, std::string("stribeck"));
+        const auto fs =
+            std::find_if(step.parameters.begin(), step.parameters.end(),
+                         [](const auto& p) { return p.name == "stribeck.friction_stribeck"; });
+        QVERIFY(fs != step.parameters.end());
+        qInfo("friction at rest %.4f N m (truth 0.25)", fs->value);
+        QVERIFY2(std::abs(fs->value / 0.25 - 1) < 0.25, std::to_string(fs->value).c_str());
+    }
+
     void progressCancelsBetweenFits() {
         sim::BenchModel truth = sim::loadDefaultBenchModel();
         const Dataset data = synthesized(truth);

@@ -130,7 +130,9 @@ const Effect& stribeckEffect() {
             {{"friction_stribeck", "N m", "extra friction at rest", 0.0, 0.5, 0.05, 0.05, 0.15},
              {"dtheta_stribeck", "rad/s", "Stribeck speed", 0.01, 3.0, 0.2, 0.1, 0.3},
              {"alpha", "1", "Stribeck curve exponent", 0.5, 10.0, 1.35, 1.0, 2.0}}),
-        stribeck, {{0.02}, {0.1}});
+        // Hobby servos' Stribeck speeds are near 0.075 rad/s (bam's M2-M6 fits): a short fit
+        // from the default 0.2 rad/s does not get there.
+        stribeck, {{0.02}, {0.1}, {0.1, 0.075}, {0.3, 0.075}, {0.3}});
     return e;
 }
 
