@@ -129,6 +129,12 @@ inline const ident::ParameterProfile* profileOf(const std::vector<ident::Paramet
     return nullptr;
 }
 
+/// A fitted value left on a start-grid point, for the log.
+struct OnGridEstimate {
+    std::string text;          // "name = value (seed of effect)", and what else fits as well
+    bool undetermined = false; // its profile says the data do not pin it down
+};
+
 /// A named hidden effect's fitted `values` against the truth: each parameter's relative error
 /// appended to `errors`, those left on a start-grid point to `onGrid`. A parameter whose
 /// profile (the final model's, when the diagnosis searched it) says the data leave it
@@ -136,7 +142,7 @@ inline const ident::ParameterProfile* profileOf(const std::vector<ident::Paramet
 inline std::string parameterErrors(const sim::SimModel& truth,
                                    const std::map<std::string, double>& values,
                                    const std::string& effect, std::vector<double>& errors,
-                                   std::vector<std::string>& onGrid,
+                                   std::vector<OnGridEstimate>& onGrid,
                                    const std::vector<ident::ParameterProfile>& profile = {}) {
     const sim::Effect& e = *sim::effectNamed(effect);
     std::ostringstream out;
@@ -156,8 +162,9 @@ inline std::string parameterErrors(const sim::SimModel& truth,
             allowed << "UNDETERMINED by the data: " << pr->lo << " … " << pr->hi << " fit as well";
         }
         if (onStartGrid(e, v)) {
-            onGrid.push_back(name + " = " + std::to_string(v) + " (seed of " + effect + ")" +
-                             (undetermined ? "; " + allowed.str() : ""));
+            onGrid.push_back({name + " = " + std::to_string(v) + " (seed of " + effect + ")" +
+                                  (undetermined ? "; " + allowed.str() : ""),
+                              undetermined});
             out << " ON A START POINT";
         }
         if (undetermined)
@@ -186,17 +193,16 @@ inline std::string parameterErrors(const sim::SimModel& truth,
 /// The closing lines of a table: how many estimates, their median and largest relative error,
 /// and each one left on a start-grid point.
 inline std::string parameterSummary(const std::vector<double>& errors,
-                                    const std::vector<std::string>& onGrid) {
+                                    const std::vector<OnGridEstimate>& onGrid) {
     std::ostringstream s;
-    const auto undetermined = std::count_if(onGrid.begin(), onGrid.end(), [](const auto& g) {
-        return g.find("UNDETERMINED") != std::string::npos;
-    });
+    const auto undetermined = std::count_if(onGrid.begin(), onGrid.end(),
+                                            [](const OnGridEstimate& g) { return g.undetermined; });
     s << errors.size() << " estimates, median " << 100 * median(errors) << " %, largest "
       << 100 * (errors.empty() ? 0 : *std::max_element(errors.begin(), errors.end()))
       << " %; on a start-grid point: " << onGrid.size() << " (the data leave " << undetermined
       << " of them undetermined)";
     for (const auto& g : onGrid)
-        s << "\n  " << g;
+        s << "\n  " << g.text;
     return s.str();
 }
 

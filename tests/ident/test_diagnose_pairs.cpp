@@ -64,7 +64,7 @@ private slots:
                  "|---|---|---|---|---|---|";
         int total = 0, both = 0, inOrder = 0, atNone = 0, correct = 0;
         std::vector<double> paramErrors;
-        std::vector<std::string> onGrid;
+        std::vector<test::OnGridEstimate> onGrid;
         // Seeds outside, pairs inside: a table cut short still covers every pair once.
         for (int seed = firstSeed; seed < firstSeed + seeds; ++seed) {
             for (const std::string& pair : pairs) {
