@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <tuple>
 
 namespace gs::ident {
 
@@ -33,8 +35,11 @@ double probeAt(const CoordinateProfile& c, double at) {
 /// tolerance. Each coordinate that takes a real part (|v_i| > 0.3) in a flat direction trades
 /// off with the others there. (A coordinate flat on its own is undetermined already, and left
 /// out: it would mix into every flat direction.)
+/// `softest`, if given, receives the direction (a unit vector over every coordinate) in which
+/// that curvature is lowest.
 void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, double bestError,
-                   double tolerance, std::vector<CoordinateProfile>& out) {
+                   double tolerance, std::vector<CoordinateProfile>& out,
+                   std::vector<double>* softest) {
     std::vector<size_t> closed;
     for (size_t i = 0; i < out.size(); ++i)
         if (out[i].closedBelow && out[i].closedAbove)
@@ -68,6 +73,11 @@ void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, 
             H(static_cast<long>(b), static_cast<long>(a)) = hab;
         }
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(H);
+    if (softest) { // the eigenvalues come in ascending order
+        softest->assign(best.size(), 0.0);
+        for (size_t a = 0; a < n; ++a)
+            (*softest)[closed[a]] = eigen.eigenvectors()(static_cast<long>(a), 0);
+    }
     const double flat = 2 * tolerance * std::abs(bestError) / (h * h); // ½ λ h² ≤ tol · E
     for (long k = 0; k < static_cast<long>(n); ++k) {
         if (eigen.eigenvalues()(k) > flat)
@@ -86,11 +96,10 @@ void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, 
         std::sort(c.tradesWith.begin(), c.tradesWith.end());
 }
 
-} // namespace
-
-std::vector<CoordinateProfile> profileCoordinates(const ErrorFunction& error,
-                                                  const std::vector<double>& best, double bestError,
-                                                  double tolerance) {
+std::vector<CoordinateProfile> profileAndCurvature(const ErrorFunction& error,
+                                                   const std::vector<double>& best,
+                                                   double bestError, double tolerance,
+                                                   std::vector<double>* softest) {
     const double limit = bestError + tolerance * std::abs(bestError);
     std::vector<CoordinateProfile> out(best.size());
     for (size_t i = 0; i < best.size(); ++i) {
@@ -116,28 +125,74 @@ std::vector<CoordinateProfile> profileCoordinates(const ErrorFunction& error,
         std::sort(c.probes.begin(), c.probes.end(),
                   [](const auto& a, const auto& b) { return a.at < b.at; });
     }
-    findTradeOffs(error, best, bestError, tolerance, out);
+    findTradeOffs(error, best, bestError, tolerance, out, softest);
     return out;
+}
+
+/// The probes of `best` along `direction` (a unit vector) at ± kProfileOffsets, each side
+/// until the error rises past the tolerance or the box ends; the lowest, if below bestError.
+std::optional<std::pair<std::vector<double>, double>>
+lowerAlong(const ErrorFunction& error, const std::vector<double>& best, double bestError,
+           const std::vector<double>& direction, double tolerance) {
+    const double limit = bestError + tolerance * std::abs(bestError);
+    std::optional<std::pair<std::vector<double>, double>> lowest;
+    for (double sign : {-1.0, 1.0})
+        for (double offset : kProfileOffsets) {
+            std::vector<double> v = best;
+            bool inside = true;
+            for (size_t i = 0; i < v.size(); ++i) {
+                v[i] += sign * offset * direction[i];
+                inside = inside && v[i] >= 0 && v[i] <= 1;
+            }
+            if (!inside)
+                break;
+            const double e = error(v);
+            if (e < (lowest ? lowest->second : bestError))
+                lowest = {v, e};
+            if (e > limit)
+                break;
+        }
+    return lowest;
+}
+
+} // namespace
+
+std::vector<CoordinateProfile> profileCoordinates(const ErrorFunction& error,
+                                                  const std::vector<double>& best, double bestError,
+                                                  double tolerance) {
+    return profileAndCurvature(error, best, bestError, tolerance, nullptr);
 }
 
 SettledProfile profileAndSettle(const ErrorFunction& error, const std::vector<double>& best,
                                 double bestError, double tolerance) {
-    SettledProfile out{best, bestError, false,
-                       profileCoordinates(error, best, bestError, tolerance)};
-    std::vector<double> lowest = best;
-    double lowestError = bestError;
-    for (size_t i = 0; i < out.coordinates.size(); ++i)
-        for (const auto& probe : out.coordinates[i].probes)
-            if (probe.error < lowestError) {
-                lowest = best;
-                lowest[i] = probe.at;
-                lowestError = probe.error;
+    std::vector<double> softest;
+    SettledProfile out{best, bestError, 0, false,
+                       profileAndCurvature(error, best, bestError, tolerance, &softest)};
+    while (out.moves < kSettleMoves) {
+        std::vector<double> lowest = out.best;
+        double lowestError = out.bestError;
+        for (size_t i = 0; i < out.coordinates.size(); ++i)
+            for (const auto& probe : out.coordinates[i].probes)
+                if (probe.error < lowestError) {
+                    lowest = out.best;
+                    lowest[i] = probe.at;
+                    lowestError = probe.error;
+                }
+        // A search along the axes stalls in a narrow valley that runs across them (a softer
+        // floor under a lighter robot sinks as far): the valley's floor may fall away along the
+        // direction of least curvature though every axis probe rises.
+        if (lowestError >= out.bestError && !softest.empty())
+            if (const auto along = lowerAlong(error, out.best, out.bestError, softest, tolerance)) {
+                std::tie(lowest, lowestError) = *along;
+                out.movedAlongValley = true;
             }
-    if (lowestError < bestError) {
+        if (lowestError >= out.bestError)
+            break;
         out.best = lowest;
         out.bestError = lowestError;
-        out.moved = true;
-        out.coordinates = profileCoordinates(error, lowest, lowestError, tolerance);
+        ++out.moves;
+        softest.clear();
+        out.coordinates = profileAndCurvature(error, lowest, lowestError, tolerance, &softest);
     }
     return out;
 }

@@ -48,11 +48,16 @@ std::vector<CoordinateProfile> profileCoordinates(const ErrorFunction& error,
 
 /// profileCoordinates() at `best`; should a probe fit better than `best` (a search that ran out
 /// of budget on a slope stops short of its minimum), the fit moves to the lowest probe and is
-/// profiled there, once.
+/// profiled there, at most kSettleMoves times. Where no axis probe does, `best` is also probed
+/// along the direction in which the error's curvature is lowest (at most
+/// 2 · kProfileOffsets.size() errors), and a lower probe there moves the fit the same way.
+constexpr int kSettleMoves = 3;
 struct SettledProfile {
     std::vector<double> best;
     double bestError = 0;
-    bool moved = false; // a probe fitted better: `best` is that probe
+    int moves = 0;                 // how often a probe fitted better and `best` moved there
+    bool movedAlongValley = false; // a move went along the direction of least curvature
+    bool moved() const { return moves > 0; }
     std::vector<CoordinateProfile> coordinates;
 };
 SettledProfile profileAndSettle(const ErrorFunction& error, const std::vector<double>& best,

@@ -56,14 +56,15 @@ private slots:
 
     void aFitThatStoppedShortMovesToItsBetterProbe() {
         // a search that ran out of budget at 0.5 on the way to 0.62: the probes at 0.55 and 0.65
-        // fit better, the fit moves to the lower (once) and is profiled there
+        // fit better, the fit moves to the lower; there the probe at 0.6 fits better still, and
+        // the fit moves on to it, where no probe does
         const auto slope = [](const std::vector<double>& u) {
             return 1 + 10 * (u[0] - 0.62) * (u[0] - 0.62) + 10 * (u[1] - 0.3) * (u[1] - 0.3);
         };
         const std::vector<double> stopped = {0.5, 0.3};
         const auto s = ident::profileAndSettle(slope, stopped, slope(stopped));
-        QVERIFY(s.moved);
-        QVERIFY(std::abs(s.best[0] - 0.65) < 1e-12);
+        QCOMPARE(s.moves, 2);
+        QVERIFY(std::abs(s.best[0] - 0.6) < 1e-12);
         QCOMPARE(s.best[1], 0.3);
         QCOMPARE(s.bestError, slope(s.best));
         QVERIFY(s.coordinates[0].determined() && s.coordinates[1].determined());
@@ -72,8 +73,25 @@ private slots:
         // a fit at its minimum stays
         const std::vector<double> minimum = {0.62, 0.3};
         const auto m = ident::profileAndSettle(slope, minimum, slope(minimum));
-        QVERIFY(!m.moved);
+        QVERIFY(!m.moved());
         QCOMPARE(m.best, minimum);
+    }
+
+    /// A narrow valley across the axes: at (0.5, 0.5) every axis probe rises, but the
+    /// valley's floor falls along (1, 1) to x + y = 1.3; the probe there moves the fit.
+    void aFitInAValleyAcrossTheAxesMovesAlongIt() {
+        const auto valley = [](const std::vector<double>& w) {
+            return 100 * std::pow(w[0] - w[1], 2) + std::pow(w[0] + w[1] - 1.3, 2) + 0.01;
+        };
+        const std::vector<double> stopped = {0.5, 0.5};
+        const auto s = ident::profileAndSettle(valley, stopped, valley(stopped));
+        QVERIFY(s.moved() && s.movedAlongValley);
+        QVERIFY(s.bestError < valley(stopped));
+        QVERIFY2(std::abs(s.best[0] - s.best[1]) < 1e-9, std::to_string(s.best[1]).c_str());
+        QVERIFY(std::abs(s.best[0] + s.best[1] - 1.3) < std::abs(1.0 - 1.3));
+        const std::vector<double> minimum = {0.65, 0.65};
+        const auto m = ident::profileAndSettle(valley, minimum, valley(minimum));
+        QVERIFY(!m.moved() && !m.movedAlongValley);
     }
 
     void aShallowValleyGivesItsWidth() {
