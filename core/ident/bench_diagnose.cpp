@@ -304,6 +304,8 @@ bool refine(std::vector<std::pair<BenchCandidateResult, sim::BenchModel>>& tried
         BenchCandidateResult r =
             fitCandidate(t, model, fitted, data, o.refineEvaluations, o, refined);
         r.significant = significant(r.heldOut_rad, heldOut, o);
+        for (size_t i = 0; i < r.parameters.size() && i < c.parameters.size(); ++i)
+            r.parameters[i].start = c.parameters[i].start; // where the first round started
         c = std::move(r);
         fitted = std::move(refined);
     }

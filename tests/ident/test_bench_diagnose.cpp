@@ -155,6 +155,12 @@ private slots:
               "second; named %s (start %.6f rad)",
               once, twice, step.added.c_str(), step.heldOutBefore_rad);
         QVERIFY(std::find(stages.begin(), stages.end(), "refining stribeck") != stages.end());
+        for (const auto& c : step.ranking) // the refined candidate keeps its start-grid point
+            if (c.name == "stribeck") {
+                const double start = c.parameters.front().start;
+                QVERIFY2(start == 0.05 || start == 0.02 || start == 0.1 || start == 0.3,
+                         std::to_string(start).c_str());
+            }
         QVERIFY2(twice < once, std::to_string(twice).c_str());
         QCOMPARE(step.added, std::string("stribeck"));
         const auto fs =
