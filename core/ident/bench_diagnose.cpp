@@ -43,28 +43,40 @@ BenchFitResult fit(const sim::BenchModel& m, const Dataset& data,
     return identifyBench(m, data, o);
 }
 
+/// The candidate's error is below the current one by at least minRelativeGain of it.
+bool gainsShare(double candidate, double current, const BenchDiagnoseOptions& o) {
+    return candidate < current * (1 - o.minRelativeGain);
+}
+
 bool significant(double candidate, double current, const BenchDiagnoseOptions& o) {
-    return candidate < current * (1 - o.minRelativeGain) && current - candidate >= o.minGain_rad;
+    return gainsShare(candidate, current, o) && current - candidate >= o.minGain_rad;
+}
+
+/// A load Stribeck term is the Stribeck curve times the load: identified without the term, the
+/// curve's own rest friction took up what it could of it. True when t is that term and the
+/// model has the curve.
+bool takesOverTheCurve(const Term& t, const sim::BenchModel& model) {
+    return t.effect == &sim::loadStribeckEffect() &&
+           bench::presentTerms(model).count(sim::stribeckEffect().name());
 }
 
 /// The parameters refitted beside a candidate's own: the servo law's and, for a friction law,
 /// the Coulomb and viscous friction already in the model, which took up what of the missing
 /// law they could when the model was identified without it (held at those values, a load
-/// friction's fit stays near its start). Not the other friction terms' (the Stribeck curve's,
-/// a drive asymmetry's): in the nine dimensions and more that would make, a candidate's short
-/// fit gets less far than without them.
+/// friction's fit stays near its start), and for a load Stribeck term the Stribeck curve's
+/// (takesOverTheCurve). Not the other friction terms' (a drive asymmetry's, the curve's for
+/// other laws): in the nine dimensions and more that would make, a candidate's short fit gets
+/// less far than without them.
 std::vector<std::string> candidateBase(const Term& t, const sim::BenchModel& model) {
     std::vector<std::string> out = bench::servoLawParameters(model);
-    const std::set<std::string> present = bench::presentTerms(model);
     const auto add = [&](const sim::Effect& e) {
-        if (t.effect && t.effect != &e && present.count(e.name()))
-            for (const auto& p : bench::termParameters(*bench::findTerm(e.name())))
-                out.push_back(p);
+        for (const auto& p : bench::termParameters(*bench::findTerm(e.name())))
+            out.push_back(p);
     };
-    add(sim::coulombViscousEffect());
-    // A load Stribeck term is the Stribeck curve times the load: the curve's extra friction
-    // at rest took up what it could of the missing term.
-    if (t.effect == &sim::loadStribeckEffect())
+    const sim::Effect& base = sim::coulombViscousEffect();
+    if (t.effect && t.effect != &base && bench::presentTerms(model).count(base.name()))
+        add(base);
+    if (takesOverTheCurve(t, model))
         add(sim::stribeckEffect());
     return out;
 }
@@ -81,13 +93,10 @@ sim::BenchModel withTermAtBestStart(const Term& t, const sim::BenchModel& model,
     if (grid.size() < 2)
         return best;
     double bestError = compareBench(best, fitData, o.threads).angleMae_rad;
-    // A load Stribeck term is also tried with the Stribeck curve's own rest friction at 0:
-    // identified without the term, that rest friction took its place, and beside it any
-    // load Stribeck term only adds friction.
+    // A load Stribeck term is also tried with the Stribeck curve's own rest friction at 0
+    // (handed over to it): beside that rest friction, any load Stribeck term only adds friction.
     const sim::Effect& curve = sim::stribeckEffect();
-    const bool handOver =
-        t.effect == &sim::loadStribeckEffect() && bench::presentTerms(model).count(curve.name());
-    for (int zeroCurve = 0; zeroCurve <= (handOver ? 1 : 0); ++zeroCurve)
+    for (int zeroCurve = 0; zeroCurve <= (takesOverTheCurve(t, model) ? 1 : 0); ++zeroCurve)
         for (size_t k = zeroCurve ? 0 : 1; k < grid.size(); ++k) {
             sim::BenchModel m = model;
             bench::addTerm(t, m);
@@ -295,7 +304,7 @@ bool refine(std::vector<std::pair<BenchCandidateResult, sim::BenchModel>>& tried
     const size_t n = std::min(tried.size(), static_cast<size_t>(std::max(0, o.refineCandidates)));
     for (size_t k = 0; k < n; ++k) {
         auto& [c, fitted] = tried[k];
-        if (c.heldOut_rad >= heldOut * (1 - o.minRelativeGain))
+        if (!gainsShare(c.heldOut_rad, heldOut, o))
             break;
         if (!progress.next("refining " + c.name, within, heldOut))
             return false;

@@ -21,6 +21,11 @@ std::string threeFigures(double x) {
     return detail::formatValue(std::round(x * scale) / scale);
 }
 
+/// The error past which a probe fits worse than the fit's `bestError`.
+double riseLimit(double bestError, double tolerance) {
+    return bestError + tolerance * std::abs(bestError);
+}
+
 /// The error of coordinate i's probe at `at`, NaN if it was not taken.
 double probeAt(const CoordinateProfile& c, double at) {
     for (const auto& p : c.probes)
@@ -100,7 +105,7 @@ std::vector<CoordinateProfile> profileAndCurvature(const ErrorFunction& error,
                                                    const std::vector<double>& best,
                                                    double bestError, double tolerance,
                                                    std::vector<double>* softest) {
-    const double limit = bestError + tolerance * std::abs(bestError);
+    const double limit = riseLimit(bestError, tolerance);
     std::vector<CoordinateProfile> out(best.size());
     for (size_t i = 0; i < best.size(); ++i) {
         CoordinateProfile& c = out[i];
@@ -134,7 +139,7 @@ std::vector<CoordinateProfile> profileAndCurvature(const ErrorFunction& error,
 std::optional<std::pair<std::vector<double>, double>>
 lowerAlong(const ErrorFunction& error, const std::vector<double>& best, double bestError,
            const std::vector<double>& direction, double tolerance) {
-    const double limit = bestError + tolerance * std::abs(bestError);
+    const double limit = riseLimit(bestError, tolerance);
     std::optional<std::pair<std::vector<double>, double>> lowest;
     for (double sign : {-1.0, 1.0})
         for (double offset : kProfileOffsets) {

@@ -155,11 +155,12 @@ Case runCase(const Row& row, uint64_t seed, const ident::test::BenchSynthSpec& s
     if (!r.steps.empty()) {
         std::ostringstream first;
         first.precision(4);
-        for (const auto& x : r.steps.front().ranking) {
-            if (x.name == row.hidden)
-                c.heldOutHidden = x.heldOut_rad;
-            if (&x - r.steps.front().ranking.data() < 3)
-                first << (first.tellp() > 0 ? ", " : "") << x.name << " " << x.heldOut_rad;
+        const auto& ranking = r.steps.front().ranking;
+        for (size_t k = 0; k < ranking.size(); ++k) {
+            if (ranking[k].name == row.hidden)
+                c.heldOutHidden = ranking[k].heldOut_rad;
+            if (k < 3)
+                first << (k ? ", " : "") << ranking[k].name << " " << ranking[k].heldOut_rad;
         }
         c.firstRanking = first.str();
     }
