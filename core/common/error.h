@@ -11,7 +11,8 @@ public:
     explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
-/// "FILE: KEY: MESSAGE (value VALUE)". Empty parts are left out.
+/// "FILE: KEY: MESSAGE (value VALUE)", one line: control characters are shown escaped (\n,
+/// \x01). Empty parts are left out.
 std::string formatInputError(const std::string& file, const std::string& key,
                              const std::string& message, const std::string& value = {});
 

@@ -418,6 +418,9 @@ private slots:
             {"version", [](Json& d) { d["version"] = 2; }, {"version", "newer", "2"}},
             {"unknown key", [](Json& d) { d["contralatral"] = true; }, {"contralatral", "unknown"}},
             {"unknown rule", [](Json& d) { d["rules"]["tripod"] = true; }, {"rules.tripod"}},
+            {"a key holding a newline", // JSON allows "\n" in a key: the message stays one line
+             [](Json& d) { d["refe\nrences\x01"] = "a\tb"; },
+             {"refe\\nrences\\x01", "unknown", "a\\tb"}},
             {"steps", [](Json& d) { d["steps"] = 0; }, {"steps", "0"}},
             {"period", [](Json& d) { d["control_period_s"] = -0.1; }, {"control_period_s", "-0.1"}},
             {"references in a discrete gait",
@@ -468,6 +471,7 @@ private slots:
             }
             QVERIFY2(!message.empty(), c.name);
             QVERIFY2(message.find(path) != std::string::npos, (c.name + (": " + message)).c_str());
+            QVERIFY2(message.find('\n') == std::string::npos, (c.name + (": " + message)).c_str());
             for (const std::string& needle : c.needles)
                 QVERIFY2(message.find(needle) != std::string::npos,
                          (std::string(c.name) + ": no '" + needle + "' in: " + message).c_str());
