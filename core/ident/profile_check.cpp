@@ -34,23 +34,83 @@ double probeAt(const CoordinateProfile& c, double at) {
     return std::nan("");
 }
 
+/// The curvature below which moving by the first offset raises the error by less than the
+/// tolerance (½ λ h² ≤ tol · E): a flat direction.
+double flatCurvature(double bestError, double tolerance) {
+    const double h = kProfileOffsets.front();
+    return 2 * tolerance * std::abs(bestError) / (h * h);
+}
+
+/// A step shorter than this (in search coordinates, a fifth of the compass search's last) is
+/// rounding, not a move.
+constexpr double kSmallestStep = 1e-3;
+
+/// What the curvature at a fit says of the minimum near it.
+struct LocalModel {
+    std::vector<double> softest;    // the direction of least curvature (a unit vector), or empty
+    std::vector<double> newtonStep; // to the minimum of the quadratic model, or empty
+};
+
+/// The step to the minimum of the quadratic model of the error that the first-offset probes
+/// and the curvature matrix `H` (over the coordinates `closed`) give: -H⁻¹ g, with g the
+/// central differences of the probes. Only over the coordinates probed on both sides (one at
+/// the box's end stays), only where the model curves up in every direction, and shortened so
+/// that no coordinate moves by more than the second offset, about as far as the probes say
+/// anything. Empty where there is no such step.
+std::vector<double> newtonStep(const std::vector<CoordinateProfile>& out,
+                               const std::vector<double>& best, double bestError,
+                               const std::vector<size_t>& closed, const Eigen::MatrixXd& H,
+                               double tolerance) {
+    const double h = kProfileOffsets.front();
+    std::vector<long> both; // indices into `closed`
+    for (size_t a = 0; a < closed.size(); ++a) {
+        const size_t i = closed[a];
+        if (!std::isnan(probeAt(out[i], best[i] + h)) && !std::isnan(probeAt(out[i], best[i] - h)))
+            both.push_back(static_cast<long>(a));
+    }
+    const long m = static_cast<long>(both.size());
+    if (m == 0)
+        return {};
+    Eigen::MatrixXd Hs(m, m);
+    Eigen::VectorXd g(m);
+    for (long a = 0; a < m; ++a) {
+        const size_t i = closed[static_cast<size_t>(both[static_cast<size_t>(a)])];
+        g(a) = (probeAt(out[i], best[i] + h) - probeAt(out[i], best[i] - h)) / (2 * h);
+        for (long b = 0; b < m; ++b)
+            Hs(a, b) = H(both[static_cast<size_t>(a)], both[static_cast<size_t>(b)]);
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Hs);
+    if (eigen.eigenvalues()(0) <= flatCurvature(bestError, tolerance))
+        return {}; // flat or saddle-shaped: a quadratic model has no minimum to trust
+    const Eigen::VectorXd s =
+        -eigen.eigenvectors() *
+        (eigen.eigenvectors().transpose() * g).cwiseQuotient(eigen.eigenvalues());
+    const double longest = s.cwiseAbs().maxCoeff();
+    if (!(longest >= kSmallestStep))
+        return {}; // at the model's minimum already
+    const double scale = std::min(1.0, kProfileOffsets[1] / longest);
+    std::vector<double> step(best.size(), 0.0);
+    for (long a = 0; a < m; ++a)
+        step[closed[static_cast<size_t>(both[static_cast<size_t>(a)])]] = scale * s(a);
+    return step;
+}
+
 /// The curvature matrix of the error at `best` between the coordinates each determined by its
 /// own probes, from the first-offset probes (diagonal) and one error per pair (off-diagonal),
 /// and its flat directions: where moving by the first offset raises the error by less than the
 /// tolerance. Each coordinate that takes a real part (|v_i| > 0.3) in a flat direction trades
 /// off with the others there. (A coordinate flat on its own is undetermined already, and left
 /// out: it would mix into every flat direction.)
-/// `softest`, if given, receives the direction (a unit vector over every coordinate) in which
-/// that curvature is lowest.
+/// `local`, if given, receives what the curvature says of where the minimum lies: the direction
+/// in which it is lowest, and the Newton step.
 void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, double bestError,
-                   double tolerance, std::vector<CoordinateProfile>& out,
-                   std::vector<double>* softest) {
+                   double tolerance, std::vector<CoordinateProfile>& out, LocalModel* local) {
     std::vector<size_t> closed;
     for (size_t i = 0; i < out.size(); ++i)
         if (out[i].closedBelow && out[i].closedAbove)
             closed.push_back(i);
     const size_t n = closed.size();
-    if (n < 2)
+    if (n == 0)
         return;
     const double h = kProfileOffsets.front();
     std::vector<double> side(n), along(n); // the side probed for the pairs, and its error
@@ -66,6 +126,11 @@ void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, 
         H(aa, aa) = !std::isnan(up) && !std::isnan(down) ? (up + down - 2 * bestError) / (h * h)
                                                          : 2 * (along[a] - bestError) / (h * h);
     }
+    if (n == 1) { // no pairs, nothing to trade off with: the step along the one axis
+        if (local)
+            local->newtonStep = newtonStep(out, best, bestError, closed, H, tolerance);
+        return;
+    }
     for (size_t a = 0; a < n; ++a)
         for (size_t b = a + 1; b < n; ++b) {
             std::vector<double> v = best;
@@ -78,12 +143,13 @@ void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, 
             H(static_cast<long>(b), static_cast<long>(a)) = hab;
         }
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(H);
-    if (softest) { // the eigenvalues come in ascending order
-        softest->assign(best.size(), 0.0);
+    if (local) { // the eigenvalues come in ascending order
+        local->softest.assign(best.size(), 0.0);
         for (size_t a = 0; a < n; ++a)
-            (*softest)[closed[a]] = eigen.eigenvectors()(static_cast<long>(a), 0);
+            local->softest[closed[a]] = eigen.eigenvectors()(static_cast<long>(a), 0);
+        local->newtonStep = newtonStep(out, best, bestError, closed, H, tolerance);
     }
-    const double flat = 2 * tolerance * std::abs(bestError) / (h * h); // ½ λ h² ≤ tol · E
+    const double flat = flatCurvature(bestError, tolerance);
     for (long k = 0; k < static_cast<long>(n); ++k) {
         if (eigen.eigenvalues()(k) > flat)
             continue;
@@ -104,7 +170,7 @@ void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, 
 std::vector<CoordinateProfile> profileAndCurvature(const ErrorFunction& error,
                                                    const std::vector<double>& best,
                                                    double bestError, double tolerance,
-                                                   std::vector<double>* softest) {
+                                                   LocalModel* local) {
     const double limit = riseLimit(bestError, tolerance);
     std::vector<CoordinateProfile> out(best.size());
     for (size_t i = 0; i < best.size(); ++i) {
@@ -130,7 +196,7 @@ std::vector<CoordinateProfile> profileAndCurvature(const ErrorFunction& error,
         std::sort(c.probes.begin(), c.probes.end(),
                   [](const auto& a, const auto& b) { return a.at < b.at; });
     }
-    findTradeOffs(error, best, bestError, tolerance, out, softest);
+    findTradeOffs(error, best, bestError, tolerance, out, local);
     return out;
 }
 
@@ -170,9 +236,10 @@ std::vector<CoordinateProfile> profileCoordinates(const ErrorFunction& error,
 
 SettledProfile profileAndSettle(const ErrorFunction& error, const std::vector<double>& best,
                                 double bestError, double tolerance) {
-    std::vector<double> softest;
-    SettledProfile out{best, bestError, 0, false,
-                       profileAndCurvature(error, best, bestError, tolerance, &softest)};
+    LocalModel local;
+    SettledProfile out{best,  bestError,
+                       0,     false,
+                       false, profileAndCurvature(error, best, bestError, tolerance, &local)};
     while (out.moves < kSettleMoves) {
         std::vector<double> lowest = out.best;
         double lowestError = out.bestError;
@@ -183,21 +250,42 @@ SettledProfile profileAndSettle(const ErrorFunction& error, const std::vector<do
                     lowest[i] = probe.at;
                     lowestError = probe.error;
                 }
+        // Where every probe rises, the minimum may still lie between them (a search that
+        // stopped on its start grid, its steps never halved): the quadratic model's step, or
+        // half of it, goes there.
+        bool byCurvature = false;
+        if (lowestError >= out.bestError && !local.newtonStep.empty())
+            for (double fraction : {1.0, 0.5}) {
+                std::vector<double> v = out.best;
+                for (size_t i = 0; i < v.size(); ++i)
+                    v[i] = std::clamp(v[i] + fraction * local.newtonStep[i], 0.0, 1.0);
+                const double e = error(v);
+                if (e < lowestError) {
+                    lowest = v;
+                    lowestError = e;
+                    byCurvature = true;
+                    break;
+                }
+            }
         // A search along the axes stalls in a narrow valley that runs across them (a softer
         // floor under a lighter robot sinks as far): the valley's floor may fall away along the
         // direction of least curvature though every axis probe rises.
-        if (lowestError >= out.bestError && !softest.empty())
-            if (const auto along = lowerAlong(error, out.best, out.bestError, softest, tolerance)) {
+        bool alongValley = false;
+        if (lowestError >= out.bestError && !local.softest.empty())
+            if (const auto along =
+                    lowerAlong(error, out.best, out.bestError, local.softest, tolerance)) {
                 std::tie(lowest, lowestError) = *along;
-                out.movedAlongValley = true;
+                alongValley = true;
             }
         if (lowestError >= out.bestError)
             break;
         out.best = lowest;
         out.bestError = lowestError;
         ++out.moves;
-        softest.clear();
-        out.coordinates = profileAndCurvature(error, lowest, lowestError, tolerance, &softest);
+        out.movedByCurvature = out.movedByCurvature || byCurvature;
+        out.movedAlongValley = out.movedAlongValley || alongValley;
+        local = {};
+        out.coordinates = profileAndCurvature(error, lowest, lowestError, tolerance, &local);
     }
     return out;
 }

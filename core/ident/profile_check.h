@@ -48,14 +48,18 @@ std::vector<CoordinateProfile> profileCoordinates(const ErrorFunction& error,
 
 /// profileCoordinates() at `best`; should a probe fit better than `best` (a search that ran out
 /// of budget on a slope stops short of its minimum), the fit moves to the lowest probe and is
-/// profiled there, at most kSettleMoves times. Where no axis probe does, `best` is also probed
-/// along the direction in which the error's curvature is lowest (at most
-/// 2 · kProfileOffsets.size() errors), and a lower probe there moves the fit the same way.
-constexpr int kSettleMoves = 3;
+/// profiled there, at most kSettleMoves times. Where no axis probe does, the quadratic model
+/// of the error that the probes give is asked next: its Newton step, or half of it, where the
+/// model curves up in every direction (one or two errors; a minimum between the probes, as
+/// where a search stopped on its start grid). Then `best` is probed along the direction in
+/// which the error's curvature is lowest (at most 2 · kProfileOffsets.size() errors). A lower
+/// error there moves the fit the same way.
+constexpr int kSettleMoves = 6;
 struct SettledProfile {
     std::vector<double> best;
     double bestError = 0;
     int moves = 0;                 // how often a probe fitted better and `best` moved there
+    bool movedByCurvature = false; // a move went to (or halfway to) the quadratic model's minimum
     bool movedAlongValley = false; // a move went along the direction of least curvature
     bool moved() const { return moves > 0; }
     std::vector<CoordinateProfile> coordinates;

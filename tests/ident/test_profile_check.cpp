@@ -57,15 +57,17 @@ private slots:
     void aFitThatStoppedShortMovesToItsBetterProbe() {
         // a search that ran out of budget at 0.5 on the way to 0.62: the probes at 0.55 and 0.65
         // fit better, the fit moves to the lower; there the probe at 0.6 fits better still, and
-        // the fit moves on to it, where no probe does
+        // the fit moves on to it; there no probe does, and the probes' curvature puts the
+        // minimum at 0.62: the fit moves there
         const auto slope = [](const std::vector<double>& u) {
             return 1 + 10 * (u[0] - 0.62) * (u[0] - 0.62) + 10 * (u[1] - 0.3) * (u[1] - 0.3);
         };
         const std::vector<double> stopped = {0.5, 0.3};
         const auto s = ident::profileAndSettle(slope, stopped, slope(stopped));
-        QCOMPARE(s.moves, 2);
-        QVERIFY(std::abs(s.best[0] - 0.6) < 1e-12);
-        QCOMPARE(s.best[1], 0.3);
+        QCOMPARE(s.moves, 3);
+        QVERIFY(s.movedByCurvature && !s.movedAlongValley);
+        QVERIFY(std::abs(s.best[0] - 0.62) < 1e-9);
+        QVERIFY(std::abs(s.best[1] - 0.3) < 1e-12);
         QCOMPARE(s.bestError, slope(s.best));
         QVERIFY(s.coordinates[0].determined() && s.coordinates[1].determined());
         for (const auto& probe : s.coordinates[1].probes) // profiled at the new point
@@ -77,21 +79,46 @@ private slots:
         QCOMPARE(m.best, minimum);
     }
 
+    /// A search that stopped on its start grid, the minimum between the probes, which all rise:
+    /// the quadratic model of the axis and pair probes puts the fit on the minimum.
+    void aFitBetweenItsProbesMovesToTheirCurvaturesMinimum() {
+        const auto bowl = [](const std::vector<double>& w) {
+            const double x = w[0] - 0.41, y = w[1] - 0.52;
+            return 2 + 40 * x * x + 30 * x * y + 50 * y * y;
+        };
+        const std::vector<double> grid = {0.4, 0.5};
+        const auto s = ident::profileAndSettle(bowl, grid, bowl(grid));
+        QCOMPARE(s.moves, 1);
+        QVERIFY(s.movedByCurvature && !s.movedAlongValley);
+        QVERIFY2(std::abs(s.best[0] - 0.41) < 1e-9 && std::abs(s.best[1] - 0.52) < 1e-9,
+                 qPrintable(QString("%1, %2").arg(s.best[0]).arg(s.best[1])));
+        QVERIFY(s.coordinates[0].determined() && s.coordinates[1].determined());
+    }
+
     /// A narrow valley across the axes: at (0.5, 0.5) every axis probe rises, but the
-    /// valley's floor falls along (1, 1) to x + y = 1.3; the probe there moves the fit.
+    /// valley's floor falls along (1, 1) to x + y = 1.3. Where the floor is a parabola, the
+    /// quadratic model goes straight to its minimum; where it is not (a V), the model has no
+    /// minimum, and the probes along the direction of least curvature move the fit.
     void aFitInAValleyAcrossTheAxesMovesAlongIt() {
         const auto valley = [](const std::vector<double>& w) {
             return 100 * std::pow(w[0] - w[1], 2) + std::pow(w[0] + w[1] - 1.3, 2) + 0.01;
         };
         const std::vector<double> stopped = {0.5, 0.5};
         const auto s = ident::profileAndSettle(valley, stopped, valley(stopped));
-        QVERIFY(s.moved() && s.movedAlongValley);
-        QVERIFY(s.bestError < valley(stopped));
-        QVERIFY2(std::abs(s.best[0] - s.best[1]) < 1e-9, std::to_string(s.best[1]).c_str());
-        QVERIFY(std::abs(s.best[0] + s.best[1] - 1.3) < std::abs(1.0 - 1.3));
+        QVERIFY(s.moved() && s.movedByCurvature);
+        QVERIFY(std::abs(s.best[0] - 0.65) < 1e-9 && std::abs(s.best[1] - 0.65) < 1e-9);
         const std::vector<double> minimum = {0.65, 0.65};
         const auto m = ident::profileAndSettle(valley, minimum, valley(minimum));
         QVERIFY(!m.moved() && !m.movedAlongValley);
+
+        const auto vee = [](const std::vector<double>& w) {
+            return 100 * std::pow(w[0] - w[1], 2) + 0.2 * std::abs(w[0] + w[1] - 1.3) + 0.01;
+        };
+        const auto v = ident::profileAndSettle(vee, stopped, vee(stopped));
+        QVERIFY(v.moved() && v.movedAlongValley);
+        QVERIFY(v.bestError < vee(stopped));
+        QVERIFY2(std::abs(v.best[0] - v.best[1]) < 1e-9, std::to_string(v.best[1]).c_str());
+        QVERIFY(std::abs(v.best[0] + v.best[1] - 1.3) < std::abs(1.0 - 1.3));
     }
 
     void aShallowValleyGivesItsWidth() {
