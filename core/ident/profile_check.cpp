@@ -52,46 +52,36 @@ struct LocalModel {
 };
 
 /// The step to the minimum of the quadratic model of the error that the first-offset probes
-/// and the curvature matrix `H` (over the coordinates `closed`) give: -H⁻¹ g, with g the
-/// central differences of the probes. Only over the coordinates probed on both sides (one at
-/// the box's end stays), only where the model curves up in every direction, and shortened so
-/// that no coordinate moves by more than the second offset, about as far as the probes say
-/// anything. Empty where there is no such step.
-std::vector<double> newtonStep(const std::vector<CoordinateProfile>& out,
-                               const std::vector<double>& best, double bestError,
-                               const std::vector<size_t>& closed, const Eigen::MatrixXd& H,
-                               double tolerance) {
-    const double h = kProfileOffsets.front();
-    std::vector<long> both; // indices into `closed`
-    for (size_t a = 0; a < closed.size(); ++a) {
-        const size_t i = closed[a];
-        if (!std::isnan(probeAt(out[i], best[i] + h)) && !std::isnan(probeAt(out[i], best[i] - h)))
-            both.push_back(static_cast<long>(a));
-    }
-    const long m = static_cast<long>(both.size());
+/// give at a fit: -H⁻¹ g, with `H` the curvature matrix and `g` the central differences over
+/// the coordinates `closed`. Only over those probed on both sides (`twoSided`; one at the box's
+/// end stays), only where the model curves up in every direction, and shortened so that no
+/// coordinate moves by more than the second offset, about as far as the probes say anything.
+/// Over all `size` coordinates; empty where there is no such step.
+std::vector<double> newtonStep(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
+                               const std::vector<bool>& twoSided, const std::vector<size_t>& closed,
+                               size_t size, double bestError, double tolerance) {
+    std::vector<long> rows; // of H and g
+    for (size_t a = 0; a < closed.size(); ++a)
+        if (twoSided[a])
+            rows.push_back(static_cast<long>(a));
+    const auto m = static_cast<long>(rows.size());
     if (m == 0)
         return {};
-    Eigen::MatrixXd Hs(m, m);
-    Eigen::VectorXd g(m);
-    for (long a = 0; a < m; ++a) {
-        const size_t i = closed[static_cast<size_t>(both[static_cast<size_t>(a)])];
-        g(a) = (probeAt(out[i], best[i] + h) - probeAt(out[i], best[i] - h)) / (2 * h);
-        for (long b = 0; b < m; ++b)
-            Hs(a, b) = H(both[static_cast<size_t>(a)], both[static_cast<size_t>(b)]);
-    }
+    const Eigen::MatrixXd Hs = H(rows, rows);
+    const Eigen::VectorXd gs = g(rows);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Hs);
     if (eigen.eigenvalues()(0) <= flatCurvature(bestError, tolerance))
         return {}; // flat or saddle-shaped: a quadratic model has no minimum to trust
     const Eigen::VectorXd s =
         -eigen.eigenvectors() *
-        (eigen.eigenvectors().transpose() * g).cwiseQuotient(eigen.eigenvalues());
+        (eigen.eigenvectors().transpose() * gs).cwiseQuotient(eigen.eigenvalues());
     const double longest = s.cwiseAbs().maxCoeff();
     if (!(longest >= kSmallestStep))
         return {}; // at the model's minimum already
     const double scale = std::min(1.0, kProfileOffsets[1] / longest);
-    std::vector<double> step(best.size(), 0.0);
-    for (long a = 0; a < m; ++a)
-        step[closed[static_cast<size_t>(both[static_cast<size_t>(a)])]] = scale * s(a);
+    std::vector<double> step(size, 0.0);
+    for (long r = 0; r < m; ++r)
+        step[closed[static_cast<size_t>(rows[static_cast<size_t>(r)])]] = scale * s(r);
     return step;
 }
 
@@ -114,7 +104,9 @@ void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, 
         return;
     const double h = kProfileOffsets.front();
     std::vector<double> side(n), along(n); // the side probed for the pairs, and its error
+    std::vector<bool> twoSided(n);
     Eigen::MatrixXd H = Eigen::MatrixXd::Zero(static_cast<long>(n), static_cast<long>(n));
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<long>(n)); // where twoSided
     for (size_t a = 0; a < n; ++a) {
         const size_t i = closed[a];
         const double up = probeAt(out[i], best[i] + h), down = probeAt(out[i], best[i] - h);
@@ -122,14 +114,12 @@ void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, 
         along[a] = side[a] > 0 ? up : down;
         if (std::isnan(along[a])) // the fit at the box's end on both sides: nothing to trade
             return;
+        twoSided[a] = !std::isnan(up) && !std::isnan(down);
         const auto aa = static_cast<long>(a);
-        H(aa, aa) = !std::isnan(up) && !std::isnan(down) ? (up + down - 2 * bestError) / (h * h)
-                                                         : 2 * (along[a] - bestError) / (h * h);
-    }
-    if (n == 1) { // no pairs, nothing to trade off with: the step along the one axis
-        if (local)
-            local->newtonStep = newtonStep(out, best, bestError, closed, H, tolerance);
-        return;
+        H(aa, aa) = twoSided[a] ? (up + down - 2 * bestError) / (h * h)
+                                : 2 * (along[a] - bestError) / (h * h);
+        if (twoSided[a])
+            g(aa) = (up - down) / (2 * h);
     }
     for (size_t a = 0; a < n; ++a)
         for (size_t b = a + 1; b < n; ++b) {
@@ -143,11 +133,13 @@ void findTradeOffs(const ErrorFunction& error, const std::vector<double>& best, 
             H(static_cast<long>(b), static_cast<long>(a)) = hab;
         }
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(H);
-    if (local) { // the eigenvalues come in ascending order
-        local->softest.assign(best.size(), 0.0);
-        for (size_t a = 0; a < n; ++a)
-            local->softest[closed[a]] = eigen.eigenvectors()(static_cast<long>(a), 0);
-        local->newtonStep = newtonStep(out, best, bestError, closed, H, tolerance);
+    if (local) {
+        local->newtonStep = newtonStep(H, g, twoSided, closed, best.size(), bestError, tolerance);
+        if (n >= 2) { // along one axis, its own probes are the valley's; eigenvalues ascend
+            local->softest.assign(best.size(), 0.0);
+            for (size_t a = 0; a < n; ++a)
+                local->softest[closed[a]] = eigen.eigenvectors()(static_cast<long>(a), 0);
+        }
     }
     const double flat = flatCurvature(bestError, tolerance);
     for (long k = 0; k < static_cast<long>(n); ++k) {
