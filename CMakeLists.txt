@@ -22,6 +22,16 @@ option(GS_BUILD_GUI "Build the Qt desktop studio and widgets" ON)
 option(GS_BUILD_TESTS "Build the tests" ON)
 option(GS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(GS_WERROR "Treat warnings as errors" OFF)
+# Unity builds: each library and program compiles its sources in batches of 16, so the
+# headers (nlohmann/json, Eigen, Qt) and their templates are compiled once per batch instead
+# of once per file (with the tests' precompiled headers, a whole build takes 40 % less CPU
+# time: docs/measurements/2026-12-25-build-and-ci-time.md). A change to one file recompiles
+# its batch; the dev preset turns this off for quick rebuilds. Tests build file by file.
+option(GS_UNITY_BUILD "Compile the sources of each target in batches (faster whole builds)" ON)
+if(GS_UNITY_BUILD)
+    set(CMAKE_UNITY_BUILD ON)
+    set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+endif()
 
 add_compile_options(-Wall -Wextra)
 if(GS_WERROR)
@@ -69,6 +79,7 @@ if(GS_BUILD_TESTS)
     find_package(Qt6 REQUIRED COMPONENTS Test Core)
 endif()
 
+include(cmake/GsPrecompiledHeaders.cmake)
 add_subdirectory(core)
 add_subdirectory(app)
 if(GS_BUILD_GUI)
@@ -78,3 +89,4 @@ if(GS_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 add_subdirectory(packaging)
+

@@ -1,4 +1,13 @@
 set(CMAKE_AUTOMOC ON)
+# A test is one source with its moc and perhaps a helper: nothing to batch, and in a batch
+# g++ would judge its lambdas as if they were in a header (-Wsubobject-linkage).
+set(CMAKE_UNITY_BUILD OFF)
+# Instead they share precompiled headers (cmake/GsPrecompiledHeaders.cmake): the widget tests
+# one set, every other test another.
+gs_pch_anchor(core gs_common Qt6::Core)
+if(TARGET gs_widgets)
+    gs_pch_anchor(widgets gs_widgets)
+endif()
 
 # The shared spec and example data (../shared) exist beside a developer's checkout and in CI,
 # not in a user's clone. Data the product ships is tested from resources/ (GS_EXAMPLES_DIR);
@@ -50,6 +59,11 @@ function(gs_add_test name)
         set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
     endif()
     target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+    if(T_LIBS MATCHES "gs_widgets|gaitstudio_app")
+        gs_use_pch(${name} widgets)
+    elseif(T_LIBS MATCHES "gs_") # the engine's headers are on its include path
+        gs_use_pch(${name} core)
+    endif()
     target_compile_definitions(${name} PRIVATE
         GS_SHARED_DIR="${GS_SHARED_DIR}"
         GS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples"

@@ -10,7 +10,7 @@
 namespace gs::studio {
 
 namespace {
-constexpr int kMaxRecent = 8;
+constexpr int kMaxRecentProjects = 8;
 const char* kRecentKey = "recentProjects";
 const char* kOriginKey = "autosaveOrigin";
 } // namespace
@@ -141,7 +141,7 @@ void ProjectDocument::addRecent(const QString& path) {
     QStringList recent = recentFiles();
     recent.removeAll(path);
     recent.prepend(path);
-    while (recent.size() > kMaxRecent)
+    while (recent.size() > kMaxRecentProjects)
         recent.removeLast();
     settings_->setValue(kRecentKey, recent);
 }

@@ -1,5 +1,7 @@
 #pragma once
-// Text helpers the CSV readers share (core/ident's data sets, core/evo's campaign files).
+// Text helpers the readers and the messages share.
+#include <sstream>
+#include <string>
 #include <string_view>
 
 namespace gs {
@@ -16,6 +18,15 @@ inline std::string_view trimmed(std::string_view s) {
 /// `s` without a leading UTF-8 byte order mark.
 inline std::string_view withoutByteOrderMark(std::string_view s) {
     return s.substr(0, 3) == "\xEF\xBB\xBF" ? s.substr(3) : s;
+}
+
+/// `v` in fixed notation with `decimals` digits after the point ("0.25" for 0.25 and 2).
+inline std::string fixedDecimals(double v, int decimals) {
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(decimals);
+    s << v;
+    return s.str();
 }
 
 } // namespace gs

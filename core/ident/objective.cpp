@@ -10,12 +10,12 @@
 
 namespace gs::ident {
 
-Objective::Objective(sim::SimModel start, const Dataset& data, std::vector<std::string> parameters,
+Objective::Objective(sim::SimModel start, const Dataset& /*data*/,
+                     std::vector<std::string> parameters,
                      std::vector<const Experiment*> experiments, int threads, ErrorMeasure measure,
                      NoiseLevels noise)
-    : start_(std::move(start)), data_(data), names_(std::move(parameters)),
-      experiments_(std::move(experiments)), threads_(threads > 0 ? threads : defaultThreadCount()),
-      measure_(measure), noise_(noise) {
+    : start_(std::move(start)), names_(std::move(parameters)), experiments_(std::move(experiments)),
+      threads_(threads > 0 ? threads : defaultThreadCount()), measure_(measure), noise_(noise) {
     for (const auto& n : names_) {
         const sim::ParameterInfo& info = sim::parameterInfo(n);
         bounds_.push_back({info.min, info.max});

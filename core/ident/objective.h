@@ -38,6 +38,7 @@ ErrorMeasure errorMeasureFromName(const std::string& name); // throws InputError
 
 class Objective {
 public:
+    /// `experiments` point into `data`, which must outlive the objective.
     Objective(sim::SimModel start, const Dataset& data, std::vector<std::string> parameters,
               std::vector<const Experiment*> experiments, int threads,
               ErrorMeasure measure = ErrorMeasure::Scored, NoiseLevels noise = {});
@@ -82,7 +83,6 @@ private:
     std::vector<double> allChannelResiduals(const Replays& replayed) const;
 
     sim::SimModel start_;
-    const Dataset& data_;
     std::vector<std::string> names_;
     std::vector<Bounds> bounds_;
     std::vector<const Experiment*> experiments_;

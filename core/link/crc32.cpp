@@ -5,7 +5,7 @@
 namespace gs::link {
 namespace {
 
-constexpr std::array<uint32_t, 256> makeTable() {
+constexpr std::array<uint32_t, 256> makeCrc32Table() {
     std::array<uint32_t, 256> table{};
     for (uint32_t i = 0; i < 256; ++i) {
         uint32_t crc = i;
@@ -16,14 +16,14 @@ constexpr std::array<uint32_t, 256> makeTable() {
     return table;
 }
 
-constexpr std::array<uint32_t, 256> kTable = makeTable();
+constexpr std::array<uint32_t, 256> kCrc32Table = makeCrc32Table();
 
 } // namespace
 
 uint32_t crc32Update(uint32_t crc, const uint8_t* data, size_t size) {
     crc = ~crc;
     for (size_t i = 0; i < size; ++i)
-        crc = (crc >> 8) ^ kTable[(crc ^ data[i]) & 0xFF];
+        crc = (crc >> 8) ^ kCrc32Table[(crc ^ data[i]) & 0xFF];
     return ~crc;
 }
 

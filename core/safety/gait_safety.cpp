@@ -1,5 +1,6 @@
 #include "safety/gait_safety.h"
 
+#include "common/text.h"
 #include "gait/validation.h"
 #include "robot/leg_states.h"
 #include "safety/support_polygon.h"
@@ -11,14 +12,6 @@
 namespace gs::safety {
 
 namespace {
-
-std::string fixed(double v, int decimals) {
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(decimals);
-    s << v;
-    return s.str();
-}
 
 /// What the simulation shows besides runSchedule's verdict, sampled as it runs.
 struct RunWatch {
@@ -84,17 +77,18 @@ void judgeRun(const sim::RunResult& run, const RunWatch& watch, const sim::SimMo
         out.push_back(robotFinding(Severity::Error, checks::kFall, run.fellAt_s, tp, NAN,
                                    o.limits.maxTilt_deg, "deg", sim::fallReason(run, o.limits)));
     if (run.selfCollision)
-        out.push_back(robotFinding(
-            Severity::Error, checks::kSelfCollision, watch.collisionAt_s, tp, NAN, NAN, "",
-            "legs collide with each other (first seen at t = " + fixed(watch.collisionAt_s, 2) +
-                " s)"));
+        out.push_back(robotFinding(Severity::Error, checks::kSelfCollision, watch.collisionAt_s, tp,
+                                   NAN, NAN, "",
+                                   "legs collide with each other (first seen at t = " +
+                                       fixedDecimals(watch.collisionAt_s, 2) + " s)"));
     if (run.torqueSaturatedLong) {
         Finding f = robotFinding(
             Severity::Error, checks::kTorque, -1, tp, run.longestSaturation_s,
             o.limits.maxSaturation_s, "s",
             gait::jointLabel(run.saturatedJoint) + " stays at its torque limit (" +
-                fixed(torqueLimit, 2) + " N m) for " + fixed(run.longestSaturation_s, 2) +
-                " s at a stretch, longer than " + fixed(o.limits.maxSaturation_s, 2) + " s");
+                fixedDecimals(torqueLimit, 2) + " N m) for " +
+                fixedDecimals(run.longestSaturation_s, 2) + " s at a stretch, longer than " +
+                fixedDecimals(o.limits.maxSaturation_s, 2) + " s");
         f.joint = run.saturatedJoint;
         f.leg = run.saturatedJoint / robot::kJointsPerLeg;
         out.push_back(f);
@@ -108,8 +102,8 @@ void judgeRun(const sim::RunResult& run, const RunWatch& watch, const sim::SimMo
             Finding f = robotFinding(Severity::Warning, checks::kTorque,
                                      watch.peakTorqueAt_s[worst], tp, peak, torqueLimit, "N m",
                                      gait::jointLabel(worst) + " reaches its torque limit (" +
-                                         fixed(peak, 2) + " of " + fixed(torqueLimit, 2) +
-                                         " N m) for a moment");
+                                         fixedDecimals(peak, 2) + " of " +
+                                         fixedDecimals(torqueLimit, 2) + " N m) for a moment");
             f.joint = worst;
             f.leg = worst / robot::kJointsPerLeg;
             out.push_back(f);
@@ -126,15 +120,16 @@ void judgeRun(const sim::RunResult& run, const RunWatch& watch, const sim::SimMo
             sustained ? Severity::Error : Severity::Warning, checks::kStaticStability,
             watch.minMarginAt_s, tp, watch.minMargin_m, 0.0, "m",
             "the centre of mass leaves the support polygon by " +
-                fixed(-watch.minMargin_m * 1000, 1) +
-                " mm at t = " + fixed(watch.minMarginAt_s, 2) + " s (statically unstable for " +
-                fixed(watch.longestUnstable_s, 2) + " s at a stretch" +
-                (sustained ? ")"
-                           : ", brief: allowed up to " + fixed(o.unstableGrace_s, 2) + " s)")));
+                fixedDecimals(-watch.minMargin_m * 1000, 1) + " mm at t = " +
+                fixedDecimals(watch.minMarginAt_s, 2) + " s (statically unstable for " +
+                fixedDecimals(watch.longestUnstable_s, 2) + " s at a stretch" +
+                (sustained
+                     ? ")"
+                     : ", brief: allowed up to " + fixedDecimals(o.unstableGrace_s, 2) + " s)")));
     } else if (std::isinf(watch.minMargin_m) && watch.minMargin_m < 0) {
         out.push_back(robotFinding(
             Severity::Error, checks::kStaticStability, watch.minMarginAt_s, tp, NAN, 0.0, "m",
-            "no foot is on the ground at t = " + fixed(watch.minMarginAt_s, 2) + " s"));
+            "no foot is on the ground at t = " + fixedDecimals(watch.minMarginAt_s, 2) + " s"));
     }
 }
 

@@ -1,5 +1,6 @@
 #include "safety/reference_checks.h"
 
+#include "common/text.h"
 #include "gait/validation.h"
 
 #include <cmath>
@@ -28,14 +29,6 @@ struct Worst {
         }
     }
 };
-
-std::string fixed(double v, int decimals = 1) {
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(decimals);
-    s << v;
-    return s.str();
-}
 
 } // namespace
 
@@ -88,24 +81,25 @@ ReferenceCheck checkReferences(const std::vector<robot::JointArray>& steps_deg,
         const robot::JointRange& r = robot.range_deg[j % robot::kJointsPerLeg];
         if (range[j].step >= 0)
             finding(Severity::Error, checks::kJointRange, range[j], "deg",
-                    joint + " reference " + fixed(range[j].value) + " deg at step " +
+                    joint + " reference " + fixedDecimals(range[j].value, 1) + " deg at step " +
                         std::to_string(range[j].step) + " is outside its range " +
-                        fixed(r.min_deg) + ".." + fixed(r.max_deg) + " deg (" +
-                        std::to_string(range[j].count) + " step(s) out of range)");
+                        fixedDecimals(r.min_deg, 1) + ".." + fixedDecimals(r.max_deg, 1) +
+                        " deg (" + std::to_string(range[j].count) + " step(s) out of range)");
         if (tooFast[j].step >= 0)
             finding(Severity::Error, checks::kJointSpeed, tooFast[j], "deg/s",
-                    joint + " is asked to move " + fixed(tooFast[j].value * tp) +
+                    joint + " is asked to move " + fixedDecimals(tooFast[j].value * tp, 1) +
                         " deg in one control step at step " + std::to_string(tooFast[j].step) +
-                        " (" + fixed(tooFast[j].value, 0) + " deg/s): the servo (" +
-                        fixed(omegaMax_deg_s, 0) + " deg/s) needs " +
-                        fixed(tooFast[j].value / omegaMax_deg_s, 1) +
-                        " control steps for it, at most " + fixed(limits.maxLagSteps, 1) +
+                        " (" + fixedDecimals(tooFast[j].value, 0) + " deg/s): the servo (" +
+                        fixedDecimals(omegaMax_deg_s, 0) + " deg/s) needs " +
+                        fixedDecimals(tooFast[j].value / omegaMax_deg_s, 1) +
+                        " control steps for it, at most " + fixedDecimals(limits.maxLagSteps, 1) +
                         " allowed (" + std::to_string(tooFast[j].count) + " step(s) too fast)");
         else if (lagging[j].step >= 0)
             finding(Severity::Warning, checks::kJointSpeed, lagging[j], "deg/s",
-                    joint + " is asked for " + fixed(lagging[j].value, 0) + " deg/s at step " +
-                        std::to_string(lagging[j].step) + ", more than the servo's " +
-                        fixed(omegaMax_deg_s, 0) + " deg/s: it reaches the reference late (" +
+                    joint + " is asked for " + fixedDecimals(lagging[j].value, 0) +
+                        " deg/s at step " + std::to_string(lagging[j].step) +
+                        ", more than the servo's " + fixedDecimals(omegaMax_deg_s, 0) +
+                        " deg/s: it reaches the reference late (" +
                         std::to_string(lagging[j].count) + " step(s))");
     }
     return out;

@@ -58,13 +58,15 @@ gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp hidden_e
             TIMEOUT 14400 LABELS long
             ENV GS_CONFUSION_MIN_CORRECT=0.85 QTEST_FUNCTION_TIMEOUT=14400000)
 # The quick version for CI: one seed of an effect seen on the stand and on the floor, diagnosed
-# against every candidate that acts on the joints or the load (test_diagnose covers the backlash
-# example and none against all; test_robot_diagnose a hidden effect recorded through the robot
-# link). The two contact effects, a third of the CPU, have their own rows in the long table.
+# against every candidate that acts on the joints (test_diagnose covers the backlash example
+# and none against all; test_robot_diagnose a hidden effect recorded through the robot link).
+# The floor-only candidates are left to the long table: the two contact effects were a third of
+# the CPU, and the payload's fit took 64 of the 161 s of the other eight (the test prints each
+# candidate's fit time).
 gs_add_test_run(test_diagnose_effects PROGRAM test_diagnose_confusion LABELS nosan TIMEOUT 1500
-                COST 144
+                COST 90
                 ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo
-                    GS_CONFUSION_CANDIDATES=weak_servo,joint_friction,gear_compliance,payload,latency,backlash,deadband,sensor_offset)
+                    GS_CONFUSION_CANDIDATES=weak_servo,joint_friction,gear_compliance,latency,backlash,deadband,sensor_offset)
 # Two hidden effects at once (issue 13): the diagnosis loop names both, in order, then `none`.
 # `ctest -L long -R pairs`: twelve pairs x 2 seeds over every candidate (hours of CPU).
 gs_add_test(test_diagnose_pairs SOURCES test_diagnose_pairs.cpp hidden_effects.h LIBS gs_ident

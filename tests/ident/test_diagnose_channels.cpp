@@ -122,6 +122,11 @@ private slots:
         sim::setParameter(truth, "sensor_offset.offset_deg", -3.0);
         ident::SynthesizeOptions so;
         so.seed = 4;
+        // the stand experiments, one paper gait and one verification gait: an offset shows on
+        // its joint's angle wherever that joint moves, and the floor replays are most of the CPU
+        so.only = {"exp1",    "exp2",    "exp3",    "exp5",    "ver1",    "leg2_j1", "leg2_j2",
+                   "leg2_j3", "leg3_j1", "leg3_j2", "leg3_j3", "leg4_j1", "leg4_j2", "leg4_j3",
+                   "leg5_j1", "leg5_j2", "leg5_j3", "leg6_j1", "leg6_j2", "leg6_j3"};
         const ident::Dataset data = ident::synthesizeDataset(truth, so);
         ident::DiagnoseLoopOptions lo;
         // stand candidates only: what competes with an offset for a joint's angle residual (the

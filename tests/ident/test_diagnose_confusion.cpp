@@ -14,6 +14,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -68,9 +69,10 @@ private slots:
                 std::ostringstream ranking;
                 for (const auto& c : r.ranking)
                     ranking << " " << c.effect << (c.joint.empty() ? "" : "@" + c.joint) << "="
-                            << c.score << (c.significant ? "*" : "");
+                            << c.score << (c.significant ? "*" : "") << " ("
+                            << std::lround(c.wall_s) << " s)";
                 qInfo("%s seed %d (truth:%s) -> %s (%.0f s): %s\n  ranking (score, * "
-                      "significant):%s\n  estimates:%s",
+                      "significant, the candidate's fit time):%s\n  estimates:%s",
                       effect.c_str(), seed, hidden.c_str(), r.verdict.c_str(), r.wall_s,
                       r.explanation.c_str(), ranking.str().c_str(), estimates.c_str());
             }
