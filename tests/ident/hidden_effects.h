@@ -109,13 +109,19 @@ inline double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/// Whether `value` sits on one of the effect's start-grid values (to 1e-6 relative): the fit
-/// never moved it.
-inline bool onStartGrid(const sim::Effect& e, double value) {
+/// Whether `value` of parameter `p` sits on a point a fit starts from (to 1e-6 relative): one
+/// of the effect's start-grid values or the parameter's default, where the candidate model
+/// starts. The fit never moved it.
+inline bool onStartPoint(const sim::Effect& e, const sim::ParameterSpec& p, double value) {
+    const auto at = [&](double start) {
+        return std::abs(value - start) <= 1e-6 * std::max(1.0, std::abs(start));
+    };
+    if (at(p.defaultValue))
+        return true;
     for (bool all : {false, true})
         for (const auto& point : e.startGrid(all))
             for (double start : point)
-                if (std::abs(value - start) <= 1e-6 * std::max(1.0, std::abs(start)))
+                if (at(start))
                     return true;
     return false;
 }
@@ -161,7 +167,7 @@ inline std::string parameterErrors(const sim::SimModel& truth,
             allowed.precision(4);
             allowed << "UNDETERMINED by the data: " << pr->lo << " … " << pr->hi << " fit as well";
         }
-        if (onStartGrid(e, v)) {
+        if (onStartPoint(e, p, v)) {
             onGrid.push_back({name + " = " + std::to_string(v) + " (seed of " + effect + ")" +
                                   (undetermined ? "; " + allowed.str() : ""),
                               undetermined});

@@ -86,12 +86,13 @@ target_compile_definitions(test_link_streaming_long PRIVATE ${GS_LINK_TOOL_DEFS}
 add_dependencies(test_link_streaming_long gaitstudio-robotd)
 # Issue 5 end to end: a robot with a hidden effect, recorded through the link, diagnosed.
 # Minutes of real-time recording and a full diagnosis: not under the sanitizers.
-# CI diagnoses against the effects that, like a command delay, make the servos lag (every stand
-# rival, and the two that act on both setups); the floor-only candidates are two thirds of a
-# whole diagnosis's CPU. Every candidate: test_robot_diagnose_all, label long.
+# CI diagnoses against the stand effects that, like a command delay, make the servos lag. The
+# floor-only candidates are two thirds of a whole diagnosis's CPU, and the two that act on both
+# setups (weak servo, joint friction) are fitted on the floor too; this test runs alone, so its
+# minutes are CI's. Every candidate: test_robot_diagnose_all, label long.
 gs_add_test(test_robot_diagnose SOURCES test_robot_diagnose.cpp robotd_process.cpp
             LIBS gs_link_transport gs_sim Qt6::Network LABELS nosan TIMEOUT 2400
-            ENV GS_DIAGNOSE_CANDIDATES=latency,backlash,deadband,gear_compliance,weak_servo,joint_friction)
+            ENV GS_DIAGNOSE_CANDIDATES=latency,backlash,deadband,gear_compliance)
 target_compile_definitions(test_robot_diagnose PRIVATE ${GS_LINK_TOOL_DEFS})
 gs_add_test_run(test_robot_diagnose_all PROGRAM test_robot_diagnose LABELS long TIMEOUT 2400)
 set_tests_properties(test_robot_diagnose_all PROPERTIES RUN_SERIAL ON)
