@@ -10,6 +10,7 @@
 #include "cli_output.h"
 #include "common/error.h"
 #include "common/secret_file.h"
+#include "common/text.h"
 #include "gait/gait_file.h"
 #include "link/transport/link_text.h"
 #include "robot/robot.h"
@@ -70,12 +71,6 @@ RobotSessionOptions sessionOptions(const RobotArgs& a, int rate_hz, bool mocap) 
     return o;
 }
 
-std::string fmt(double v, int decimals = 1) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, v);
-    return text;
-}
-
 Json statsJson(const link::RobotClient& c) {
     const link::LinkStatistics s = c.statistics();
     return {
@@ -97,14 +92,15 @@ Json statsJson(const link::RobotClient& c) {
 std::string statsText(const link::RobotClient& c) {
     const link::LinkStatistics s = c.statistics();
     std::ostringstream h;
-    h << "  link: round trip " << fmt(s.rtt_ms.mean(), 2) << " ms (" << s.rtt_ms.count()
-      << " answers, max " << fmt(s.rtt_ms.max(), 2) << "), FEEDBACK " << fmt(s.feedbackRate_hz)
-      << " Hz (" << s.feedbackFrames << " frames), " << s.framesLost << " frames lost, "
-      << s.decoder.crcErrors << " CRC errors\n";
+    h << "  link: round trip " << fixedDecimals(s.rtt_ms.mean(), 2) << " ms (" << s.rtt_ms.count()
+      << " answers, max " << fixedDecimals(s.rtt_ms.max(), 2) << "), FEEDBACK "
+      << fixedDecimals(s.feedbackRate_hz, 1) << " Hz (" << s.feedbackFrames << " frames), "
+      << s.framesLost << " frames lost, " << s.decoder.crcErrors << " CRC errors\n";
     if (s.refsSent > 1)
-        h << "  SET_REFS: " << s.refsSent << " sent, every " << fmt(s.refInterval_ms.mean(), 2)
-          << " ms, jitter " << fmt(s.refJitter_ms(), 2) << " ms (max deviation "
-          << fmt(s.maxRefDeviation_ms, 2) << " ms)\n";
+        h << "  SET_REFS: " << s.refsSent << " sent, every "
+          << fixedDecimals(s.refInterval_ms.mean(), 2) << " ms, jitter "
+          << fixedDecimals(s.refJitter_ms(), 2) << " ms (max deviation "
+          << fixedDecimals(s.maxRefDeviation_ms, 2) << " ms)\n";
     return h.str();
 }
 
@@ -158,7 +154,7 @@ int runInfo(const RobotArgs& a) {
       << " bytes, gaits up to " << r.maxGaitSize << " bytes\n"
       << "  state " << link::robotStateText(st.state) << ", flags "
       << (st.flags ? link::statusFlagsText(st.flags) : "none") << ", battery "
-      << (st.battery_mv ? fmt(st.battery_mv / 1000.0, 2) + " V" : "not measured") << "\n"
+      << (st.battery_mv ? fixedDecimals(st.battery_mv / 1000.0, 2) + " V" : "not measured") << "\n"
       << statsText(c);
     emit(a.json, out, h.str());
     return kExitOk;
@@ -194,7 +190,7 @@ std::string upload(RobotSession& session, const RobotArgs& a) {
     QObject::disconnect(progress);
     endProgress();
     if (!answered)
-        throw std::runtime_error("upload did not finish within " + fmt(budget, 0) + " s");
+        throw std::runtime_error("upload did not finish within " + fixedDecimals(budget, 0) + " s");
     if (!ok)
         throw std::runtime_error(message.toStdString());
     const link::Status st = session.status();
@@ -309,7 +305,7 @@ int runRecord(const RobotArgs& a) {
     if (a.rate_hz < 10 || a.rate_hz > 255)
         throwInputError("", "--rate", "FEEDBACK rate 10..255 Hz", std::to_string(a.rate_hz));
     if (!(a.rest_s >= 0) || a.rest_s > 60)
-        throwInputError("", "--rest", "0..60 s", fmt(a.rest_s, 3));
+        throwInputError("", "--rest", "0..60 s", fixedDecimals(a.rest_s, 3));
     const robot::RobotDescription robot = robot::loadDefaultRobot();
     const std::vector<PlannedExperiment> plan = experimentPlan(a.experiments, robot, a.only);
     RobotSession session(sessionOptions(a, a.rate_hz, true));
@@ -337,7 +333,7 @@ int runRecord(const RobotArgs& a) {
         if (!a.json)
             progressLine("record " + std::to_string(i + 1) + "/" + std::to_string(plan.size()) +
                          ": " + p.entry.id + " (" + ident::setupName(p.entry.setup) + ", " +
-                         fmt(p.duration_s) + " s)");
+                         fixedDecimals(p.duration_s, 1) + " s)");
         const RecordOutcome r = recordExperiment(session, p, o);
         results.push_back({{"id", r.id},
                            {"rows", r.rows},

@@ -7,7 +7,6 @@
 #include "sim/simulator.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace gs::safety {
 

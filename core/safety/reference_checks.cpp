@@ -4,7 +4,6 @@
 #include "gait/validation.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace gs::safety {
 
