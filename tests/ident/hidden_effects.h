@@ -135,14 +135,14 @@ inline const ident::ParameterProfile* profileOf(const std::vector<ident::Paramet
     return nullptr;
 }
 
-/// A fitted value left on a start-grid point, for the log.
+/// A fitted value left on a start point (a start-grid value or the default), for the log.
 struct OnGridEstimate {
     std::string text;          // "name = value (seed of effect)", and what else fits as well
     bool undetermined = false; // its profile says the data do not pin it down
 };
 
 /// A named hidden effect's fitted `values` against the truth: each parameter's relative error
-/// appended to `errors`, those left on a start-grid point to `onGrid`. A parameter whose
+/// appended to `errors`, those left on a start point to `onGrid`. A parameter whose
 /// profile (the final model's, when the diagnosis searched it) says the data leave it
 /// undetermined is marked so, with the values that fit as well. Returns the log's line.
 inline std::string parameterErrors(const sim::SimModel& truth,
@@ -197,7 +197,7 @@ inline std::string parameterErrors(const sim::SimModel& truth,
 }
 
 /// The closing lines of a table: how many estimates, their median and largest relative error,
-/// and each one left on a start-grid point.
+/// and each one left on a start point.
 inline std::string parameterSummary(const std::vector<double>& errors,
                                     const std::vector<OnGridEstimate>& onGrid) {
     std::ostringstream s;
@@ -205,7 +205,7 @@ inline std::string parameterSummary(const std::vector<double>& errors,
                                             [](const OnGridEstimate& g) { return g.undetermined; });
     s << errors.size() << " estimates, median " << 100 * median(errors) << " %, largest "
       << 100 * (errors.empty() ? 0 : *std::max_element(errors.begin(), errors.end()))
-      << " %; on a start-grid point: " << onGrid.size() << " (the data leave " << undetermined
+      << " %; on a start point: " << onGrid.size() << " (the data leave " << undetermined
       << " of them undetermined)";
     for (const auto& g : onGrid)
         s << "\n  " << g.text;

@@ -45,7 +45,7 @@ private slots:
         int correct = 0, total = 0;
         double slowest = 0;
         std::vector<double> paramErrors; // |estimate/truth - 1| of each named effect's parameter
-        std::vector<test::OnGridEstimate> onGrid; // estimates left on a start-grid point
+        std::vector<test::OnGridEstimate> onGrid; // estimates left on a start point
         for (const auto& effect : effects) {
             for (int seed = firstSeed; seed < firstSeed + seeds; ++seed) {
                 const sim::SimModel truth = test::truthWith(effect, static_cast<uint64_t>(seed));
