@@ -18,6 +18,9 @@ using namespace diagnosis;
 /// A candidate must remove at least this share of the error on its fit experiments.
 constexpr double kMinFitGain = 0.1;
 
+/// The compass search's budget per parameter of an effect fitted that way (sim::FitSearch).
+constexpr int kCompassEvaluations = 12;
+
 bool significant(const CandidateResult& r, double rFit) {
     return r.score >= 0.2 && rFit >= kMinFitGain && r.deltaBic < -10;
 }
@@ -119,7 +122,11 @@ CandidateResult fitCandidate(const CandidateTask& task, const Dataset& data, int
     const Measure measure{task.measure, task.noise};
     r.measure = task.measure;
     const Grid grid = gridFor(task.effect, measure.kind);
-    const Fit fitted = fitParameters(start, data, names, on, threads, iterations, grid, measure);
+    const Fit fitted =
+        hints.search == sim::FitSearch::Compass
+            ? searchParameters(start, data, names, on, threads,
+                               kCompassEvaluations * static_cast<int>(names.size()), grid, measure)
+            : fitParameters(start, data, names, on, threads, iterations, grid, measure);
     r.model = fitted.model;
     r.parameters = names;
     for (const auto& p : names)

@@ -62,11 +62,14 @@ gs_add_test(test_diagnose_confusion SOURCES test_diagnose_confusion.cpp hidden_e
 # and none against all; test_robot_diagnose a hidden effect recorded through the robot link).
 # The floor-only candidates are left to the long table: the two contact effects were a third of
 # the CPU, and the payload's fit took 64 of the 161 s of the other eight (the test prints each
-# candidate's fit time).
+# candidate's fit time). It also asks for issue 13's parameter criteria: the estimate within
+# 20 % of the truth, and not left on a start point (the weak servo's torque stayed on its
+# default, 0.45 N m for a true 0.41, until its fit became a compass search).
 gs_add_test_run(test_diagnose_effects PROGRAM test_diagnose_confusion LABELS nosan TIMEOUT 1500
                 COST 90
                 ENV GS_CONFUSION_SEEDS=1 GS_CONFUSION_EFFECTS=weak_servo
-                    GS_CONFUSION_CANDIDATES=weak_servo,joint_friction,gear_compliance,latency,backlash,deadband,sensor_offset)
+                    GS_CONFUSION_CANDIDATES=weak_servo,joint_friction,gear_compliance,latency,backlash,deadband,sensor_offset
+                    GS_CONFUSION_MAX_MEDIAN_ERROR=0.2 GS_CONFUSION_NONE_ON_A_START_POINT=1)
 # Two hidden effects at once (issue 13): the diagnosis loop names both, in order, then `none`.
 # `ctest -L long -R pairs`: twelve pairs x 2 seeds over every candidate (hours of CPU).
 gs_add_test(test_diagnose_pairs SOURCES test_diagnose_pairs.cpp hidden_effects.h LIBS gs_ident

@@ -103,6 +103,13 @@ private slots:
         qInfo("%s", s.str().c_str());
         const double need = envDouble("GS_CONFUSION_MIN_CORRECT", 1.0);
         QVERIFY2(correct >= need * total - 1e-9, s.str().c_str());
+        // Issue 13's parameter criteria, where a table asks for them: the named effects'
+        // median relative error, and no estimate the fit left where it started.
+        const double maxMedian = envDouble("GS_CONFUSION_MAX_MEDIAN_ERROR", -1);
+        if (maxMedian >= 0)
+            QVERIFY2(test::median(paramErrors) <= maxMedian, s.str().c_str());
+        if (std::getenv("GS_CONFUSION_NONE_ON_A_START_POINT"))
+            QVERIFY2(onGrid.empty(), s.str().c_str());
     }
 };
 

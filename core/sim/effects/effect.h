@@ -52,6 +52,13 @@ enum class JointPick { None, LargestMeanResidual, LargestLoadedResidual };
 /// limit, or the picked joint's own angle channel.
 enum class Evidence { Activity, Reversals, Saturation, OwnAngle };
 
+/// How a diagnosis fits the effect's parameters: a start grid and Levenberg-Marquardt, or the
+/// grid and a compass search (then each parameter's profile) where the error is rough at the
+/// scale of LM's probes. A torque limit is crossed or not in each control step: its error has a
+/// clear minimum at the scale of 0.01 N m and jumps by percents between probes 0.001 N m apart,
+/// so that LM's first steps are rejected and it stops beside its start.
+enum class FitSearch { Refine, Compass };
+
 /// What a diagnosis needs to know about an effect.
 struct DiagnosisHints {
     Setups setups = Setups::Stand;
@@ -63,6 +70,7 @@ struct DiagnosisHints {
     /// Base parameters fitted together with it in the all-channel measure ("trunk_mass").
     std::vector<std::string> fittedWithAllChannels;
     Evidence evidence = Evidence::Activity;
+    FitSearch search = FitSearch::Refine;
 };
 
 /// The hints of an effect that acts on the floor only: judged on every channel by default,

@@ -21,7 +21,8 @@ public:
                 false,
                 JointPick::LargestLoadedResidual,
                 {},
-                Evidence::Saturation}}) {}
+                Evidence::Saturation,
+                FitSearch::Compass}}) {}
 
     double torqueLimit_nm(const EffectSettings& s, int joint, double limit) const override {
         return joint == s.joint ? s.values[0] : limit;
