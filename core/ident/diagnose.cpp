@@ -12,6 +12,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numeric>
@@ -27,11 +29,12 @@ using namespace diagnosis;
 /// candidate's range starts here).
 constexpr double kLoadedTorque_nm = 0.2;
 
-/// The joint a per-joint effect most plausibly sits on, from the base model's residuals: for
-/// a sensor offset the largest mean residual of a measured angle; for a weak servo the largest
-/// residual while the model loads that joint beyond kLoadedTorque_nm (a joint the floor slip or
-/// the trunk misfit moves wrongly, unloaded, is no weak-servo suspect).
-int pickJoint(sim::JointPick pick, const ComparisonResult& base, const Dataset& data) {
+/// How plausibly a per-joint effect sits on each joint, from the base model's residuals: for
+/// a sensor offset a measured angle's mean residual; for a weak servo its residual while the
+/// model loads that joint beyond kLoadedTorque_nm (a joint the floor slip or the trunk misfit
+/// moves wrongly, unloaded, is no weak-servo suspect; a joint never so loaded scores 0).
+std::array<double, robot::kJoints> jointScores(sim::JointPick pick, const ComparisonResult& base,
+                                               const Dataset& data) {
     const bool weakServo = pick == sim::JointPick::LargestLoadedResidual;
     std::array<double, robot::kJoints> score{};
     for (size_t i = 0; i < base.experiments.size(); ++i) {
@@ -58,7 +61,56 @@ int pickJoint(sim::JointPick pick, const ComparisonResult& base, const Dataset& 
             score[j] += weakServo ? std::sqrt(sq / n) : std::abs(sum / n);
         }
     }
-    return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
+    return score;
+}
+
+/// A weak servo's joint: the residual scores name the suspects (every joint the model loads
+/// beyond the candidate's range), and the data choose among them: the suspect where the effect,
+/// at its start values (one error each), fits the candidate's experiments best. The
+/// largest loaded residual alone was the wrong joint whenever another missing effect moved a
+/// loaded femur more than the weak tibia did (the pairs table's two weak-tibia misses: a
+/// latency or a backlash, and the weak servo tried on a femur).
+int screenWeakServo(const std::string& effect, const std::array<double, robot::kJoints>& score,
+                    const sim::SimModel& base, const Dataset& data, const ExperimentList& on,
+                    int threads, const Measure& measure,
+                    const std::function<bool(size_t, size_t)>& screened) {
+    std::vector<int> suspects;
+    for (int j = 0; j < robot::kJoints; ++j)
+        if (score[j] > 0)
+            suspects.push_back(j);
+    std::stable_sort(suspects.begin(), suspects.end(),
+                     [&](int a, int b) { return score[a] > score[b]; });
+    const int top = static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
+    if (suspects.size() < 2 || on.empty())
+        return top;
+
+    const std::vector<std::string>& names = sim::findEffect(effect)->parameters;
+    std::vector<double> defaults;
+    for (const std::string& p : names)
+        defaults.push_back(sim::parameterInfo(p).defaultValue);
+    Grid values = gridFor(effect, measure.kind);
+    if (values.empty())
+        values.push_back(defaults);
+    int best = top;
+    double bestError = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < suspects.size(); ++i) {
+        if (!screened(i, suspects.size()))
+            break;
+        const int joint = suspects[i];
+        sim::SimModel m = base;
+        sim::setEffectEnabled(m, effect, true);
+        sim::setEffectJoint(m, effect, joint);
+        for (const std::vector<double>& point : values) {
+            for (size_t k = 0; k < names.size(); ++k)
+                sim::setParameter(m, names[k], k < point.size() ? point[k] : defaults[k]);
+            const double error = objectiveFor(m, data, {}, on, threads, measure)->error({});
+            if (error < bestError) {
+                bestError = error;
+                best = joint;
+            }
+        }
+    }
+    return best;
 }
 
 /// Floor fits cost the most: they start first so that the workers finish together.
@@ -225,6 +277,24 @@ BaseFigures baseFigures(const Run& run, const std::vector<std::string>& candidat
     return f;
 }
 
+/// The joint a one-joint candidate is fitted on.
+int jointFor(const Run& run, const std::string& effect, const sim::SimModel& base,
+             const ComparisonResult& compare, const Measure& measure) {
+    const sim::JointPick pick = hintsOf(effect).jointPick;
+    const auto score = jointScores(pick, compare, run.data);
+    if (pick != sim::JointPick::LargestLoadedResidual)
+        return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
+    auto screened = [&](size_t done, size_t total) {
+        const std::string stage = "screening the joints of " + effect + " (" +
+                                  std::to_string(done) + " of " + std::to_string(total) + ")";
+        return run.report(
+            stageAt(stage, 0.1 + 0.05 * static_cast<double>(done) / static_cast<double>(total)));
+    };
+    return screenWeakServo(effect, score, base, run.data,
+                           listFor(run.lists, hintsOf(effect).setups), run.threads, measure,
+                           screened);
+}
+
 std::vector<CandidateTask> makeTasks(const Run& run, const std::vector<std::string>& candidates,
                                      const std::vector<std::string>& servo, const BaseFigures& f,
                                      const sim::SimModel& base, const ComparisonResult& compare) {
@@ -233,10 +303,10 @@ std::vector<CandidateTask> makeTasks(const Run& run, const std::vector<std::stri
         CandidateTask t;
         t.effect = effect;
         t.base = base;
-        if (hintsOf(effect).jointPick != sim::JointPick::None)
-            t.joint = pickJoint(hintsOf(effect).jointPick, compare, run.data);
-        t.servo = servo;
         const Measure m = run.measureOf(effect);
+        if (hintsOf(effect).jointPick != sim::JointPick::None)
+            t.joint = jointFor(run, effect, base, compare, m);
+        t.servo = servo;
         t.measure = m.kind;
         t.noise = m.noise;
         t.baseHeldout = f.heldout.at(m.kind);

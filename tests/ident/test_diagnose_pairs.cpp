@@ -10,6 +10,7 @@
 // named and the loop at `none`, default 0.7).
 #include "../common/env_options.h"
 #include "hidden_effects.h"
+#include "ident/compare.h"
 #include "ident/diagnose_loop.h"
 #include "ident/synthesize.h"
 
@@ -42,6 +43,28 @@ std::pair<std::string, std::string> splitPair(const std::string& text) {
 
 bool contains(const std::vector<std::string>& v, const std::string& x) {
     return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+/// What each hidden effect leaves in the data: the eq. 8 error (fit experiments) and the
+/// held-out error of the truth without it, against the truth's own (the noise). An effect whose
+/// absence hardly moves them is one no diagnosis can name.
+std::string footprints(const sim::SimModel& truth, const ident::Dataset& data,
+                       const std::vector<std::string>& effects) {
+    ident::CompareOptions o;
+    o.worstWindows = 0;
+    auto errors = [&](const sim::SimModel& m) {
+        const ident::ComparisonResult c = ident::compareModel(m, data, o);
+        std::ostringstream s;
+        s << c.totalError << " / " << c.heldOutError;
+        return s.str();
+    };
+    std::string text = "\n  footprint (eq. 8 / held out): truth " + errors(truth);
+    for (const std::string& e : effects) {
+        sim::SimModel without = truth;
+        sim::setEffectEnabled(without, e, false);
+        text += "; without " + e + " " + errors(without);
+    }
+    return text;
 }
 
 } // namespace
@@ -114,16 +137,23 @@ private slots:
                     for (const auto& other : p.tradesWith)
                         profiles << "; trades off with " << other;
                 }
-                estimates += profiles.str();
+                estimates += profiles.str() + footprints(truth, data, {first, second});
                 std::string named;
                 for (const auto& n : r.named)
                     named += (named.empty() ? "" : " → ") + n;
                 std::ostringstream steps;
-                for (const auto& s : r.steps)
+                for (const auto& s : r.steps) {
                     steps << "\n  step: " << s.added << (s.joint.empty() ? "" : " on " + s.joint)
                           << ", held-out " << s.heldoutBefore << " -> " << s.heldoutAfter << " ("
                           << ident::errorMeasureName(s.measure) << ", " << s.diagnosis.wall_s
-                          << " s)";
+                          << " s); its ranking:";
+                    // Why a step named what it did, or none: its candidates' scores.
+                    const auto& ranking = s.diagnosis.ranking;
+                    for (size_t k = 0; k < ranking.size(); ++k)
+                        steps << " " << ranking[k].effect
+                              << (ranking[k].joint.empty() ? "" : "@" + ranking[k].joint) << "="
+                              << ranking[k].score << (ranking[k].significant ? "*" : "");
+                }
                 qInfo("%s seed %d (truth:%s) -> %s%s (%.0f s)%s\n  estimates (final model):%s",
                       pair.c_str(), seed, test::hiddenText(truth).c_str(),
                       named.empty() ? "nothing" : named.c_str(),

@@ -43,8 +43,9 @@ enum class Setups { Stand, Floor, Both, Bench };
 enum class Channels { Scored, AllByDefault, All };
 
 /// How a diagnosis picks the joint of a one-joint effect from the base model's residuals:
-/// the largest mean residual of a measured angle (an offset), or the largest residual of a
-/// floor experiment's angle while the model loads that joint (a joint short of torque).
+/// the largest mean residual of a measured angle (an offset), or, for a joint short of torque,
+/// the residuals of floor experiments' angles while the model loads a joint name the suspects
+/// and the data choose among them: the suspect where the effect at its start values fits best.
 enum class JointPick { None, LargestMeanResidual, LargestLoadedResidual };
 
 /// Which evidence the diagnosis names first when the effect wins: where the worst windows
