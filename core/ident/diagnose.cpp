@@ -80,9 +80,10 @@ int screenWeakServo(const std::string& effect, const std::array<double, robot::k
             suspects.push_back(j);
     std::stable_sort(suspects.begin(), suspects.end(),
                      [&](int a, int b) { return score[a] > score[b]; });
-    const int top = static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
-    if (suspects.size() < 2 || on.empty())
-        return top;
+    if (suspects.empty())
+        return 0; // no joint is loaded: nothing to tell them apart
+    if (suspects.size() == 1 || on.empty())
+        return suspects.front();
 
     const std::vector<std::string>& names = sim::findEffect(effect)->parameters;
     std::vector<double> defaults;
@@ -91,7 +92,7 @@ int screenWeakServo(const std::string& effect, const std::array<double, robot::k
     Grid values = gridFor(effect, measure.kind);
     if (values.empty())
         values.push_back(defaults);
-    int best = top;
+    int best = suspects.front();
     double bestError = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < suspects.size(); ++i) {
         if (!screened(i, suspects.size()))

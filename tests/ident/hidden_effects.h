@@ -212,6 +212,19 @@ inline std::string parameterSummary(const std::vector<double>& errors,
     return s.str();
 }
 
+/// A diagnosis's ranking for the log: " effect@joint=score" per candidate, "*" where it is
+/// significant, and its fit time where `withTimes`.
+inline std::string rankingText(const std::vector<ident::CandidateResult>& ranking, bool withTimes) {
+    std::ostringstream s;
+    for (const auto& c : ranking) {
+        s << " " << c.effect << (c.joint.empty() ? "" : "@" + c.joint) << "=" << c.score
+          << (c.significant ? "*" : "");
+        if (withTimes)
+            s << " (" << std::lround(c.wall_s) << " s)";
+    }
+    return s.str();
+}
+
 /// The truth's free parameters and the joints of its one-joint effects, for the log.
 inline std::string hiddenText(const sim::SimModel& truth) {
     std::ostringstream hidden;

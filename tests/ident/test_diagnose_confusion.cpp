@@ -66,15 +66,11 @@ private slots:
                         : test::parameterErrors(truth, r.ranking.front().values, effect,
                                                 paramErrors, onGrid);
                 const std::string hidden = test::hiddenText(truth);
-                std::ostringstream ranking;
-                for (const auto& c : r.ranking)
-                    ranking << " " << c.effect << (c.joint.empty() ? "" : "@" + c.joint) << "="
-                            << c.score << (c.significant ? "*" : "") << " ("
-                            << std::lround(c.wall_s) << " s)";
                 qInfo("%s seed %d (truth:%s) -> %s (%.0f s): %s\n  ranking (score, * "
                       "significant, the candidate's fit time):%s\n  estimates:%s",
                       effect.c_str(), seed, hidden.c_str(), r.verdict.c_str(), r.wall_s,
-                      r.explanation.c_str(), ranking.str().c_str(), estimates.c_str());
+                      r.explanation.c_str(), test::rankingText(r.ranking, true).c_str(),
+                      estimates.c_str());
             }
         }
         std::ostringstream s;

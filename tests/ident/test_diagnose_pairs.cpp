@@ -142,18 +142,12 @@ private slots:
                 for (const auto& n : r.named)
                     named += (named.empty() ? "" : " → ") + n;
                 std::ostringstream steps;
-                for (const auto& s : r.steps) {
+                for (const auto& s : r.steps)
                     steps << "\n  step: " << s.added << (s.joint.empty() ? "" : " on " + s.joint)
                           << ", held-out " << s.heldoutBefore << " -> " << s.heldoutAfter << " ("
                           << ident::errorMeasureName(s.measure) << ", " << s.diagnosis.wall_s
-                          << " s); its ranking:";
-                    // Why a step named what it did, or none: its candidates' scores.
-                    const auto& ranking = s.diagnosis.ranking;
-                    for (size_t k = 0; k < ranking.size(); ++k)
-                        steps << " " << ranking[k].effect
-                              << (ranking[k].joint.empty() ? "" : "@" + ranking[k].joint) << "="
-                              << ranking[k].score << (ranking[k].significant ? "*" : "");
-                }
+                          << " s); its ranking:" // why it named that, or none
+                          << test::rankingText(s.diagnosis.ranking, false);
                 qInfo("%s seed %d (truth:%s) -> %s%s (%.0f s)%s\n  estimates (final model):%s",
                       pair.c_str(), seed, test::hiddenText(truth).c_str(),
                       named.empty() ? "nothing" : named.c_str(),
